@@ -1,0 +1,1 @@
+"""Package data of pyengine: the files in this folder are installed as pyengine.asp."""

@@ -1,0 +1,17 @@
+:- module(engine, []).
+:- reexport([kb, frames, ontology]).
+
+/** <module> The episodic-memory engine: the one module to load
+
+Loading this module gives the whole Prolog API of the engine:
+
+  - kb.pl: opening and closing a knowledge base (kb_open/2, kb_close/0);
+  - frames.pl: generic and instance frames (frame_define/3, frame_new/3,
+    frame_get/3, frame_subclass/3, ...);
+  - ontology.pl: ontology files and Allen's interval relations.
+
+```
+?- use_module(library(engine)).      % with the engine's prolog/ on the path
+?- kb_open_memory([]), frame_describe(event, D).
+```
+*/

@@ -1,0 +1,718 @@
+:- module(frames,
+          [ frame_define/3,             % +Name, +Parents, +SlotSpecs
+            frame_new/3,                % +Generic, ?Name, +SlotValues
+            frame_add_parent/2,         % +Frame, +Parent
+            frame_delete/1,             % +Frame
+            frame_exists/1,             % ?Frame
+            frame_kind/2,               % ?Frame, ?Kind
+            frame_parents/2,            % +Frame, -Parents
+            frame_ancestors/2,          % +Frame, -Ancestors
+            frame_isa/2,                % +Frame, +Ancestor
+            frame_children/2,           % +Generic, -Children
+            frame_instances/2,          % +Generic, -Instances
+            frame_slot/3,               % +Frame, ?Slot, -Facets
+            frame_slot_names/2,         % +Frame, -Slots
+            slot_multivalued/2,         % +Frame, +Slot
+            frame_put/3,                % +Frame, +Slot, +Value
+            frame_set/3,                % +Frame, +Slot, +Values
+            frame_remove/3,             % +Frame, +Slot, +Value
+            frame_get/3,                % +Frame, +Slot, -Value
+            frame_values/3,             % +Frame, +Slot, -Values
+            frame_own_values/3,         % +Frame, ?Slot, -Values
+            frame_describe/2,           % +Frame, -Description
+            frame_subclass/3,           % +Instance, ?Name, -Generic
+            frame_origin/2,             % ?Generic, ?Instance
+            values_match/3,             % +Multivalued, +Values1, +Values2
+            frames_reset/0
+          ]).
+:- use_module(library(error)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(yall)).
+:- use_module(journal).
+
+/** <module> Frames: generic and instance frames with slots
+
+The frame system of the thesis (section 4.2.2), in the manner of FrameScript.
+A *generic* frame stands for a class, an *instance* frame for one individual.
+Frames are linked by `isa`: a generic frame may have several generic
+parents, an instance has the generic frame(s) it was made from.
+
+A generic frame declares slots with facets:
+
+  - `multivalued`: the slot holds any number of items, which are
+    *alternatives* (section 4.3.1): two multivalued slots match when they
+    share an item.  A list held as the one value of a single-valued slot is
+    a *conjunction*: it matches only a list with the same members.
+  - `type(Type)`: the values are frames that are (or descend from) the
+    generic frame Type, or any frame for `type(frame)`, or else data of a
+    library(error) type such as `atom` or `between(1,12)`.
+  - `one_of(List)`: the value is one of List.
+  - `default(Value)`: the value when none is stored or inherited
+    (for a multivalued slot, the list of items).
+  - `if_new(Closure)`: called as call(Closure, Frame, Value) when an
+    instance is created without a value for the slot; Value is stored.
+  - `if_needed(Closure)`: called as call(Closure, Frame, Value) when the
+    value is asked for and none is stored or inherited; not stored.
+  - `doc(Text)`: a description of the slot.
+
+The value of a slot is found in this order: the frame's own value(s); those
+of the nearest ancestor that has any (depth first, parents in order); the
+slot's `if_needed` procedure; its `default`.
+
+Frame data are persistent facts (see journal.pl).  Mutating predicates run
+as one journal transaction each.
+
+```
+?- frame_define(person, [], [name, year_of_birth-[type(integer)],
+                             age-[if_needed(frames_test:age)]]),
+   frame_new(person, jane, [name='Jane Doe', year_of_birth=1990]),
+   frame_get(jane, name, N).
+N = 'Jane Doe'.
+```
+*/
+
+:- dynamic
+    frame_/2,                       % Frame, Kind
+    isa_/2,                         % Frame, Parent
+    slot_def_/3,                    % Generic, Slot, Facets
+    value_/3,                       % Frame, Slot, Value
+    origin_/2.                      % Generic, Instance (createFrameSubclass)
+
+:- journal_persistent([ frames:frame_/2, frames:isa_/2, frames:slot_def_/3,
+                        frames:value_/3, frames:origin_/2 ]).
+
+%!  frames_reset is det.
+%
+%   Remove every frame (and close any open journal).
+
+frames_reset :-
+    journal_reset.
+
+		 /*******************************
+		 *           CREATING           *
+		 *******************************/
+
+%!  frame_define(+Name, +Parents, +SlotSpecs) is det.
+%
+%   Create the generic frame Name, a subclass of each generic frame in
+%   Parents, declaring the slots in SlotSpecs.  A slot spec is `Slot` or
+%   `Slot-Facets` (see the module documentation for facets).  Slots of the
+%   parents are inherited and need not be declared again; declaring one
+%   again overrides its facets.
+%
+%   @error permission_error(create, frame, Name) if Name exists.
+%   @error existence_error(frame, P) if a parent does not exist.
+
+frame_define(Name, Parents, SlotSpecs) :-
+    must_be(atom, Name),
+    must_be(list(atom), Parents),
+    must_be(list, SlotSpecs),
+    not_existing(Name),
+    maplist(must_be_generic, Parents),
+    maplist(slot_spec, SlotSpecs, Slots),
+    duplicate_slots(Slots, Name),
+    journal_transaction(
+        ( journal_assert(frames:frame_(Name, generic)),
+          forall(member(P, Parents), journal_assert(frames:isa_(Name, P))),
+          forall(member(S-Fs, Slots),
+                 journal_assert(frames:slot_def_(Name, S, Fs)))
+        )).
+
+not_existing(Name) :-
+    (   frame_(Name, _)
+    ->  permission_error(create, frame, Name)
+    ;   true
+    ).
+
+slot_spec(Spec, Slot-Facets) :-
+    (   Spec = Slot-Facets
+    ->  true
+    ;   Slot = Spec, Facets = []
+    ),
+    must_be(atom, Slot),
+    must_be(list, Facets),
+    maplist(check_facet, Facets).
+
+duplicate_slots(Slots, Frame) :-
+    pairs_keys(Slots, Names),
+    msort(Names, Sorted),
+    (   append(_, [S, S|_], Sorted)
+    ->  error_in(permission_error(declare, slot, S), "slot declared twice in frame ~w", [Frame])
+    ;   true
+    ).
+
+check_facet(F) :-
+    (   var(F)
+    ->  instantiation_error(F)
+    ;   facet(F)
+    ->  true
+    ;   domain_error(slot_facet, F)
+    ).
+
+facet(multivalued).
+facet(type(T)) :- must_be(ground, T).
+facet(one_of(L)) :- must_be(list, L), must_be(ground, L).
+facet(default(V)) :- must_be(ground, V).
+facet(if_new(C)) :- must_be(callable, C).
+facet(if_needed(C)) :- must_be(callable, C).
+facet(doc(D)) :- must_be(text, D).
+
+must_be_frame(F) :-
+    must_be(atom, F),
+    (   frame_(F, _)
+    ->  true
+    ;   existence_error(frame, F)
+    ).
+
+must_be_generic(F) :-
+    must_be_frame(F),
+    (   frame_(F, generic)
+    ->  true
+    ;   type_error(generic_frame, F)
+    ).
+
+must_be_instance(F) :-
+    must_be_frame(F),
+    (   frame_(F, instance)
+    ->  true
+    ;   type_error(instance_frame, F)
+    ).
+
+%!  frame_new(+Generic, ?Name, +SlotValues) is det.
+%
+%   Create the instance frame Name of Generic.  If Name is unbound a name
+%   `Generic_N` is made.  SlotValues is a list of `Slot=Value`; for a
+%   multivalued slot Value is the list of its items.  A value (or item) of
+%   the form `new(G, SlotValues)` creates a nested instance of G, named
+%   after Name and the slot.  Then every slot with an `if_new` procedure
+%   and no value yet gets the value the procedure gives.
+
+frame_new(Generic, Name, SlotValues) :-
+    must_be_generic(Generic),
+    must_be(list, SlotValues),
+    journal_transaction(new_instance(Generic, Name, SlotValues)).
+
+new_instance(Generic, Name, SlotValues) :-
+    (   var(Name)
+    ->  between(1, inf, N),
+        atomic_list_concat([Generic, N], '_', Name),
+        \+ frame_(Name, _)
+    ->  true
+    ;   must_be(atom, Name),
+        not_existing(Name)
+    ),
+    journal_assert(frames:frame_(Name, instance)),
+    journal_assert(frames:isa_(Name, Generic)),
+    maplist(initial_value(Name), SlotValues),
+    run_if_new(Name).
+
+initial_value(Frame, SV) :-
+    (   SV = (Slot=Value)
+    ->  true
+    ;   type_error(slot_value_pair, SV)
+    ),
+    must_be(atom, Slot),
+    slot_facets(Frame, Slot, Facets),
+    (   memberchk(multivalued, Facets)
+    ->  must_be(list, Value),
+        foldl(add_item(Frame, Slot, Facets), Value, 1, _)
+    ;   nested_value(Frame, Slot, 0, Value, V),
+        put_value(Frame, Slot, Facets, V)
+    ).
+
+add_item(Frame, Slot, Facets, Item, K, K1) :-
+    K1 is K + 1,
+    nested_value(Frame, Slot, K, Item, V),
+    put_value(Frame, Slot, Facets, V).
+
+nested_value(Frame, Slot, K, Value, V) :-
+    (   nonvar(Value), Value = new(G, SVs)
+    ->  must_be_generic(G),
+        must_be(list, SVs),
+        (   K =:= 0
+        ->  atomic_list_concat([Frame, Slot], '_', Base)
+        ;   atomic_list_concat([Frame, Slot, K], '_', Base)
+        ),
+        fresh_name(Base, V),
+        new_instance(G, V, SVs)
+    ;   V = Value
+    ).
+
+run_if_new(Frame) :-
+    frame_slot_names(Frame, Slots),
+    forall(( member(S, Slots),
+             slot_facets(Frame, S, Fs),
+             memberchk(if_new(C), Fs),
+             \+ value_(Frame, S, _) ),
+           ( call(C, Frame, V)
+           ->  put_checked(Frame, S, Fs, V)
+           ;   true
+           )).
+
+%!  fresh_name(+Base, -Name) is det.
+%
+%   Name is Base if no frame has that name, else the first free Base_N.
+
+fresh_name(Base, Name) :-
+    (   \+ frame_(Base, _)
+    ->  Name = Base
+    ;   between(2, inf, N),
+        atomic_list_concat([Base, N], '_', Name),
+        \+ frame_(Name, _)
+    ->  true
+    ).
+
+%!  frame_add_parent(+Frame, +Parent) is det.
+%
+%   Add the generic frame Parent to the parents of Frame.
+%
+%   @error domain_error(acyclic_isa, Frame-Parent) if Parent is Frame or
+%   one of its descendants.
+
+frame_add_parent(Frame, Parent) :-
+    must_be_frame(Frame),
+    must_be_generic(Parent),
+    (   ( Parent == Frame ; frame_isa(Parent, Frame) )
+    ->  error_in(domain_error(acyclic_isa, Frame-Parent), "~w isa ~w would make a cycle", [Frame, Parent])
+    ;   isa_(Frame, Parent)
+    ->  true
+    ;   journal_transaction(journal_assert(frames:isa_(Frame, Parent)))
+    ).
+
+%!  frame_delete(+Frame) is det.
+%
+%   Delete Frame and its slot values.
+%
+%   @error permission_error(delete, frame, Frame) if another frame has it
+%   as a parent or refers to it in a slot.
+
+frame_delete(Frame) :-
+    must_be_frame(Frame),
+    (   ( isa_(_, Frame) ; value_(_, _, Frame) )
+    ->  permission_error(delete, frame, Frame)
+    ;   journal_transaction(
+            ( frame_kind(Frame, Kind),
+              journal_retract(frames:frame_(Frame, Kind)),
+              forall(isa_(Frame, P), journal_retract(frames:isa_(Frame, P))),
+              forall(slot_def_(Frame, S, F), journal_retract(frames:slot_def_(Frame, S, F))),
+              forall(value_(Frame, S, V), journal_retract(frames:value_(Frame, S, V))),
+              forall(origin_(Frame, I), journal_retract(frames:origin_(Frame, I)))
+            ))
+    ).
+
+		 /*******************************
+		 *          STRUCTURE           *
+		 *******************************/
+
+%!  frame_exists(?Frame) is nondet.
+%
+%   True when Frame is a frame.
+
+frame_exists(Frame) :-
+    frame_(Frame, _).
+
+%!  frame_kind(?Frame, ?Kind) is nondet.
+%
+%   Kind is `generic` or `instance`.
+
+frame_kind(Frame, Kind) :-
+    frame_(Frame, Kind).
+
+%!  frame_parents(+Frame, -Parents) is det.
+%
+%   Parents are the frames Frame isa directly, in the order they were given.
+
+frame_parents(Frame, Parents) :-
+    must_be_frame(Frame),
+    findall(P, isa_(Frame, P), Parents).
+
+%!  frame_ancestors(+Frame, -Ancestors) is det.
+%
+%   Ancestors are all frames above Frame, nearest first: depth first,
+%   parents in order, each once.  This is the order of inheritance.
+
+frame_ancestors(Frame, Ancestors) :-
+    must_be_frame(Frame),
+    ancestors([Frame], [Frame], Rev),
+    reverse(Rev, [Frame|Ancestors]).
+
+ancestors([], Seen, Seen).
+ancestors([F|Fs], Seen0, Seen) :-
+    findall(P, ( isa_(F, P), \+ memberchk(P, Seen0) ), Ps0),
+    list_to_set(Ps0, Ps),
+    foldl(visit, Ps, Seen0, Seen1),
+    ancestors(Fs, Seen1, Seen).
+
+visit(P, Seen0, Seen) :-
+    (   memberchk(P, Seen0)
+    ->  Seen = Seen0
+    ;   ancestors([P], [P|Seen0], Seen)
+    ).
+
+%!  frame_isa(+Frame, +Ancestor) is semidet.
+%
+%   True when Ancestor is Frame or above it.
+
+frame_isa(Frame, Frame) :-
+    !.
+frame_isa(Frame, Ancestor) :-
+    isa_(Frame, P),
+    frame_isa(P, Ancestor),
+    !.
+
+%!  frame_children(+Generic, -Children) is det.
+%
+%   Children are the generic frames that have Generic as a parent.
+
+frame_children(G, Children) :-
+    must_be_frame(G),
+    findall(C, ( isa_(C, G), frame_(C, generic) ), Children).
+
+%!  frame_instances(+Generic, -Instances) is det.
+%
+%   Instances are the instance frames made directly from Generic.
+
+frame_instances(G, Instances) :-
+    must_be_frame(G),
+    findall(I, ( isa_(I, G), frame_(I, instance) ), Instances).
+
+%!  frame_origin(?Generic, ?Instance) is nondet.
+%
+%   Generic was made from Instance by frame_subclass/3.
+
+frame_origin(G, I) :-
+    origin_(G, I).
+
+%!  frame_slot(+Frame, ?Slot, -Facets) is nondet.
+%
+%   Slot is declared for Frame (by it or an ancestor) with Facets; the
+%   nearest declaration counts.
+
+frame_slot(Frame, Slot, Facets) :-
+    frame_slot_names(Frame, Slots),
+    member(Slot, Slots),
+    slot_facets(Frame, Slot, Facets).
+
+%!  frame_slot_names(+Frame, -Slots) is det.
+%
+%   Slots are the names of all slots of Frame, those of the most general
+%   ancestors first, each once.
+
+frame_slot_names(Frame, Slots) :-
+    frame_ancestors(Frame, As),
+    reverse([Frame|As], Order),
+    findall(S, ( member(F, Order), slot_def_(F, S, _) ), Ss),
+    list_to_set(Ss, Slots).
+
+slot_facets(Frame, Slot, Facets) :-
+    must_be_frame(Frame),
+    (   slot_def_(Frame, Slot, Facets)
+    ->  true
+    ;   frame_ancestors(Frame, As),
+        member(A, As),
+        slot_def_(A, Slot, Facets)
+    ->  true
+    ;   error_in(existence_error(slot, Slot), "in frame ~w", [Frame])
+    ).
+
+%!  slot_multivalued(+Frame, +Slot) is semidet.
+%
+%   True when Slot of Frame is multivalued.
+
+slot_multivalued(Frame, Slot) :-
+    slot_facets(Frame, Slot, Facets),
+    memberchk(multivalued, Facets).
+
+		 /*******************************
+		 *            VALUES            *
+		 *******************************/
+
+%!  frame_put(+Frame, +Slot, +Value) is det.
+%
+%   Store Value in Slot of Frame: it replaces the value of a single-valued
+%   slot and is added (once) to the items of a multivalued one.
+%
+%   @error instantiation_error if Value is not ground.
+%   @error existence_error(slot, Slot) if Frame has no such slot.
+
+frame_put(Frame, Slot, Value) :-
+    must_be(atom, Slot),
+    slot_facets(Frame, Slot, Facets),
+    journal_transaction(put_value(Frame, Slot, Facets, Value)).
+
+put_value(Frame, Slot, Facets, Value) :-
+    check_value(Frame, Slot, Facets, Value),
+    put_checked(Frame, Slot, Facets, Value).
+
+put_checked(Frame, Slot, Facets, Value) :-
+    (   memberchk(multivalued, Facets)
+    ->  (   value_(Frame, Slot, Value)
+        ->  true
+        ;   journal_assert(frames:value_(Frame, Slot, Value))
+        )
+    ;   forall(value_(Frame, Slot, Old),
+               journal_retract(frames:value_(Frame, Slot, Old))),
+        journal_assert(frames:value_(Frame, Slot, Value))
+    ).
+
+%!  frame_set(+Frame, +Slot, +Values) is det.
+%
+%   Replace all own values of Slot: Values is a list of items for a
+%   multivalued slot, a list of one value (or []) for a single-valued one.
+
+frame_set(Frame, Slot, Values) :-
+    must_be(atom, Slot),
+    must_be(list, Values),
+    slot_facets(Frame, Slot, Facets),
+    (   \+ memberchk(multivalued, Facets), Values = [_,_|_]
+    ->  type_error(single_value_list, Values)
+    ;   true
+    ),
+    maplist(check_value(Frame, Slot, Facets), Values),
+    journal_transaction(
+        ( forall(value_(Frame, Slot, Old),
+                 journal_retract(frames:value_(Frame, Slot, Old))),
+          forall(member(V, Values), put_checked(Frame, Slot, Facets, V))
+        )).
+
+%!  frame_remove(+Frame, +Slot, +Value) is det.
+%
+%   Remove Value from the own values of Slot, if it is there.
+
+frame_remove(Frame, Slot, Value) :-
+    must_be(atom, Slot),
+    slot_facets(Frame, Slot, _),
+    (   value_(Frame, Slot, Value)
+    ->  journal_transaction(journal_retract(frames:value_(Frame, Slot, Value)))
+    ;   true
+    ).
+
+check_value(Frame, Slot, Facets, Value) :-
+    must_be(ground, Value),
+    (   memberchk(type(T), Facets)
+    ->  check_type(T, Frame, Slot, Value)
+    ;   true
+    ),
+    (   memberchk(one_of(L), Facets)
+    ->  must_be_in(oneof(L), Value)
+    ;   true
+    ).
+
+check_type(frame, _, _, V) :-
+    !,
+    must_be_frame(V).
+check_type(T, Frame, Slot, V) :-
+    frame_(T, _),
+    !,
+    must_be_frame(V),
+    (   frame_isa(V, T)
+    ->  true
+    ;   error_in(type_error(T, V), "slot ~w of ~w holds ~w frames", [Slot, Frame, T])
+    ).
+check_type(T, _, _, V) :-
+    (   clause(error:has_type(T, _), _)
+    ->  must_be_in(T, V)
+    ;   existence_error(frame, T)
+    ).
+
+%!  frame_get(+Frame, +Slot, -Value) is nondet.
+%
+%   Value is the value of Slot (single-valued: at most one solution) or one
+%   of its items (multivalued), own, inherited, needed or default.
+
+frame_get(Frame, Slot, Value) :-
+    frame_values(Frame, Slot, Values),
+    member(Value, Values).
+
+%!  frame_values(+Frame, +Slot, -Values) is det.
+%
+%   Values is the list of items of Slot, or the one value of a
+%   single-valued slot in a list, or [] when it has none.
+
+frame_values(Frame, Slot, Values) :-
+    must_be(atom, Slot),
+    slot_facets(Frame, Slot, Facets),
+    resolve(Frame, Slot, Facets, Values, _).
+
+resolve(Frame, Slot, Facets, Values, Source) :-
+    (   own_values(Frame, Slot, Vs), Vs \== []
+    ->  Values = Vs, Source = own
+    ;   frame_ancestors(Frame, As),
+        member(A, As),
+        own_values(A, Slot, Vs), Vs \== []
+    ->  Values = Vs, Source = inherited(A)
+    ;   memberchk(if_needed(C), Facets)
+    ->  Source = if_needed,
+        (   memberchk(multivalued, Facets)
+        ->  findall(V, call(C, Frame, V), Values)
+        ;   call(C, Frame, V)
+        ->  Values = [V]
+        ;   Values = []
+        )
+    ;   memberchk(default(D), Facets)
+    ->  Source = default,
+        (   memberchk(multivalued, Facets) -> Values = D ; Values = [D] )
+    ;   Values = [], Source = none
+    ).
+
+own_values(Frame, Slot, Values) :-
+    findall(V, value_(Frame, Slot, V), Values).
+
+%!  frame_own_values(+Frame, ?Slot, -Values) is nondet.
+%
+%   Values (non-empty) are the values stored in Frame itself for Slot.
+
+frame_own_values(Frame, Slot, Values) :-
+    must_be_frame(Frame),
+    (   atom(Slot)
+    ->  own_values(Frame, Slot, Values), Values \== []
+    ;   findall(S, value_(Frame, S, _), Ss0),
+        list_to_set(Ss0, Ss),
+        member(Slot, Ss),
+        own_values(Frame, Slot, Values)
+    ).
+
+%!  frame_describe(+Frame, -Description) is det.
+%
+%   Description is frame(Name, Kind, Parents, Slots), Slots a list of
+%   slot(Name, Multivalued, DeclaredIn, Facets, Values, Source) for every
+%   slot of Frame: Multivalued is true or false; Source is `own`,
+%   `inherited(Frame)`, `default`, `if_needed` (not run) or `none`.
+
+frame_describe(Frame, frame(Frame, Kind, Parents, Slots)) :-
+    must_be_frame(Frame),
+    frame_(Frame, Kind),
+    frame_parents(Frame, Parents),
+    frame_slot_names(Frame, Names),
+    maplist(describe_slot(Frame), Names, Slots).
+
+describe_slot(Frame, Slot, slot(Slot, Multi, DeclaredIn, Facets, Values, Source)) :-
+    frame_ancestors(Frame, As),
+    once(( member(DeclaredIn, [Frame|As]), slot_def_(DeclaredIn, Slot, Facets) )),
+    (   memberchk(multivalued, Facets) -> Multi = true ; Multi = false ),
+    (   select(if_needed(_), Facets, Rest)
+    ->  resolve(Frame, Slot, Rest, Values0, Source0),
+        (   Source0 == none -> Values = [], Source = if_needed
+        ;   Source0 == default -> Values = [], Source = if_needed
+        ;   Values = Values0, Source = Source0
+        )
+    ;   resolve(Frame, Slot, Facets, Values, Source)
+    ).
+
+%   must_be_in(+Type, +Value): as must_be/2, but a value of the right kind
+%   outside the allowed range or set is an ISO domain error.
+
+must_be_in(Type, V) :-
+    (   is_of_type(Type, V)
+    ->  true
+    ;   Type = oneof(_)
+    ->  domain_error(Type, V)
+    ;   Type = between(L, _), integer(L), integer(V)
+    ->  domain_error(Type, V)
+    ;   Type = between(L, _), number(L), number(V)
+    ->  domain_error(Type, V)
+    ;   must_be(Type, V)
+    ).
+
+%   error_in(+Formal, +Format, +Args): throw Formal with a message that
+%   says where it happened.
+
+error_in(Formal, Format, Args) :-
+    format(string(Message), Format, Args),
+    throw(error(Formal, context(_, Message))).
+
+		 /*******************************
+		 *   ALGORITHM 14: SUBCLASSES   *
+		 *******************************/
+
+%!  frame_subclass(+Instance, ?Name, -Generic) is det.
+%
+%   createFrameSubclass (algorithm 14): make a new generic frame Generic,
+%   a subclass of the parents of Instance, whose slot values are those of
+%   Instance; where a value is itself an instance frame, it is replaced by a
+%   new subclass made from it in the same way, named after Generic and the
+%   slot.  Generic is Name when given and free, else a fresh name built from
+%   Name (or from the parent when Name is unbound).  Each new generic frame
+%   records the instance it came from (frame_origin/2).
+
+frame_subclass(Instance, Name, Generic) :-
+    must_be_instance(Instance),
+    (   var(Name)
+    ->  frame_parents(Instance, [P|_]),
+        Base = P
+    ;   must_be(atom, Name),
+        Base = Name
+    ),
+    journal_transaction(subclass(Instance, Base, Generic, [], _)).
+
+subclass(I, Base, G, Memo0, Memo) :-
+    (   memberchk(I-G0, Memo0)
+    ->  G = G0, Memo = Memo0
+    ;   fresh_name(Base, G),
+        journal_assert(frames:frame_(G, generic)),
+        forall(isa_(I, P), journal_assert(frames:isa_(G, P))),
+        journal_assert(frames:origin_(G, I)),
+        findall(S-Vs, frame_own_values(I, S, Vs), SVs),
+        foldl(subclass_slot(I, G), SVs, [I-G|Memo0], Memo)
+    ).
+
+subclass_slot(I, G, S-Vs, Memo0, Memo) :-
+    slot_facets(I, S, Facets),
+    (   memberchk(multivalued, Facets)
+    ->  foldl(subclass_item(G, S, Facets, multi), Vs, 1-Memo0, _-Memo)
+    ;   Vs = [V],
+        subclass_item(G, S, Facets, single, V, 1-Memo0, _-Memo)
+    ).
+
+subclass_item(G, S, Facets, Arity, V, K-Memo0, K1-Memo) :-
+    K1 is K + 1,
+    (   atom(V), frame_(V, instance), frame_typed(Facets)
+    ->  (   Arity == multi
+        ->  atomic_list_concat([G, S, K], '_', Base)
+        ;   atomic_list_concat([G, S], '_', Base)
+        ),
+        subclass(V, Base, GV, Memo0, Memo),
+        put_checked(G, S, Facets, GV)
+    ;   put_checked(G, S, Facets, V),
+        Memo = Memo0
+    ).
+
+frame_typed(Facets) :-
+    memberchk(type(T), Facets),
+    (   T == frame
+    ->  true
+    ;   frame_(T, _)
+    ).
+
+		 /*******************************
+		 *      SLOT SEMANTICS (4.3.1)  *
+		 *******************************/
+
+%!  values_match(+Multivalued, +Values1, +Values2) is semidet.
+%
+%   The values of one slot in two frames match, with the thesis's
+%   semantics: the items of a multivalued slot are alternatives, so they
+%   match when they share an item; a single-valued slot matches when both
+%   hold the same value, where a list held as the value is a conjunction
+%   that matches a list with the same members in any order.  Values are as
+%   given by frame_values/3; an empty slot matches only an empty slot.
+
+values_match(true, Vs1, Vs2) :-
+    !,
+    (   Vs1 == [], Vs2 == []
+    ->  true
+    ;   member(V, Vs1), memberchk(V, Vs2)
+    ->  true
+    ).
+values_match(false, Vs1, Vs2) :-
+    (   Vs1 = [V1], Vs2 = [V2]
+    ->  same_value(V1, V2)
+    ;   Vs1 == [], Vs2 == []
+    ).
+
+same_value(V1, V2) :-
+    (   is_list(V1), is_list(V2)
+    ->  msort(V1, S), msort(V2, S)
+    ;   V1 == V2
+    ).

@@ -1,0 +1,420 @@
+:- module(journal,
+          [ journal_persistent/1,       % +PIs
+            journal_open/2,             % +Directory, +Options
+            journal_close/0,
+            journal_directory/1,        % -Directory
+            journal_assert/1,           % +Module:Fact
+            journal_retract/1,          % +Module:Fact
+            journal_transaction/1,      % :Goal
+            journal_suspended/1,        % :Goal
+            journal_compact/0,
+            journal_reset/0
+          ]).
+:- use_module(library(error)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(readutil)).
+:- use_module(library(filesex)).
+:- autoload(library(janus), [py_call/2]).
+
+/** <module> A journal of facts that survives its process
+
+Persistent facts are dynamic predicates declared with journal_persistent/1.
+They change only through journal_assert/1 and journal_retract/1, grouped by
+journal_transaction/1 into transactions.  A transaction is one line of the
+journal, written and flushed (and by default fsync'ed) before the call that
+made it returns, so a process killed after that keeps it.
+
+A directory holds two files:
+
+  - `snapshot.pl`: the facts as of the last journal_compact/0, written to a
+    temporary file, synced and renamed into place;
+  - `journal.pl`: a header term `journal(Id)` and one term
+    `tx(Operations)` per committed transaction.
+
+On journal_open/2 the snapshot is loaded and the journal replayed.  A journal
+whose last line was torn (the process died in the middle of a write) opens
+with every transaction before the tear; the torn tail is cut off.  A bad
+term followed by further lines is corruption, not a tear: opening refuses
+with a syntax error naming the file and line, and nothing is changed.
+
+Unlike library(persistency), a torn tail does not prevent opening and each
+transaction is synced before it returns.
+
+```
+?- journal_persistent([user:likes/2]),
+   journal_open('/tmp/kb', []),
+   journal_transaction(journal_assert(user:likes(mary, wine))).
+```
+*/
+
+:- meta_predicate
+    journal_transaction(0),
+    journal_suspended(0).
+
+:- dynamic
+    persistent_/2,                  % Module, Name/Arity
+    state_/4.                       % Directory, Stream, Sync, JournalId
+
+:- thread_local
+    pending_/1,                     % list of operations, newest first
+    suspended_/0.
+
+%!  journal_persistent(+PIs:list) is det.
+%
+%   Declare the dynamic predicates (Module:Name/Arity) whose clauses are
+%   facts kept by the journal.  Declaring one twice is harmless.
+
+journal_persistent(PIs) :-
+    must_be(list, PIs),
+    maplist(declare_persistent, PIs).
+
+declare_persistent(M:Name/Arity) :-
+    !,
+    must_be(atom, M), must_be(atom, Name), must_be(nonneg, Arity),
+    (   persistent_(M, Name/Arity)
+    ->  true
+    ;   dynamic(M:Name/Arity),
+        assertz(persistent_(M, Name/Arity))
+    ).
+declare_persistent(PI) :-
+    type_error(qualified_predicate_indicator, PI).
+
+%!  journal_open(+Directory, +Options) is det.
+%
+%   Open (creating if needed) the journal in Directory and load its facts
+%   on top of what the persistent predicates already hold.  Options:
+%
+%     - sync(+How): `fsync` (default) flushes and fsyncs every transaction;
+%       `flush` only flushes (survives a killed process, not a power cut);
+%       `none` leaves it to the stream buffer.
+%
+%   Throws permission_error(open, journal, Dir) if a journal is open already.
+
+journal_open(Dir0, Options) :-
+    must_be(atom, Dir0),
+    must_be(list, Options),
+    option_sync(Options, Sync),
+    (   state_(Open, _, _, _)
+    ->  permission_error(open, journal, Open)
+    ;   true
+    ),
+    absolute_file_name(Dir0, Dir),
+    (   exists_directory(Dir) -> true ; make_directory_path(Dir) ),
+    directory_file_path(Dir, 'snapshot.pl', Snapshot),
+    directory_file_path(Dir, 'journal.pl', Journal),
+    load_snapshot(Snapshot, Covers),
+    replay_journal(Journal, Covers, Id),
+    open(Journal, append, Out, [encoding(utf8)]),
+    assertz(state_(Dir, Out, Sync, Id)),
+    (   Id == new
+    ->  new_journal_id(NewId),
+        retract(state_(Dir, Out, Sync, _)),
+        assertz(state_(Dir, Out, Sync, NewId)),
+        write_line(Out, journal(NewId)),
+        sync_stream(Out, Sync)
+    ;   true
+    ).
+
+option_sync(Options, Sync) :-
+    (   memberchk(sync(Sync), Options)
+    ->  must_be(oneof([fsync, flush, none]), Sync)
+    ;   Sync = fsync
+    ).
+
+new_journal_id(Id) :-
+    get_time(T),
+    random_between(0, 1 000 000 000, R),
+    format(atom(Id), '~0f-~d', [T*1000, R]).
+
+%!  journal_close is det.
+%
+%   Close the open journal, if any.  The facts stay in memory.
+
+journal_close :-
+    (   retract(state_(_, Out, Sync, _))
+    ->  sync_stream(Out, Sync),
+        close(Out)
+    ;   true
+    ).
+
+%!  journal_directory(-Directory) is semidet.
+%
+%   True when a journal is open on Directory.
+
+journal_directory(Dir) :-
+    state_(Dir, _, _, _).
+
+%!  journal_reset is det.
+%
+%   Close the journal and remove every clause of the persistent predicates.
+%   Files on disk are not touched.
+
+journal_reset :-
+    journal_close,
+    forall(persistent_(M, Name/Arity),
+           ( functor(Head, Name, Arity), retractall(M:Head) )).
+
+%!  journal_assert(+Fact) is det.
+%
+%   Add Fact (Module:Term, ground) to its persistent predicate and record
+%   the change in the current transaction.  Outside journal_transaction/1
+%   the change is a transaction of its own.
+
+journal_assert(Fact) :-
+    checked_fact(Fact, M:T),
+    in_transaction(( assertz(M:T), record(assert(M:T)) )).
+
+%!  journal_retract(+Fact) is semidet.
+%
+%   Remove the first clause that unifies with Fact and record it; fails if
+%   there is none.
+
+journal_retract(Fact) :-
+    strip_fact(Fact, M:T),
+    persistent_check(M:T),
+    in_transaction(( retract(M:T), record(retract(M:T)) )).
+
+in_transaction(Goal) :-
+    (   nb_current(journal_depth, D), D > 0
+    ->  once(Goal)
+    ;   journal_transaction(Goal)
+    ).
+
+checked_fact(Fact, M:T) :-
+    strip_fact(Fact, M:T),
+    must_be(ground, T),
+    (   acyclic_term(T) -> true ; type_error(acyclic_term, T) ),
+    persistent_check(M:T).
+
+strip_fact(Fact, M:T) :-
+    strip_module(Fact, M, T),
+    must_be(callable, T).
+
+persistent_check(M:T) :-
+    functor(T, Name, Arity),
+    (   persistent_(M, Name/Arity)
+    ->  true
+    ;   permission_error(modify, non_persistent_predicate, M:Name/Arity)
+    ).
+
+record(Op) :-
+    (   suspended_
+    ->  true
+    ;   retract(pending_(Ops))
+    ->  assertz(pending_([Op|Ops]))
+    ;   assertz(pending_([Op]))
+    ).
+
+%!  journal_transaction(:Goal) is semidet.
+%
+%   Run Goal once as one transaction: its changes to persistent predicates
+%   are visible to Goal, written to the journal as one line when Goal
+%   succeeds, and undone when Goal fails or throws.  Nested transactions
+%   join the outermost one.
+
+journal_transaction(Goal) :-
+    (   nb_current(journal_depth, D0) -> true ; D0 = 0 ),
+    D is D0 + 1,
+    setup_call_cleanup(
+        b_setval_depth(D),
+        (   D0 > 0
+        ->  once(Goal)
+        ;   retractall(pending_(_)),
+            transaction(( once(Goal), commit_pending ))
+        ),
+        nb_setval(journal_depth, D0)).
+
+b_setval_depth(D) :-
+    nb_setval(journal_depth, D).
+
+commit_pending :-
+    (   retract(pending_(Rev))
+    ->  reverse(Rev, Ops),
+        (   state_(_, Out, Sync, _)
+        ->  write_line(Out, tx(Ops)),
+            sync_stream(Out, Sync)
+        ;   true
+        )
+    ;   true
+    ).
+
+%!  journal_suspended(:Goal) is semidet.
+%
+%   Run Goal once with journaling off: its changes are made in memory only.
+%   Used for facts that are loaded afresh at every start, such as the
+%   ontology.
+
+journal_suspended(Goal) :-
+    (   suspended_
+    ->  once(Goal)
+    ;   setup_call_cleanup(assertz(suspended_),
+                           once(Goal),
+                           retractall(suspended_))
+    ).
+
+write_line(Out, Term) :-
+    with_output_to(string(S),
+                   write_term(Term, [ quoted(true), ignore_ops(true),
+                                      fullstop(true), nl(true) ])),
+    write(Out, S).
+
+sync_stream(Out, Sync) :-
+    (   Sync == none
+    ->  true
+    ;   flush_output(Out),
+        (   Sync == fsync
+        ->  fsync(Out)
+        ;   true
+        )
+    ).
+
+% SWI-Prolog has no fsync/1.  Janus is a dependency of this project and
+% shares the interpreter of the Python process that hosts Prolog, so
+% os.fsync/1 does the job at a cost of a few microseconds.
+fsync(Out) :-
+    stream_property(Out, file_no(Fd)),
+    catch(py_call(os:fsync(Fd)), E,
+          ( print_message(warning, E), fail )),
+    !.
+fsync(_).
+
+%!  journal_compact is det.
+%
+%   Write all persistent facts to a new snapshot and start an empty
+%   journal.  The snapshot is written to a temporary file, synced and
+%   renamed; it records which journal it covers, so a crash between the
+%   rename and the new journal never applies a transaction twice.
+
+journal_compact :-
+    (   state_(Dir, Out, Sync, Id)
+    ->  true
+    ;   existence_error(journal, open)
+    ),
+    directory_file_path(Dir, 'snapshot.pl', Snapshot),
+    directory_file_path(Dir, 'journal.pl', Journal),
+    journal_count(Journal, Count),
+    atom_concat(Snapshot, '.tmp', Tmp),
+    setup_call_cleanup(
+        open(Tmp, write, S, [encoding(utf8)]),
+        ( write_line(S, covers(Id, Count)),
+          forall(( persistent_(M, Name/Arity),
+                   functor(H, Name, Arity),
+                   M:H ),
+                 write_line(S, fact(M:H))),
+          sync_stream(S, fsync)
+        ),
+        close(S)),
+    rename_file(Tmp, Snapshot),
+    close(Out),
+    new_journal_id(NewId),
+    atom_concat(Journal, '.tmp', JTmp),
+    setup_call_cleanup(open(JTmp, write, J, [encoding(utf8)]),
+                       ( write_line(J, journal(NewId)), sync_stream(J, fsync) ),
+                       close(J)),
+    rename_file(JTmp, Journal),
+    open(Journal, append, Out2, [encoding(utf8)]),
+    retract(state_(Dir, Out, Sync, Id)),
+    assertz(state_(Dir, Out2, Sync, NewId)).
+
+journal_count(File, Count) :-
+    setup_call_cleanup(open(File, read, In, [encoding(utf8)]),
+                       count_tx(In, 0, Count),
+                       close(In)).
+
+count_tx(In, C0, C) :-
+    read_term(In, T, []),
+    (   T == end_of_file
+    ->  C = C0
+    ;   T = tx(_)
+    ->  C1 is C0 + 1, count_tx(In, C1, C)
+    ;   count_tx(In, C0, C)
+    ).
+
+%   Loading
+
+load_snapshot(File, Covers) :-
+    (   exists_file(File)
+    ->  setup_call_cleanup(open(File, read, In, [encoding(utf8)]),
+                           load_snapshot_terms(In, File, none, Covers),
+                           close(In))
+    ;   Covers = none
+    ).
+
+load_snapshot_terms(In, File, C0, C) :-
+    read_term(In, T, []),
+    (   T == end_of_file
+    ->  C = C0
+    ;   T = covers(Id, N)
+    ->  load_snapshot_terms(In, File, covers(Id, N), C)
+    ;   T = fact(M:H)
+    ->  persistent_check(M:H),
+        assertz(M:H),
+        load_snapshot_terms(In, File, C0, C)
+    ;   domain_error(snapshot_term, T)
+    ).
+
+%   replay_journal(+File, +Covers, -Id)
+%   Id is `new` when there is no journal (or only a torn header).
+
+replay_journal(File, Covers, Id) :-
+    (   exists_file(File)
+    ->  setup_call_cleanup(open(File, read, In, [encoding(utf8)]),
+                           replay(In, File, Covers, new, Id, 0, Tear),
+                           close(In)),
+        (   Tear == none
+        ->  true
+        ;   cut_tail(File, Tear)
+        )
+    ;   Id = new
+    ).
+
+replay(In, File, Covers, Id0, Id, N, Tear) :-
+    stream_property(In, position(Pos)),
+    catch(read_term(In, T, []), E, true),
+    (   nonvar(E)
+    ->  torn_or_corrupt(In, File, Pos, E),
+        Id = Id0,
+        stream_position_data(byte_count, Pos, Tear)
+    ;   T == end_of_file
+    ->  Id = Id0, Tear = none
+    ;   T = journal(Id1)
+    ->  replay(In, File, Covers, Id1, Id, N, Tear)
+    ;   T = tx(Ops)
+    ->  N1 is N + 1,
+        (   Covers = covers(Id0, Covered), N1 =< Covered
+        ->  true                        % already in the snapshot
+        ;   maplist(apply_op, Ops)
+        ),
+        replay(In, File, Covers, Id0, Id, N1, Tear)
+    ;   stream_position_data(line_count, Pos, Line),
+        throw(error(domain_error(journal_term, T),
+                    file(File, Line, -1, _)))
+    ).
+
+apply_op(assert(M:H)) :- persistent_check(M:H), assertz(M:H).
+apply_op(retract(M:H)) :- persistent_check(M:H), ( retract(M:H) -> true ; true ).
+
+%   A syntax error is a torn tail when no line ends after it: every line of
+%   the journal is one complete term, so a write cut short is always the
+%   last, unterminated line.  Otherwise the journal is corrupt.
+
+torn_or_corrupt(In, File, Pos, E) :-
+    set_stream_position(In, Pos),
+    read_string(In, _, Rest),
+    (   sub_string(Rest, _, _, _, "\n")
+    ->  throw(E)
+    ;   stream_position_data(line_count, Pos, Line),
+        print_message(warning, journal_torn_tail(File, Line))
+    ).
+
+cut_tail(File, Offset) :-
+    setup_call_cleanup(open(File, update, S, [type(binary)]),
+                       ( seek(S, Offset, bof, _), set_end_of_stream(S) ),
+                       close(S)).
+
+:- multifile prolog:message//1.
+
+prolog:message(journal_torn_tail(File, Line)) -->
+    [ '~w:~w: the last transaction was cut short by a crash; \c
+       it is dropped and the journal opens without it'-[File, Line] ].

@@ -1,0 +1,83 @@
+:- module(kb,
+          [ kb_open/2,                  % +Directory, +Options
+            kb_open_memory/1,           % +Options
+            kb_close/0,
+            kb_directory/1,             % -Directory
+            kb_compact/0
+          ]).
+:- use_module(library(error)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(journal).
+:- use_module(frames).
+:- use_module(ontology).
+
+/** <module> Opening and closing a knowledge base
+
+A knowledge base is the core ontology, the user's ontology files and the
+facts learned since, kept in a directory by the journal (journal.pl).  One
+knowledge base is open in a Prolog process at a time.
+
+```
+?- kb_open('/tmp/memory', [ontology(['my_frames.pl'])]),
+   frame_new(time, T, [weekday=monday, part_of_day=morning]),
+   kb_close.
+```
+*/
+
+%!  kb_open(+Directory, +Options) is det.
+%
+%   Open the knowledge base kept in Directory (created if missing): load
+%   the core ontology and those named in Options, then the facts of the
+%   journal.  Options:
+%
+%     - ontology(+Files): further ontology files, loaded in order;
+%     - sync(+How): see journal_open/2.
+%
+%   Whatever was open before is closed and forgotten first.
+
+kb_open(Dir, Options) :-
+    must_be(atom, Dir),
+    load_ontologies(Options),
+    catch(journal_open(Dir, Options), E, ( frames_reset, throw(E) )).
+
+%!  kb_open_memory(+Options) is det.
+%
+%   Open a knowledge base that lives in memory only (the ontology(Files)
+%   option as for kb_open/2).
+
+kb_open_memory(Options) :-
+    load_ontologies(Options).
+
+load_ontologies(Options) :-
+    must_be(list, Options),
+    (   memberchk(ontology(Files), Options)
+    ->  must_be(list(atom), Files)
+    ;   Files = []
+    ),
+    frames_reset,
+    ontology_core_file(Core),
+    catch(maplist(ontology_load, [Core|Files]), E, ( frames_reset, throw(E) )).
+
+%!  kb_close is det.
+%
+%   Close the knowledge base: sync and close its journal and forget its
+%   facts.
+
+kb_close :-
+    frames_reset.
+
+%!  kb_directory(-Directory) is semidet.
+%
+%   The directory of the open knowledge base, if it is kept on disk.
+
+kb_directory(Dir) :-
+    journal_directory(Dir).
+
+%!  kb_compact is det.
+%
+%   Rewrite the directory as a snapshot and an empty journal (see
+%   journal_compact/0).
+
+kb_compact :-
+    journal_compact.
