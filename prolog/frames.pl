@@ -72,6 +72,9 @@ N = 'Jane Doe'.
 ```
 */
 
+:- meta_predicate
+    frame_define(+, +, :).
+
 :- dynamic
     frame_/2,                       % Frame, Kind
     isa_/2,                         % Frame, Parent
@@ -93,24 +96,26 @@ frames_reset :-
 		 *           CREATING           *
 		 *******************************/
 
-%!  frame_define(+Name, +Parents, +SlotSpecs) is det.
+%!  frame_define(+Name, +Parents, :SlotSpecs) is det.
 %
 %   Create the generic frame Name, a subclass of each generic frame in
 %   Parents, declaring the slots in SlotSpecs.  A slot spec is `Slot` or
 %   `Slot-Facets` (see the module documentation for facets).  Slots of the
 %   parents are inherited and need not be declared again; declaring one
-%   again overrides its facets.
+%   again overrides its facets.  The closures of `if_new` and `if_needed`
+%   facets are called in the module that calls frame_define/3 unless they
+%   are module-qualified.
 %
 %   @error permission_error(create, frame, Name) if Name exists.
 %   @error existence_error(frame, P) if a parent does not exist.
 
-frame_define(Name, Parents, SlotSpecs) :-
+frame_define(Name, Parents, M:SlotSpecs) :-
     must_be(atom, Name),
     must_be(list(atom), Parents),
     must_be(list, SlotSpecs),
     not_existing(Name),
     maplist(must_be_generic, Parents),
-    maplist(slot_spec, SlotSpecs, Slots),
+    maplist(slot_spec(M), SlotSpecs, Slots),
     duplicate_slots(Slots, Name),
     journal_transaction(
         ( journal_assert(frames:frame_(Name, generic)),
@@ -125,14 +130,22 @@ not_existing(Name) :-
     ;   true
     ).
 
-slot_spec(Spec, Slot-Facets) :-
-    (   Spec = Slot-Facets
+slot_spec(M, Spec, Slot-Facets) :-
+    (   Spec = Slot-Facets0
     ->  true
-    ;   Slot = Spec, Facets = []
+    ;   Slot = Spec, Facets0 = []
     ),
     must_be(atom, Slot),
-    must_be(list, Facets),
-    maplist(check_facet, Facets).
+    must_be(list, Facets0),
+    maplist(check_facet, Facets0),
+    maplist(qualify_facet(M), Facets0, Facets).
+
+qualify_facet(M, if_new(C), if_new(Q)) :- !, qualify(M, C, Q).
+qualify_facet(M, if_needed(C), if_needed(Q)) :- !, qualify(M, C, Q).
+qualify_facet(_, F, F).
+
+qualify(M, C, Q) :-
+    (   C = _:_ -> Q = C ; Q = M:C ).
 
 duplicate_slots(Slots, Frame) :-
     pairs_keys(Slots, Names),

@@ -118,7 +118,11 @@ journal_open(Dir0, Options) :-
 
 option_sync(Options, Sync) :-
     (   memberchk(sync(Sync), Options)
-    ->  must_be(oneof([fsync, flush, none]), Sync)
+    ->  (   memberchk(Sync, [fsync, flush, none])
+        ->  true
+        ;   must_be(atom, Sync),
+            domain_error(oneof([fsync, flush, none]), Sync)
+        )
     ;   Sync = fsync
     ).
 
@@ -157,7 +161,7 @@ journal_reset :-
 
 %!  journal_assert(+Fact) is det.
 %
-%   Add Fact (Module:Term, ground) to its persistent predicate and record
+%   Add Fact (Module:Term) to its persistent predicate and record
 %   the change in the current transaction.  Outside journal_transaction/1
 %   the change is a transaction of its own.
 
@@ -183,7 +187,6 @@ in_transaction(Goal) :-
 
 checked_fact(Fact, M:T) :-
     strip_fact(Fact, M:T),
-    must_be(ground, T),
     (   acyclic_term(T) -> true ; type_error(acyclic_term, T) ),
     persistent_check(M:T).
 
@@ -373,9 +376,8 @@ replay(In, File, Covers, Id0, Id, N, Tear) :-
     stream_property(In, position(Pos)),
     catch(read_term(In, T, []), E, true),
     (   nonvar(E)
-    ->  torn_or_corrupt(In, File, Pos, E),
-        Id = Id0,
-        stream_position_data(byte_count, Pos, Tear)
+    ->  torn_or_corrupt(In, File, Pos, E, Tear),
+        Id = Id0
     ;   T == end_of_file
     ->  Id = Id0, Tear = none
     ;   T = journal(Id1)
@@ -397,16 +399,36 @@ apply_op(retract(M:H)) :- persistent_check(M:H), ( retract(M:H) -> true ; true )
 
 %   A syntax error is a torn tail when no line ends after it: every line of
 %   the journal is one complete term, so a write cut short is always the
-%   last, unterminated line.  Otherwise the journal is corrupt.
+%   last, unterminated line.  Otherwise the journal is corrupt.  Tear is the
+%   byte offset to cut at: after the layout that ends the last good line.
 
-torn_or_corrupt(In, File, Pos, E) :-
+torn_or_corrupt(In, File, Pos, E, Tear) :-
     set_stream_position(In, Pos),
     read_string(In, _, Rest),
-    (   sub_string(Rest, _, _, _, "\n")
+    layout_prefix(Rest, Layout),
+    sub_string(Rest, Layout, _, 0, Term),
+    (   ( Term == "" ; sub_string(Term, _, _, _, "\n") )
     ->  throw(E)
-    ;   stream_position_data(line_count, Pos, Line),
+    ;   stream_position_data(byte_count, Pos, Start),
+        Tear is Start + Layout,
+        stream_position_data(line_count, Pos, Line0),
+        sub_string(Rest, 0, Layout, _, LayoutText),
+        split_string(LayoutText, "\n", "", Parts),
+        length(Parts, NL),
+        Line is Line0 + NL - 1,
         print_message(warning, journal_torn_tail(File, Line))
     ).
+
+layout_prefix(S, N) :-
+    string_codes(S, Cs),
+    layout_count(Cs, 0, N).
+
+layout_count([C|Cs], N0, N) :-
+    code_type(C, space),
+    !,
+    N1 is N0 + 1,
+    layout_count(Cs, N1, N).
+layout_count(_, N, N).
 
 cut_tail(File, Offset) :-
     setup_call_cleanup(open(File, update, S, [type(binary)]),

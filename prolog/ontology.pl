@@ -20,7 +20,8 @@ instance(Name, Generic, SlotValues).      % see frame_new/3
 ```
 
 and may load the Prolog code of slot procedures with
-`:- use_module(File).` (File relative to the ontology file).  Anything else
+`:- use_module(File).` (File relative to the ontology file), which is
+loaded into module `user`, where unqualified slot procedures are called.  Anything else
 is an error naming the file and line, and a file with any error adds
 nothing.  The frames of an ontology are loaded afresh at every start and
 are not written to the journal.
@@ -87,7 +88,7 @@ load_term(File, Line-T) :-
     catch(load_term(T, File), error(E, _), in_file(File, Line, E)).
 
 load_term(generic(Name, Parents, Slots), _) :-
-    frame_define(Name, Parents, Slots).
+    frame_define(Name, Parents, user:Slots).
 load_term(instance(Name, Generic, Values), _) :-
     frame_new(Generic, Name, Values).
 load_term((:- use_module(Spec)), File) :-

@@ -74,7 +74,7 @@ error_info(E, Kind, What, Culprit, Message) :-
     (   E = error(Formal, _), nonvar(Formal)
     ->  functor(Formal, Kind, _),
         culprit(Formal, C),
-        (   arg(1, Formal, W), atom(W), Kind \== permission_error
+        (   compound(Formal), arg(1, Formal, W), atom(W), Kind \== permission_error
         ->  What = W
         ;   What = ''
         )

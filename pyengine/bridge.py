@@ -15,7 +15,7 @@ import janus_swi as janus
 
 from .errors import EngineError, from_prolog_error
 
-__all__ = ["ensure_loaded", "query_once", "query_all", "prolog_dir"]
+__all__ = ["ensure_loaded", "query_once", "query_all", "prolog_dir", "swipl_executable"]
 
 log = logging.getLogger(__name__)
 
@@ -28,6 +28,18 @@ _MODULES = ("engine.pl", "pyterm.pl")
 def prolog_dir() -> str:
     """The directory of the engine's Prolog files (package data)."""
     return str(importlib.resources.files("pyengine.prolog"))
+
+
+def swipl_executable() -> str:
+    """The ``swipl`` program of the SWI-Prolog that janus runs on."""
+    import os
+    answer = janus.query_once("current_prolog_flag(home, H), current_prolog_flag(arch, A)")
+    home, arch = str(answer["H"]), str(answer["A"])
+    for candidate in (os.path.join(home, "bin", arch, "swipl"),
+                      os.path.join(home, "..", "..", "bin", "swipl")):
+        if os.access(candidate, os.X_OK):
+            return os.path.realpath(candidate)
+    raise EngineError(f"no swipl program under the SWI-Prolog home {home}")
 
 
 def ensure_loaded() -> None:

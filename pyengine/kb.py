@@ -21,7 +21,7 @@ from collections.abc import Iterable, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
-from .errors import EngineError
+from .errors import EngineError, EnginePermissionError
 from .frames.terms import Compound, Value, from_prolog, to_prolog
 from .frames.view import Frame
 from .bridge import query_once
@@ -124,7 +124,7 @@ class KnowledgeBase:
                  sync: str = "fsync") -> None:
         global _open_kb
         if _open_kb is not None:
-            raise EngineError("a knowledge base is open in this process already; close it first",
+            raise EnginePermissionError("a knowledge base is open in this process already; close it first",
                               "permission_error")
         files = [str(Path(f).resolve()) for f in ontology]
         for f in files:
@@ -161,7 +161,7 @@ class KnowledgeBase:
 
     def _check(self) -> None:
         if self.closed:
-            raise EngineError("the knowledge base is closed", "permission_error")
+            raise EnginePermissionError("the knowledge base is closed", "permission_error")
 
     def compact(self) -> None:
         """Rewrite the directory as one snapshot (faster to open)."""

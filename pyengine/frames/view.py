@@ -85,8 +85,12 @@ class Frame:
                    ancestors=tuple(map(str, data["ancestors"])), slots=slots)
 
 
+def _shorten(text: str, width: int = 34) -> str:
+    return text if len(text) <= width else text[: width - 3] + "..."
+
+
 def render(frame: Frame) -> str:
-    """A frame as text for a person: header, isa chain, one line a slot."""
+    """A frame as text for a person: a header, its isa links, a table of slots."""
     lines = [f"{frame.name}  ({frame.kind} frame)"]
     lines.append("  isa: " + (", ".join(frame.parents) if frame.parents else "(none)"))
     if len(frame.ancestors) > len(frame.parents):
@@ -94,18 +98,21 @@ def render(frame: Frame) -> str:
     if not frame.slots:
         lines.append("  no slots")
         return "\n".join(lines)
-    width = max(len(s) for s in frame.slots)
-    lines.append("  slots:")
+    rows = [("slot", "kind", "facets", "declared in", "value")]
     for slot in frame.slots.values():
-        kind = "multi " if slot.multivalued else "single"
-        facets = ", ".join(f for f in slot.facets if f != "multivalued") or "-"
-        origin = "" if slot.declared_in == frame.name else f"  [from {slot.declared_in}]"
+        facets = _shorten(", ".join(f for f in slot.facets if f != "multivalued") or "-")
         if slot.values_text:
-            shown = " | ".join(slot.values_text) if slot.multivalued else slot.values_text[0]
-            value = f" = {shown}" + ("" if slot.source == "own" else f"  ({slot.source})")
+            value = " | ".join(slot.values_text) if slot.multivalued else slot.values_text[0]
+            if slot.source != "own":
+                value += f"  ({slot.source})"
         elif slot.source == "if_needed":
-            value = "  (computed when needed)"
+            value = "(computed when needed)"
         else:
-            value = ""
-        lines.append(f"    {slot.name:<{width}}  {kind}  {facets}{origin}{value}")
+            value = "-"
+        rows.append((slot.name, "multi" if slot.multivalued else "single", facets,
+                     slot.declared_in, value))
+    widths = [max(len(r[i]) for r in rows) for i in range(4)]
+    for r in rows:
+        cells = [c.ljust(w) for c, w in zip(r[:4], widths)]
+        lines.append("  " + "  ".join(cells) + "  " + r[4])
     return "\n".join(lines)

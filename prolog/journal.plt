@@ -1,0 +1,136 @@
+:- use_module(library(plunit)).
+:- use_module(library(readutil)).
+:- use_module(library(filesex)).
+:- use_module(journal).
+
+:- dynamic jt_fact/2.
+:- journal_persistent([user:jt_fact/2]).
+
+new_dir(Dir) :-
+    tmp_file(journal_test, Dir),
+    make_directory(Dir).
+
+reopen(Dir) :-
+    journal_reset,
+    journal_open(Dir, [sync(flush)]).
+
+facts(Fs) :-
+    findall(A-B, user:jt_fact(A, B), Fs).
+
+journal_file(Dir, File) :-
+    directory_file_path(Dir, 'journal.pl', File).
+
+append_text(File, Text) :-
+    setup_call_cleanup(open(File, append, S), write(S, Text), close(S)).
+
+:- begin_tests(journal, [cleanup(journal_reset)]).
+
+test(survives_reopen, [setup(journal_reset), Fs == [a-1, 'it''s'-'a:-b', 'X'-"str"]]) :-
+    new_dir(D),
+    journal_open(D, []),
+    journal_assert(user:jt_fact(a, 1)),
+    journal_assert(user:jt_fact('it''s', 'a:-b')),
+    journal_assert(user:jt_fact('X', "str")),
+    reopen(D),
+    facts(Fs).
+
+test(retract_survives_reopen, [setup(journal_reset), Fs == [b-2]]) :-
+    new_dir(D),
+    journal_open(D, []),
+    journal_assert(user:jt_fact(a, 1)),
+    journal_assert(user:jt_fact(b, 2)),
+    journal_retract(user:jt_fact(a, _)),
+    reopen(D),
+    facts(Fs).
+
+test(transaction_is_atomic_on_error, [setup(journal_reset), Fs == [a-1]]) :-
+    new_dir(D),
+    journal_open(D, []),
+    journal_assert(user:jt_fact(a, 1)),
+    catch(journal_transaction(( journal_assert(user:jt_fact(b, 2)),
+                                throw(stop) )), stop, true),
+    facts(Fs0), Fs0 == [a-1],
+    reopen(D),
+    facts(Fs).
+
+test(transaction_undone_on_failure, [setup(journal_reset), Fs == []]) :-
+    new_dir(D),
+    journal_open(D, []),
+    \+ journal_transaction(( journal_assert(user:jt_fact(b, 2)), fail )),
+    reopen(D),
+    facts(Fs).
+
+test(torn_tail_opens_without_it, [setup(journal_reset), Fs == [a-1, b-2, c-3]]) :-
+    new_dir(D),
+    journal_open(D, []),
+    journal_assert(user:jt_fact(a, 1)),
+    journal_assert(user:jt_fact(b, 2)),
+    journal_close,
+    journal_file(D, F),
+    append_text(F, "tx([assert(user:jt_fact(z,"),
+    reopen(D),
+    facts(Fs0), Fs0 == [a-1, b-2],
+    % the tear is cut off, so what is written next is read back
+    journal_assert(user:jt_fact(c, 3)),
+    reopen(D),
+    facts(Fs).
+
+test(torn_without_full_stop, [setup(journal_reset), Fs == [a-1]]) :-
+    new_dir(D),
+    journal_open(D, []),
+    journal_assert(user:jt_fact(a, 1)),
+    journal_close,
+    journal_file(D, F),
+    append_text(F, "tx([assert(user:jt_fact(z,9))])"),
+    reopen(D),
+    facts(Fs).
+
+test(corrupt_middle_refuses, [setup(journal_reset), error(syntax_error(_))]) :-
+    new_dir(D),
+    journal_open(D, []),
+    journal_assert(user:jt_fact(a, 1)),
+    journal_close,
+    journal_file(D, F),
+    append_text(F, "tx([assert(user:jt_fact(z,\ntx([assert(user:jt_fact(b,2))]).\n"),
+    reopen(D).
+
+test(compact_keeps_facts, [setup(journal_reset), Fs == [a-1, c-3]]) :-
+    new_dir(D),
+    journal_open(D, []),
+    journal_assert(user:jt_fact(a, 1)),
+    journal_assert(user:jt_fact(b, 2)),
+    journal_retract(user:jt_fact(b, 2)),
+    journal_compact,
+    journal_assert(user:jt_fact(c, 3)),
+    reopen(D),
+    facts(Fs).
+
+% A crash after the snapshot was renamed into place but before the new
+% journal replaced the old one: the old journal is replayed on top of a
+% snapshot that holds it already.  Nothing may be applied twice.
+test(compact_crash_applies_nothing_twice, [setup(journal_reset), Fs == [a-1, b-2]]) :-
+    new_dir(D),
+    journal_open(D, []),
+    journal_assert(user:jt_fact(a, 1)),
+    journal_assert(user:jt_fact(b, 2)),
+    journal_file(D, F),
+    read_file_to_string(F, Old, []),
+    journal_compact,
+    journal_close,
+    setup_call_cleanup(open(F, write, S), write(S, Old), close(S)),
+    reopen(D),
+    facts(Fs).
+
+test(non_persistent_refused, [setup(journal_reset), error(permission_error(modify, non_persistent_predicate, _))]) :-
+    journal_assert(user:not_declared(1)).
+
+test(second_open_refused, [setup(journal_reset), error(permission_error(open, journal, _))]) :-
+    new_dir(D1), new_dir(D2),
+    journal_open(D1, []),
+    journal_open(D2, []).
+
+test(bad_sync_option, [setup(journal_reset), error(domain_error(oneof(_), sometimes))]) :-
+    new_dir(D),
+    journal_open(D, [sync(sometimes)]).
+
+:- end_tests(journal).
