@@ -46,6 +46,14 @@ $(INSTALLED): pyproject.toml $(SWIPL_PATH)
 	  PATH="$$swipl_bin:$$PATH" $(BIN)/pip install -q --no-cache-dir --no-binary janus-swi "janus-swi>=1.5"; \
 	fi
 	$(BIN)/pip install -q -e '.[test]'
+	@# libswipl finds its home through `swipl` on PATH, which may be another
+	@# (older) SWI-Prolog: pin the venv's Python to ours, and put our swipl
+	@# first in .venv/bin.
+	swipl=$$(cat $(SWIPL_PATH)); \
+	home=$$("$$swipl" --dump-runtime-variables | sed -n 's/^PLBASE="\(.*\)";$$/\1/p'); \
+	site=$$($(BIN)/python -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])'); \
+	echo "import os; os.environ['SWI_HOME_DIR'] = '$$home'" > "$$site/pyengine_swipl_home.pth"; \
+	if [ "$$swipl" != "$(BIN)/swipl" ]; then ln -sf "$$swipl" $(BIN)/swipl; fi
 	$(BIN)/python -c 'import janus_swi, pyengine.kb; print("setup: janus on SWI-Prolog", janus_swi.query_once("current_prolog_flag(version, V)")["V"])'
 	touch $@
 
