@@ -37,7 +37,7 @@ $(SWIPL_PATH): scripts/bootstrap-swipl.sh | $(BIN)/python
 
 # janus-swi must be compiled against the SWI-Prolog it will run on: from the
 # source tree we built when there is one, else from PyPI against swipl on PATH.
-$(INSTALLED): pyproject.toml $(SWIPL_PATH)
+$(INSTALLED): pyproject.toml Makefile $(SWIPL_PATH)
 	swipl_bin=$$(dirname "$$(cat $(SWIPL_PATH))"); \
 	swipy=$$(ls -d $(VENV)/swipl-build/swi-prolog*/packages/swipy 2>/dev/null | head -n 1 || true); \
 	if [ -n "$$swipy" ]; then \

@@ -1,0 +1,109 @@
+"""Room segmentation scored as in Bormann et al. (``../shared/maps/README.md``).
+
+A segmentation is a label image the size of the map, 0 unassigned.  Segments
+are labels with more than 100 pixels; ground-truth rooms are the
+8-connected regions of grey > 250 in the ground-truth image, of more than
+100 pixels.  With o(s, g) the pixels shared by segment s and room g:
+
+- precision = mean over segments of max_g o(s, g) / |s|
+- recall = mean over rooms of max_s o(s, g) / |g|
+- the pooled variants divide the summed best overlaps by the summed areas.
+
+Examples
+--------
+>>> import numpy as np
+>>> gt = np.zeros((20, 40), np.int32); gt[:, :20] = 1; gt[:, 20:] = 2
+>>> seg = np.ones((20, 40), np.int32)            # one segment over both rooms
+>>> s = score(seg, gt)
+>>> round(s.precision, 2), round(s.recall, 2)
+(0.5, 1.0)
+"""
+from __future__ import annotations
+
+import os
+from dataclasses import asdict, dataclass
+from pathlib import Path
+
+import numpy as np
+from scipy import ndimage
+
+__all__ = ["Score", "score", "ground_truth_rooms", "MIN_AREA"]
+
+MIN_AREA = 100
+"""Segments and rooms of this many pixels or fewer do not count."""
+
+_EIGHT = np.ones((3, 3), bool)
+
+
+@dataclass(frozen=True)
+class Score:
+    """Precision and recall of one segmentation."""
+
+    precision: float
+    recall: float
+    precision_pooled: float
+    recall_pooled: float
+    segments: int
+    rooms: int
+
+    def as_dict(self) -> dict[str, float | int]:
+        """The fields as a dict (for JSON)."""
+        return asdict(self)
+
+
+def ground_truth_rooms(path_or_grey: str | os.PathLike[str] | np.ndarray) -> np.ndarray:
+    """Label the rooms of a ground-truth image: 8-connected grey > 250, > 100 px."""
+    if isinstance(path_or_grey, np.ndarray):
+        grey = path_or_grey
+    else:
+        from PIL import Image
+
+        with Image.open(Path(path_or_grey)) as img:
+            grey = np.asarray(img.convert("L"))
+    labels, n = ndimage.label(grey > 250, structure=_EIGHT)
+    if n == 0:
+        return labels.astype(np.int32)
+    sizes = np.bincount(labels.ravel(), minlength=n + 1)
+    keep = sizes > MIN_AREA
+    keep[0] = False
+    remap = np.zeros(n + 1, np.int32)
+    remap[keep] = np.arange(1, int(keep.sum()) + 1, dtype=np.int32)
+    return remap[labels]
+
+
+def _compact(labels: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Relabel 1..K keeping labels with > MIN_AREA pixels; returns labels and sizes."""
+    flat = labels.ravel().astype(np.int64)
+    uniq, inverse, counts = np.unique(flat, return_inverse=True, return_counts=True)
+    keep = (uniq != 0) & (counts > MIN_AREA)
+    remap = np.zeros(len(uniq), np.int64)
+    remap[keep] = np.arange(1, int(keep.sum()) + 1)
+    return remap[inverse].reshape(labels.shape), counts[keep]
+
+
+def score(segmentation: np.ndarray, rooms: np.ndarray) -> Score:
+    """Score ``segmentation`` against ground-truth ``rooms`` (both label images).
+
+    ``rooms`` should come from :func:`ground_truth_rooms`; ``segmentation`` may
+    use any integer labels (0 = unassigned).
+    """
+    if segmentation.shape != rooms.shape:
+        raise ValueError(f"segmentation {segmentation.shape} and ground truth {rooms.shape} differ in size")
+    seg, seg_sizes = _compact(segmentation)
+    gt, gt_sizes = _compact(rooms)
+    ns, ng = len(seg_sizes), len(gt_sizes)
+    if ns == 0 or ng == 0:
+        return Score(0.0, 0.0, 0.0, 0.0, ns, ng)
+    both = (seg > 0) & (gt > 0)
+    pair = seg[both] * (ng + 1) + gt[both]
+    overlap = np.bincount(pair, minlength=(ns + 1) * (ng + 1)).reshape(ns + 1, ng + 1)[1:, 1:]
+    best_s = overlap.max(axis=1)          # per segment
+    best_g = overlap.max(axis=0)          # per room
+    return Score(
+        precision=float(np.mean(best_s / seg_sizes)),
+        recall=float(np.mean(best_g / gt_sizes)),
+        precision_pooled=float(best_s.sum() / seg_sizes.sum()),
+        recall_pooled=float(best_g.sum() / gt_sizes.sum()),
+        segments=ns,
+        rooms=ng,
+    )

@@ -1,0 +1,287 @@
+"""Stage 5: merging connected regions with one label (algorithm 13 of the thesis).
+
+Regions that touch and carry the same label become one room; a merged room
+keeps every connection of its parts.  Algorithm 13 walks each label's group
+pairwise (``r.next``); here the merge is a union-find over the touching
+pairs of each label, which reaches the same fixpoint in one pass.
+
+Labels come from one of four places:
+
+- a person's label file (region id to name), as the thesis did
+  (:func:`read_label_file`);
+- objects seen in the regions and a lookup table such as fridge -> kitchen,
+  the thesis's semi-automatic step (:func:`labels_from_objects`);
+- the ground truth, for evaluation: each region takes the room it overlaps
+  most (:func:`oracle_labels`), which is what hand labels amount to;
+- geometry alone (:func:`auto_labels`), which the thesis left to a person:
+  two touching regions are one room unless the passage between them is a
+  doorway, that is, much narrower than both of them, and regions too small
+  to be rooms join the neighbour they share most border with.
+
+Examples
+--------
+>>> import numpy as np
+>>> lab = np.array([[1, 1, 2, 2, 3]], np.int32)
+>>> rooms = merge_regions(lab, {1: "kitchen", 2: "kitchen", 3: "hall"},
+...                       {(1, 2): 2, (2, 3): 1})
+>>> rooms.labels.tolist(), rooms.names
+([[1, 1, 1, 1, 2]], {1: 'kitchen', 2: 'hall'})
+"""
+from __future__ import annotations
+
+import json
+import os
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+from scipy import ndimage
+
+from .grid import MapError
+from .regions import Regions
+
+__all__ = ["Rooms", "merge_regions", "read_label_file", "labels_from_objects",
+           "oracle_labels", "auto_labels", "OBJECT_ROOMS"]
+
+OBJECT_ROOMS: dict[str, str] = {
+    "fridge": "kitchen", "oven": "kitchen", "sink": "kitchen", "microwave": "kitchen",
+    "dishwasher": "kitchen", "kettle": "kitchen",
+    "toilet": "bathroom", "shower": "bathroom", "bathtub": "bathroom",
+    "bed": "bedroom", "wardrobe": "bedroom",
+    "sofa": "living_room", "tv": "living_room", "couch": "living_room",
+    "desk": "office", "computer": "office", "printer": "office",
+    "dining_table": "dining_room",
+}
+"""The default lookup table from object classes to room names."""
+
+
+@dataclass(frozen=True)
+class Rooms:
+    """Stage 5: rooms made of merged regions.
+
+    Attributes
+    ----------
+    labels : ndarray of int32
+        Room id of every free cell (1..count), 0 elsewhere.
+    names : dict of int to str
+        Room id to name (the label the regions shared, or ``room_N``).
+    members : dict of int to list of int
+        Room id to the stage-4 region ids it is made of.
+    """
+
+    labels: np.ndarray
+    names: dict[int, str]
+    members: dict[int, list[int]]
+
+    @property
+    def count(self) -> int:
+        """Number of rooms."""
+        return len(self.names)
+
+    def room_of_region(self) -> dict[int, int]:
+        """Region id to room id."""
+        return {r: room for room, regs in self.members.items() for r in regs}
+
+
+class _UnionFind:
+    def __init__(self, items: Iterable[int]) -> None:
+        self.parent = {i: i for i in items}
+
+    def find(self, i: int) -> int:
+        root = i
+        while self.parent[root] != root:
+            root = self.parent[root]
+        while self.parent[i] != root:
+            self.parent[i], i = root, self.parent[i]
+        return root
+
+    def union(self, a: int, b: int) -> None:
+        ra, rb = self.find(a), self.find(b)
+        if ra != rb:
+            self.parent[max(ra, rb)] = min(ra, rb)
+
+
+def merge_regions(region_labels: np.ndarray, labels: Mapping[int, str | None],
+                  adjacency: Mapping[tuple[int, int], int]) -> Rooms:
+    """Merge touching regions that have the same (non-None) label.
+
+    Parameters
+    ----------
+    region_labels : ndarray of int
+        Stage 4's region ids (0 = none).
+    labels : mapping of int to str or None
+        A label per region; regions without one stay rooms of their own.
+    adjacency : mapping of (int, int) to int
+        The touching region pairs (see :meth:`Regions.adjacency`).
+    """
+    ids = [int(i) for i in np.unique(region_labels) if i > 0]
+    uf = _UnionFind(ids)
+    for a, b in adjacency:
+        la, lb = labels.get(a), labels.get(b)
+        if la is not None and la == lb:
+            uf.union(a, b)
+    roots = sorted({uf.find(i) for i in ids})
+    room_id = {r: k + 1 for k, r in enumerate(roots)}
+    lut = np.zeros(int(region_labels.max(initial=0)) + 1, np.int32)
+    members: dict[int, list[int]] = {}
+    for i in ids:
+        room = room_id[uf.find(i)]
+        lut[i] = room
+        members.setdefault(room, []).append(i)
+    names: dict[int, str] = {}
+    used: dict[str, int] = {}
+    for room, regs in sorted(members.items()):
+        base = labels.get(regs[0]) or f"room_{room}"
+        used[base] = used.get(base, 0) + 1
+        names[room] = base if used[base] == 1 else f"{base}_{used[base]}"
+    return Rooms(lut[region_labels], names, members)
+
+
+def read_label_file(path: str | os.PathLike[str]) -> dict[int, str]:
+    """Read a label file: JSON ``{"region id": "name", ...}``.
+
+    Raises
+    ------
+    MapError
+        When the file is missing or is not such a mapping.
+    """
+    p = Path(path)
+    if not p.is_file():
+        raise MapError(p, "no such label file")
+    try:
+        data = json.loads(p.read_text())
+    except (json.JSONDecodeError, UnicodeDecodeError) as err:
+        raise MapError(p, f"not valid JSON ({err})") from None
+    if not isinstance(data, dict):
+        raise MapError(p, 'a label file maps region ids to names: {"1": "kitchen", ...}')
+    out: dict[int, str] = {}
+    for key, value in data.items():
+        try:
+            out[int(key)] = str(value)
+        except ValueError:
+            raise MapError(p, f"region id {key!r} is not a number") from None
+    return out
+
+
+def labels_from_objects(regions: Regions, objects: Iterable[tuple[str, tuple[int, int]]],
+                        table: Mapping[str, str] = OBJECT_ROOMS) -> dict[int, str | None]:
+    """Label each region by a vote of the objects seen in it.
+
+    Parameters
+    ----------
+    objects : iterable of (class, (row, col))
+        Object classes with the cell they were seen at.
+    table : mapping
+        Object class to room name; objects of other classes do not vote.
+    """
+    votes: dict[int, dict[str, int]] = {}
+    h, w = regions.labels.shape
+    for cls, (r, c) in objects:
+        if not (0 <= r < h and 0 <= c < w):
+            continue
+        region = int(regions.labels[r, c])
+        room = table.get(cls)
+        if region and room:
+            votes.setdefault(region, {}).setdefault(room, 0)
+            votes[region][room] += 1
+    return {i: (max(v.items(), key=lambda kv: (kv[1], kv[0]))[0] if (v := votes.get(i)) else None)
+            for i in range(1, regions.count + 1)}
+
+
+def oracle_labels(regions: Regions, rooms: np.ndarray) -> dict[int, str | None]:
+    """Label each region with the ground-truth room it overlaps most."""
+    lab = regions.labels
+    both = (lab > 0) & (rooms > 0)
+    n, m = regions.count + 1, int(rooms.max(initial=0)) + 1
+    overlap = np.bincount(lab[both].astype(np.int64) * m + rooms[both], minlength=n * m).reshape(n, m)
+    out: dict[int, str | None] = {}
+    for i in range(1, n):
+        out[i] = f"gt_{int(overlap[i].argmax())}" if overlap[i].max() > 0 else None
+    return out
+
+
+def auto_labels(regions: Regions, dist: np.ndarray, *, door_ratio: float = 0.6,
+                min_room_area: float = 1500.0, obstacle_size: np.ndarray | None = None,
+                min_wall: int = 300, jamb_door: float = 20.0,
+                adjacency: Mapping[tuple[int, int], int] | None = None) -> dict[int, str]:
+    """Labels from geometry alone: one label per room the geometry suggests.
+
+    Parameters
+    ----------
+    regions : Regions
+        Stage 4.
+    dist : ndarray of float
+        The clearance of every cell (stage 2's distance map).
+    door_ratio : float
+        The passage between two touching regions is a doorway when its
+        clearance is at most ``door_ratio`` times the smaller of the two
+        regions' own largest clearance; otherwise the regions are one room.
+    min_room_area : float
+        Rooms (after the doorway test) smaller than this many cells join
+        the neighbour they share the longest border with.
+    obstacle_size : ndarray of int, optional
+        For every obstacle cell, the size of its 8-connected obstacle
+        component.  A doorway is in a wall: a line that ends on an obstacle
+        of fewer than ``min_wall`` cells (a chair, a table) is a gap between
+        furniture, not a doorway.
+    jamb_door : float
+        A line that continues a wall across a gap (a ``jamb`` critical
+        point) whose clearance is at most this is a doorway whatever the
+        widths of the regions: it is how doorways as wide as the room they
+        open (cubicles, alcoves) are told from a widening of free space.
+    adjacency : optional
+        Precomputed :meth:`Regions.adjacency`.
+    """
+    n = regions.count
+    if n == 0:
+        return {}
+    if adjacency is None:
+        adjacency = regions.adjacency()
+    ids = np.arange(1, n + 1)
+    scale = ndimage.maximum(dist, regions.labels, ids)
+    scale = dict(zip(ids.tolist(), np.asarray(scale, float).tolist()))
+    narrowest: dict[tuple[int, int], float] = {}
+    jambs: set[tuple[int, int]] = set()
+    h, w = regions.labels.shape
+    for door in regions.doors:
+        if obstacle_size is not None:
+            sizes = [int(obstacle_size[r, c]) if 0 <= r < h and 0 <= c < w else min_wall
+                     for r, c in door.point.ends]
+            if min(sizes) < min_wall:
+                continue
+        key = door.regions
+        narrowest[key] = min(narrowest.get(key, np.inf), door.point.clearance)
+        if door.point.kind == "jamb" and door.point.clearance <= jamb_door:
+            jambs.add(key)
+    uf = _UnionFind(ids.tolist())
+    for (a, b), border in adjacency.items():
+        # a border with no doorway line across it: about six neighbour pairs
+        # per cell of border (see Regions.adjacency), half of it a clearance
+        passage = narrowest.get((a, b), border / 6.0)
+        if (a, b) not in jambs and passage > door_ratio * max(scale[a], scale[b]):
+            uf.union(a, b)
+    # too small to be a room: join the neighbour with the longest border
+    areas = regions.areas
+    changed = True
+    while changed:
+        changed = False
+        room_area: dict[int, int] = {}
+        for i in ids.tolist():
+            room_area[uf.find(i)] = room_area.get(uf.find(i), 0) + int(areas[i])
+        small = sorted((a, r) for r, a in room_area.items() if a < min_room_area)
+        for _, root in small:
+            borders: dict[int, int] = {}
+            for (a, b), length in adjacency.items():
+                ra, rb = uf.find(a), uf.find(b)
+                if ra == rb:
+                    continue
+                if ra == root:
+                    borders[rb] = borders.get(rb, 0) + length
+                elif rb == root:
+                    borders[ra] = borders.get(ra, 0) + length
+            if borders:
+                uf.union(root, max(borders.items(), key=lambda kv: kv[1])[0])
+                changed = True
+                break
+    return {i: f"auto_{uf.find(i)}" for i in ids.tolist()}
