@@ -1,5 +1,5 @@
 :- module(engine, []).
-:- reexport([kb, frames, ontology]).
+:- reexport([kb, frames, ontology, topo]).
 
 /** <module> The episodic-memory engine: the one module to load
 
@@ -8,7 +8,9 @@ Loading this module gives the whole Prolog API of the engine:
   - kb.pl: opening and closing a knowledge base (kb_open/2, kb_close/0);
   - frames.pl: generic and instance frames (frame_define/3, frame_new/3,
     frame_get/3, frame_subclass/3, ...);
-  - ontology.pl: ontology files and Allen's interval relations.
+  - ontology.pl: ontology files and Allen's interval relations;
+  - topo.pl: the rooms of the topological map, their doorways, and the
+    grounding of points and objects to rooms (topo_region_at/3).
 
 ```
 ?- use_module(library(engine)).      % with the engine's prolog/ on the path

@@ -67,13 +67,15 @@ def build_parser() -> argparse.ArgumentParser:
     _add_memory_options(show)
     show.set_defaults(func=_cmd_frames_show)
 
-    for register in _EXTENSIONS:
+    for register in _extensions():
         register(sub)
     return parser
 
 
-# Further command groups (topo, run, rules) add themselves here.
-_EXTENSIONS: list[Callable[[argparse._SubParsersAction], None]] = []
+def _extensions() -> list[Callable[[argparse._SubParsersAction], None]]:
+    from .topo.commands import register as topo
+
+    return [topo]
 
 
 def main(argv: Sequence[str] | None = None) -> int:

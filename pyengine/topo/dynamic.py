@@ -104,7 +104,7 @@ from .gvd import DistanceMap, distance_map, voronoi_marks
 __all__ = ["DynamicGVD", "UpdateStats"]
 
 _TILE = 16                 # side of the tiles whose maxima bound the waves
-_FULL_FRACTION = 0.5       # recompute everything when the windows cover more than this
+_FULL_FRACTION = 0.5       # by default, recompute when the windows cover more than this
 _SKEL_MARGIN = 12          # first margin of a thinning window, in cells
 _SKEL_GAP = 4              # cells kept between a change and the window's artefacts
 _BIG = np.int64(1) << 60
@@ -203,10 +203,44 @@ def _merge_boxes(boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _dilate(mask: np.ndarray, k: int) -> np.ndarray:
-    """Dilate by a (2k+1)x(2k+1) square (separable max)."""
+    """Dilate by a (2k+1) x (2k+1) square."""
     if k <= 0 or not mask.any():
         return mask.copy()
     return ndimage.maximum_filter(mask, size=2 * k + 1, mode="constant", cval=False)
+
+
+def _pack(sizes: np.ndarray, sep: int) -> tuple[np.ndarray, tuple[int, int]]:
+    """Place boxes of the given (height, width) side by side in one array.
+
+    Shelf packing, tallest first, with `sep` cells between boxes.  Returns each
+    box's (row, col) offset and the shape of the array that holds them all.
+    """
+    n = len(sizes)
+    hs, ws = sizes[:, 0].tolist(), sizes[:, 1].tolist()
+    limit = max(max(ws), int(math.sqrt(float(((sizes + sep).prod(axis=1)).sum())) * 1.2))
+    off = np.zeros((n, 2), np.int64)
+    y = x = shelf = width = 0
+    for i in np.argsort(-sizes[:, 0], kind="stable").tolist():
+        if x and x + ws[i] > limit:
+            y, x, shelf = y + shelf + sep, 0, 0
+        off[i] = y, x
+        x += ws[i] + sep
+        width = max(width, x - sep)
+        shelf = max(shelf, hs[i])
+    return off, (y + shelf, width)
+
+
+def _group_boxes(ids: np.ndarray, rows: np.ndarray, cols: np.ndarray, n: int) -> np.ndarray:
+    """Per id in 0..n-1, the half-open bounding box of its cells (empty ids: r0 > r1)."""
+    big = np.iinfo(np.int64).max
+    box = np.empty((n, 4), np.int64)
+    box[:, [0, 2]] = big
+    box[:, [1, 3]] = -big
+    np.minimum.at(box[:, 0], ids, rows)
+    np.maximum.at(box[:, 1], ids, rows + 1)
+    np.minimum.at(box[:, 2], ids, cols)
+    np.maximum.at(box[:, 3], ids, cols + 1)
+    return box
 
 
 class DynamicGVD:
@@ -216,24 +250,34 @@ class DynamicGVD:
     ----------
     free : array_like of bool, shape (H, W)
         True where a cell is free.  Cells outside the grid are obstacles.
+    full_fraction : float
+        An update recomputes everything when the boxes its changes can reach,
+        or the windows it would transform, cover more than this fraction of
+        the grid (then recomputing is about as fast).  ``float('inf')`` never
+        does.
 
     Attributes
     ----------
-    free : ndarray of bool
-        The current free mask (a read-only view; change it with the update
-        methods).
     dist2, obst_r, obst_c : ndarray
         As :func:`~pyengine.topo.gvd.distance_map` gives them for `free`.
     marks : ndarray of bool
         As :func:`~pyengine.topo.gvd.voronoi_marks` gives them.
     gvd : ndarray of bool
         The thinned GVD, as :func:`~pyengine.topo.gvd.gvd` gives it.
+
+    Notes
+    -----
+    The arrays are the object's state: read them, but change the map only
+    through :meth:`apply`, :meth:`set_obstacles` and :meth:`remove_obstacles`.
     """
 
-    def __init__(self, free: np.ndarray) -> None:
+    def __init__(self, free: np.ndarray, *, full_fraction: float = _FULL_FRACTION) -> None:
         free = np.asarray(free, dtype=bool)
         if free.ndim != 2 or 0 in free.shape:
             raise ValueError(f"free must be a non-empty 2-D mask, not shape {free.shape}")
+        if not full_fraction > 0:
+            raise ValueError(f"full_fraction must be positive, not {full_fraction}")
+        self.full_fraction = float(full_fraction)
         self._pad = np.pad(free, 1, constant_values=False)
         self._recompute()
 
@@ -245,7 +289,7 @@ class DynamicGVD:
 
     @property
     def free(self) -> np.ndarray:
-        """The current free mask (read-only view)."""
+        """The current free mask (a read-only view)."""
         view = self._pad[1:-1, 1:-1]
         view.flags.writeable = False
         return view
@@ -262,7 +306,7 @@ class DynamicGVD:
         self.obst_r = np.ascontiguousarray(d.obst_r)
         self.obst_c = np.ascontiguousarray(d.obst_c)
         self.marks = voronoi_marks(free, self.distance_map)
-        self.gvd = skeletonize(self.marks)
+        self.gvd = np.ascontiguousarray(skeletonize(self.marks))
         h, w = self.dist2.shape
         self._tmax = self._tile_max(0, -(-h // _TILE), 0, -(-w // _TILE))
 
@@ -284,11 +328,11 @@ class DynamicGVD:
 
     # ---------------------------------------------------------------- updates
     def set_obstacles(self, cells: Cells) -> UpdateStats:
-        """Make `cells` obstacles (algorithm 4, ``setObstacle``), then update."""
+        """Make `cells` obstacles (algorithm 4, ``setObstacle``) and update."""
         return self.apply(set_cells=cells)
 
     def remove_obstacles(self, cells: Cells) -> UpdateStats:
-        """Make `cells` free (algorithm 4, ``removeObstacle``), then update."""
+        """Make `cells` free (algorithm 4, ``removeObstacle``) and update."""
         return self.apply(remove_cells=cells)
 
     def apply(self, set_cells: Cells = None, remove_cells: Cells = None) -> UpdateStats:
@@ -309,13 +353,15 @@ class DynamicGVD:
         ValueError
             A cell outside the grid, a badly shaped argument, or a cell in
             both lists.
+        TypeError
+            Cells that are not integers.
         """
         t_start = time.perf_counter()
         shape = self.dist2.shape
+        h, w = shape
         s_cells = _as_cells(set_cells, shape, "set_cells")
         r_cells = _as_cells(remove_cells, shape, "remove_cells")
         if len(s_cells) and len(r_cells):
-            w = shape[1]
             both = np.intersect1d(s_cells[:, 0] * w + s_cells[:, 1], r_cells[:, 0] * w + r_cells[:, 1])
             if len(both):
                 raise ValueError(f"cell {(int(both[0] // w), int(both[0] % w))} is both set and removed")
@@ -326,215 +372,354 @@ class DynamicGVD:
         if n_set + n_rem == 0:
             return UpdateStats(seconds=time.perf_counter() - t_start)
         edits = np.concatenate([s_cells, r_cells])
+        full_area = (h + 2) * (w + 2)
 
-        # Raise and lower (algorithms 6 and 7): the cells each change can reach.
-        boxes, waves = self._waves(edits)
-        examined = int(sum(len(r) for r, _ in waves))
+        # raise and lower (algorithms 6 and 7): the cells each change can reach
+        reach = self._radii(edits)
+        if self._union_area(edits, reach) > self.full_fraction * full_area:
+            return self._full_update(s_cells, r_cells, -1, t_start)
+        boxes, a_rows, a_cols, a_edit = self._waves(edits, reach, n_set)
         windows, group = _merge_boxes(boxes)
-        h, w = shape
-        area = int(((windows[:, 1] - windows[:, 0]) * (windows[:, 3] - windows[:, 2])).sum())
-        # Setting obstacles (algorithm 4) ...
+        if int(((windows[:, 1] - windows[:, 0]) * (windows[:, 3] - windows[:, 2])).sum()) \
+                > self.full_fraction * full_area:
+            return self._full_update(s_cells, r_cells, len(a_rows), t_start)
+
+        # setObstacle / removeObstacle (algorithm 4) ...
         free[s_cells[:, 0], s_cells[:, 1]] = False
         free[r_cells[:, 0], r_cells[:, 1]] = True
-        if area > _FULL_FRACTION * (h + 2) * (w + 2):
-            old_d2, old_or, old_oc = self.dist2, self.obst_r, self.obst_c
-            old_marks, old_gvd = self.marks, self.gvd
-            self._recompute()
-            changed = int(((old_d2 != self.dist2) | (old_or != self.obst_r) | (old_oc != self.obst_c)).sum())
-            return UpdateStats(n_set, n_rem, examined, changed, (h + 2) * (w + 2),
-                               int((old_marks != self.marks).sum()), int((old_gvd != self.gvd).sum()),
-                               True, time.perf_counter() - t_start)
+        # ... and emptying the open list (algorithm 5), exactly, window by window
+        ch, ch_win, area = self._relax(windows, a_rows, a_cols, group[a_edit])
+        # callAllMapUpdates (algorithm 8): checkVoro around the changed cells, re-thin
+        mboxes = _group_boxes(ch_win, ch // w, ch % w, len(windows))
+        mboxes = mboxes[mboxes[:, 0] < mboxes[:, 1]]
+        m_changed, m_win, m_boxes = self._remark(mboxes)
+        gvd_changed = 0
+        if len(m_changed):
+            sboxes = _group_boxes(m_win, m_changed // w, m_changed % w, len(m_boxes))
+            gvd_changed = self._rethin(m_changed, sboxes[sboxes[:, 0] < sboxes[:, 1]])
+        return UpdateStats(n_set, n_rem, len(a_rows), len(ch), area, len(m_changed), gvd_changed,
+                           False, time.perf_counter() - t_start)
 
-        # ... and emptying the queue (algorithm 5), one window per group of waves.
-        changed = 0
-        area = 0
-        mark_boxes = []
-        for g, box in enumerate(windows):
-            members = np.nonzero(group == g)[0]
-            rows = np.concatenate([waves[k][0] for k in members])
-            cols = np.concatenate([waves[k][1] for k in members])
-            n, a, cbox = self._relax_window(box, rows, cols)
-            changed += n
-            area += a
-            if cbox is not None:
-                mark_boxes.append(cbox)
-
-        # callAllMapUpdates (algorithm 8): re-mark around the changed cells, re-thin.
-        old_marks = self.marks.copy()
-        marks_changed = 0
-        skel_boxes = []
-        for cbox in mark_boxes:
-            n, mbox = self._remark(cbox)
-            marks_changed += n
-            if mbox is not None:
-                skel_boxes.append(mbox)
-        gvd_changed = self._rethin(old_marks, skel_boxes) if skel_boxes else 0
-        return UpdateStats(n_set, n_rem, examined, changed, area, marks_changed, gvd_changed, False,
-                           time.perf_counter() - t_start)
+    def _full_update(self, s_cells: np.ndarray, r_cells: np.ndarray, examined: int,
+                     t_start: float) -> UpdateStats:
+        """Apply the changes and recompute everything (cheaper for many changes)."""
+        h, w = self.dist2.shape
+        free = self._pad[1:-1, 1:-1]
+        free[s_cells[:, 0], s_cells[:, 1]] = False
+        free[r_cells[:, 0], r_cells[:, 1]] = True
+        old_d2, old_or, old_oc = self.dist2, self.obst_r, self.obst_c
+        old_marks, old_gvd = self.marks, self.gvd
+        self._recompute()
+        changed = int(((old_d2 != self.dist2) | (old_or != self.obst_r) | (old_oc != self.obst_c)).sum())
+        return UpdateStats(len(s_cells), len(r_cells), h * w if examined < 0 else examined, changed,
+                           (h + 2) * (w + 2), int((old_marks != self.marks).sum()),
+                           int((old_gvd != self.gvd).sum()), True, time.perf_counter() - t_start)
 
     # ------------------------------------------------------------ distances
-    def _radius(self, r: int, c: int, h: int) -> int:
-        """Half-width of a box around (r, c) holding every cell its change can reach."""
-        t = _TILE
-        rows, cols = self.dist2.shape
+    def _radii(self, edits: np.ndarray) -> np.ndarray:
+        """Per changed cell, the half-width of a box holding every cell it can reach.
+
+        A reached cell ``p`` has ``|p - e|^2 <= dist2(p)``, so its Chebyshev
+        distance from ``e`` is at most ``isqrt(dist2(p))``.  Starting from the
+        grid's largest distance, the bound is lowered to ``isqrt`` of the
+        largest tile maximum within it until it no longer drops.
+        """
         tmax = self._tmax
+        h0 = math.isqrt(int(tmax.max()))
+        if len(edits) <= 32:                  # a few: shrink each box directly
+            rows, cols = self.dist2.shape
+            out = np.empty(len(edits), np.int64)
+            for k, (r, c) in enumerate(edits.tolist()):
+                h = h0
+                while True:
+                    m = int(tmax[max(0, r - h) // _TILE:min(rows - 1, r + h) // _TILE + 1,
+                                 max(0, c - h) // _TILE:min(cols - 1, c + h) // _TILE + 1].max())
+                    h2 = math.isqrt(m)
+                    if h2 >= h:
+                        break
+                    h = h2
+                out[k] = h
+            return out
+        # many: the same with maxima over (2k+1)-tile squares, k tiles covering h
+        h = np.full(len(edits), h0, np.int64)
+        levels = [tmax]
+        for k in range(1, -(-h0 // _TILE) + 1):
+            levels.append(ndimage.maximum_filter(tmax, size=2 * k + 1, mode="constant", cval=0))
+        levels = np.stack(levels)
+        tr, tc = edits[:, 0] // _TILE, edits[:, 1] // _TILE
         while True:
-            m = int(tmax[max(0, r - h) // t:min(rows - 1, r + h) // t + 1,
-                         max(0, c - h) // t:min(cols - 1, c + h) // t + 1].max())
-            h2 = math.isqrt(m)
-            if h2 >= h:
+            m = levels[-(-h // _TILE), tr, tc]
+            h2 = np.sqrt(m).astype(np.int64)
+            h2 -= h2 * h2 > m                    # exact integer square roots
+            h2 += (h2 + 1) * (h2 + 1) <= m
+            h2 = np.minimum(h, h2)
+            if np.array_equal(h2, h):
                 return h
             h = h2
 
-    def _waves(self, edits: np.ndarray) -> tuple[np.ndarray, list[tuple[np.ndarray, np.ndarray]]]:
-        """The raise/lower set of each changed cell, and the window it needs.
+    def _union_area(self, edits: np.ndarray, reach: np.ndarray) -> int:
+        """Cells (in whole tiles) covered by the boxes the changes can reach."""
+        hgrid, wgrid = self.dist2.shape
+        nt = self._tmax.shape
+        t0 = np.clip(edits[:, 0] - reach, 0, hgrid - 1) // _TILE
+        t1 = np.clip(edits[:, 0] + reach, 0, hgrid - 1) // _TILE + 1
+        u0 = np.clip(edits[:, 1] - reach, 0, wgrid - 1) // _TILE
+        u1 = np.clip(edits[:, 1] + reach, 0, wgrid - 1) // _TILE + 1
+        cover = np.zeros((nt[0] + 1, nt[1] + 1), np.int64)
+        np.add.at(cover, (t0, u0), 1)
+        np.add.at(cover, (t0, u1), -1)
+        np.add.at(cover, (t1, u0), -1)
+        np.add.at(cover, (t1, u1), 1)
+        return int((cover.cumsum(0).cumsum(1) > 0).sum()) * _TILE * _TILE
 
-        A cell ``p`` can change only if ``|p - e|^2 <= dist2(p)`` for a changed
-        cell ``e`` (old state).  Returns, per changed cell, the box (in padded
-        coordinates, half-open ``r0, r1, c0, c1``) that a first window must
-        cover, and the rows and columns of the cells it reaches.
+    def _waves(self, edits: np.ndarray, reach: np.ndarray, n_set: int
+               ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """The cells the raise and lower waves reach, and a first window for each change.
+
+        A cell ``p`` can change only if ``|p - e|^2 <= dist2(p)`` (old state)
+        for a changed cell ``e``.  Returns, per change, a box in padded
+        coordinates (half-open ``r0, r1, c0, c1``) covering, with two cells to
+        spare, the disc of each reached cell's new distance if the change is a
+        set obstacle (at most ``|p - e|``) or its old distance if it is a
+        removed one (a guess: it can only grow), and the reached cells (rows,
+        cols, index of the change).  The first `n_set` changes are set ones.
         """
         hgrid, wgrid = self.dist2.shape
-        h_all = math.isqrt(int(self._tmax.max()))
-        boxes = np.empty((len(edits), 4), np.int64)
-        waves = []
         d2 = self.dist2
-        for k, (r, c) in enumerate(edits.tolist()):
-            hh = self._radius(r, c, h_all)
+        rows, cols, eids, rads = [], [], [], []
+        for k, (r, c, hh) in enumerate(zip(edits[:, 0].tolist(), edits[:, 1].tolist(), reach.tolist())):
             r0, r1 = max(0, r - hh), min(hgrid, r + hh + 1)
             c0, c1 = max(0, c - hh), min(wgrid, c + hh + 1)
             dr = np.arange(r0 - r, r1 - r, dtype=np.int64)
             dc = np.arange(c0 - c, c1 - c, dtype=np.int64)
-            reach = (dr * dr)[:, None] + (dc * dc)[None, :] <= d2[r0:r1, c0:c1]
-            pr, pc = np.nonzero(reach)
-            # the new distance of a lowered cell is at most its old one; a raised
-            # cell's is unknown, and a first guess is checked after the transform
-            rad = np.sqrt(d2[r0:r1, c0:c1][pr, pc]).astype(np.int64) + 2
-            pr += r0
-            pc += c0
-            waves.append((pr, pc))
-            # padded coordinates: grid cell (r, c) is (r + 1, c + 1)
-            boxes[k] = ((pr - rad).min() + 1, (pr + rad).max() + 2,
-                        (pc - rad).min() + 1, (pc + rad).max() + 2)
+            e2 = (dr * dr)[:, None] + (dc * dc)[None, :]
+            sub = d2[r0:r1, c0:c1]
+            pr, pc = np.nonzero(e2 <= sub)
+            # a lowered cell's new distance is at most |p - e|; a raised cell's
+            # is unknown, and the window grows later if this guess is short
+            rads.append(e2[pr, pc] if k < n_set else sub[pr, pc])
+            rows.append(pr + r0)
+            cols.append(pc + c0)
+            eids.append(np.full(len(pr), k, np.int64))
+        rows, cols, eids = np.concatenate(rows), np.concatenate(cols), np.concatenate(eids)
+        rad = np.sqrt(np.concatenate(rads)).astype(np.int64) + 2
+        boxes = np.empty((len(edits), 4), np.int64)
+        boxes[:, 0] = np.full(len(edits), hgrid)
+        boxes[:, 2] = wgrid
+        boxes[:, 1] = boxes[:, 3] = 0
+        np.minimum.at(boxes[:, 0], eids, rows - rad + 1)
+        np.maximum.at(boxes[:, 1], eids, rows + rad + 2)
+        np.minimum.at(boxes[:, 2], eids, cols - rad + 1)
+        np.maximum.at(boxes[:, 3], eids, cols + rad + 2)
         np.clip(boxes[:, :2], 0, hgrid + 2, out=boxes[:, :2])
         np.clip(boxes[:, 2:], 0, wgrid + 2, out=boxes[:, 2:])
-        return boxes, waves
+        return boxes, rows, cols, eids
 
-    def _relax_window(self, box: np.ndarray, rows: np.ndarray,
-                      cols: np.ndarray) -> tuple[int, int, tuple[int, int, int, int] | None]:
-        """Transform one window exactly and write the cells that changed.
+    def _relax(self, windows: np.ndarray, a_rows: np.ndarray, a_cols: np.ndarray,
+               a_win: np.ndarray) -> tuple[np.ndarray, np.ndarray, int]:
+        """Give the reached cells their exact values, window by window.
 
-        `rows`, `cols` are the grid cells of the waves in the window, which must
-        come out exact.  Returns the number of changed cells, the area
-        transformed, and the grid box of the changed cells (None if none).
+        All windows go into one array (:func:`_pack`) and one transform.  A
+        reached cell (`a_rows`, `a_cols`, in window `a_win`) takes its result
+        when the disc of its distance lies inside its own window (a side on the
+        padded frame's edge does not limit it), so that neither the cut nor the
+        neighbouring windows can have changed it; windows with a cell that
+        fails are grown to what the discs need and transformed again.  Returns
+        the flat grid indices of the cells that changed, the window of each,
+        and the area transformed.
         """
+        hgrid, wgrid = self.dist2.shape
         hp, wp = self._pad.shape
-        r0, r1, c0, c1 = (int(v) for v in box)
+        d2f, orf, ocf = self.dist2.reshape(-1), self.obst_r.reshape(-1), self.obst_c.reshape(-1)
+        flat, first = np.unique(a_rows * wgrid + a_cols, return_index=True)
+        a_win = a_win[first]
+        a_r, a_c = flat // wgrid + 1, flat % wgrid + 1          # padded coordinates
+        boxes = windows.copy()
+        todo = np.arange(len(flat))
+        changed, changed_win = [], []
         area = 0
-        while True:
-            sub = self._pad[r0:r1, c0:c1]
-            if sub.all():            # no obstacle in the window: grow it
-                r0, r1, c0, c1 = (max(0, 2 * r0 - r1), min(hp, 2 * r1 - r0),
-                                  max(0, 2 * c0 - c1), min(wp, 2 * c1 - c0))
+        while len(todo):
+            pending, jw = np.unique(a_win[todo], return_inverse=True)
+            bx = boxes[pending]
+            sizes = np.stack([bx[:, 1] - bx[:, 0], bx[:, 3] - bx[:, 2]], axis=1)
+            off, shape = _pack(sizes, 0)
+            mfree = np.zeros(shape, bool)
+            for (r0, r1, c0, c1), (y, x) in zip(bx.tolist(), off.tolist()):
+                mfree[y:y + r1 - r0, x:x + c1 - c0] = self._pad[r0:r1, c0:c1]
+            area += int(sizes.prod(axis=1).sum())
+            if mfree.all():                   # no obstacle anywhere: grow every window
+                boxes[pending] = np.stack([np.maximum(bx[:, 0] - sizes[:, 0], 0),
+                                           np.minimum(bx[:, 1] + sizes[:, 0], hp),
+                                           np.maximum(bx[:, 2] - sizes[:, 1], 0),
+                                           np.minimum(bx[:, 3] + sizes[:, 1], wp)], axis=1)
                 continue
-            dist, (ir, ic) = ndimage.distance_transform_edt(sub, return_indices=True)
-            area += sub.size
-            d2 = np.rint(dist * dist).astype(np.int64)
-            # exact where the disc of the window distance lies inside the window
-            # (a side on the padded frame's edge does not limit it)
-            pr = np.arange(r0, r1, dtype=np.int64)
-            pc = np.arange(c0, c1, dtype=np.int64)
-            lim_r = np.minimum(np.where(r0 > 0, (pr - r0 + 1) ** 2, _BIG),
-                               np.where(r1 < hp, (r1 - pr) ** 2, _BIG))
-            lim_c = np.minimum(np.where(c0 > 0, (pc - c0 + 1) ** 2, _BIG),
-                               np.where(c1 < wp, (c1 - pc) ** 2, _BIG))
-            valid = d2 < np.minimum(lim_r[:, None], lim_c[None, :])
-            wr, wc = rows + 1 - r0, cols + 1 - c0
-            bad = ~valid[wr, wc]
-            if not bad.any():
+            dist, (ir, ic) = ndimage.distance_transform_edt(mfree, return_indices=True)
+            pr, pc = a_r[todo], a_c[todo]
+            r0, r1, c0, c1 = bx[jw, 0], bx[jw, 1], bx[jw, 2], bx[jw, 3]
+            y, x = off[jw, 0] + pr - r0, off[jw, 1] + pc - c0
+            d = dist[y, x]
+            d2 = np.rint(d * d).astype(np.int64)
+            lim = np.minimum(np.minimum(np.where(r0 > 0, (pr - r0 + 1) ** 2, _BIG),
+                                        np.where(r1 < hp, (r1 - pr) ** 2, _BIG)),
+                             np.minimum(np.where(c0 > 0, (pc - c0 + 1) ** 2, _BIG),
+                                        np.where(c1 < wp, (c1 - pc) ** 2, _BIG)))
+            ok = d2 < lim
+            # exact cells: the obstacle is in the same window; write what changed
+            g = flat[todo[ok]]
+            jo = jw[ok]
+            nd2 = d2[ok]
+            nor = (ir[y[ok], x[ok]] - off[jo, 0] + r0[ok] - 1).astype(np.int32)
+            noc = (ic[y[ok], x[ok]] - off[jo, 1] + c0[ok] - 1).astype(np.int32)
+            diff = (d2f[g] != nd2) | (orf[g] != nor) | (ocf[g] != noc)
+            if diff.any():
+                g = g[diff]
+                d2f[g], orf[g], ocf[g] = nd2[diff], nor[diff], noc[diff]
+                changed.append(g)
+                changed_win.append(pending[jo[diff]])
+            if ok.all():
                 break
-            # grow to the boxes the discs of the inexact cells need
-            br, bc = wr[bad] + r0, wc[bad] + c0
-            rad = np.sqrt(d2[wr[bad], wc[bad]]).astype(np.int64) + 2
-            r0, r1 = max(0, min(r0, int((br - rad).min()))), min(hp, max(r1, int((br + rad).max()) + 1))
-            c0, c1 = max(0, min(c0, int((bc - rad).min()))), min(wp, max(c1, int((bc + rad).max()) + 1))
-
-        # grid part of the window
-        g0, g1 = max(r0, 1), min(r1, hp - 1)
-        h0, h1 = max(c0, 1), min(c1, wp - 1)
-        sl = (slice(g0 - r0, g1 - r0), slice(h0 - c0, h1 - c0))
-        new_d2 = d2[sl]
-        new_or = (ir[sl] + (r0 - 1)).astype(np.int32)
-        new_oc = (ic[sl] + (c0 - 1)).astype(np.int32)
-        gs = (slice(g0 - 1, g1 - 1), slice(h0 - 1, h1 - 1))
-        old_d2, old_or, old_oc = self.dist2[gs], self.obst_r[gs], self.obst_c[gs]
-        diff = valid[sl] & ((old_d2 != new_d2) | (old_or != new_or) | (old_oc != new_oc))
-        n = int(np.count_nonzero(diff))
-        if n == 0:
-            return 0, area, None
-        np.copyto(old_d2, new_d2, where=diff)
-        np.copyto(old_or, new_or, where=diff)
-        np.copyto(old_oc, new_oc, where=diff)
-        dr = np.nonzero(diff.any(axis=1))[0]
-        dc = np.nonzero(diff.any(axis=0))[0]
-        cbox = (g0 - 1 + int(dr[0]), g0 + int(dr[-1]), h0 - 1 + int(dc[0]), h0 + int(dc[-1]))
-        # keep the tile maxima in step
-        t0, t1 = cbox[0] // _TILE, (cbox[1] - 1) // _TILE + 1
-        u0, u1 = cbox[2] // _TILE, (cbox[3] - 1) // _TILE + 1
-        self._tmax[t0:t1, u0:u1] = self._tile_max(t0, t1, u0, u1)
-        return n, area, cbox
+            # the other windows grow to the boxes their cells' discs need
+            bad = ~ok
+            bw, br, bc = jw[bad], pr[bad], pc[bad]
+            rad = np.sqrt(d2[bad]).astype(np.int64) + 2
+            gb = bx + np.array([-4, 4, -4, 4])          # at least a few cells more
+            np.minimum.at(gb[:, 0], bw, br - rad)
+            np.maximum.at(gb[:, 1], bw, br + rad + 1)
+            np.minimum.at(gb[:, 2], bw, bc - rad)
+            np.maximum.at(gb[:, 3], bw, bc + rad + 1)
+            np.clip(gb[:, :2], 0, hp, out=gb[:, :2])
+            np.clip(gb[:, 2:], 0, wp, out=gb[:, 2:])
+            again = np.unique(bw)
+            boxes[pending[again]] = gb[again]
+            todo = todo[bad]
+        if not changed:
+            return np.zeros(0, np.int64), np.zeros(0, np.int64), area
+        ch, ch_win = np.concatenate(changed), np.concatenate(changed_win)
+        # keep the tile maxima in step, per window's box of changed cells
+        for r0, r1, c0, c1 in _group_boxes(ch_win, ch // wgrid, ch % wgrid, len(boxes)).tolist():
+            if r0 < r1:
+                t0, t1, u0, u1 = r0 // _TILE, (r1 - 1) // _TILE + 1, c0 // _TILE, (c1 - 1) // _TILE + 1
+                self._tmax[t0:t1, u0:u1] = self._tile_max(t0, t1, u0, u1)
+        return ch, ch_win, area
 
     # ------------------------------------------------------- marks and GVD
-    def _remark(self, cbox: tuple[int, int, int, int]) -> tuple[int, tuple[int, int, int, int] | None]:
-        """Re-mark the cells within one of a changed box (``checkVoro``).
+    def _remark(self, cboxes: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Re-mark (``checkVoro``) the cells within one of the changed boxes.
 
-        Returns the number of changed marks and their grid box (None if none).
+        The boxes grown by one cell, each with one more cell of context, go
+        into one array, separated by an occupied cell, for one call of
+        :func:`~pyengine.topo.gvd.voronoi_marks` (obstacle coordinates are
+        shifted with their box, which the marks only use as differences).
+        Returns the flat indices of the changed marks, the box each came from,
+        and the grown boxes.
         """
         h, w = self.dist2.shape
-        r0, r1, c0, c1 = max(0, cbox[0] - 1), min(h, cbox[1] + 1), max(0, cbox[2] - 1), min(w, cbox[3] + 1)
-        q0, q1, p0, p1 = max(0, r0 - 1), min(h, r1 + 1), max(0, c0 - 1), min(w, c1 + 1)
-        ctx = (slice(q0, q1), slice(p0, p1))
-        dm = DistanceMap(self.dist2[ctx], self.obst_r[ctx] - q0, self.obst_c[ctx] - p0)
-        new = voronoi_marks(self._pad[1:-1, 1:-1][ctx], dm)[r0 - q0:r1 - q0, c0 - p0:c1 - p0]
-        old = self.marks[r0:r1, c0:c1]
-        diff = new != old
-        n = int(np.count_nonzero(diff))
-        if n == 0:
-            return 0, None
-        old[diff] = new[diff]
-        dr = np.nonzero(diff.any(axis=1))[0]
-        dc = np.nonzero(diff.any(axis=0))[0]
-        return n, (r0 + int(dr[0]), r0 + int(dr[-1]) + 1, c0 + int(dc[0]), c0 + int(dc[-1]) + 1)
+        if len(cboxes) == 0:
+            return np.zeros(0, np.int64), np.zeros(0, np.int64), cboxes
+        reg = np.stack([np.maximum(cboxes[:, 0] - 1, 0), np.minimum(cboxes[:, 1] + 1, h),
+                        np.maximum(cboxes[:, 2] - 1, 0), np.minimum(cboxes[:, 3] + 1, w)], axis=1)
+        ctx = np.stack([np.maximum(reg[:, 0] - 1, 0), np.minimum(reg[:, 1] + 1, h),
+                        np.maximum(reg[:, 2] - 1, 0), np.minimum(reg[:, 3] + 1, w)], axis=1)
+        sizes = np.stack([ctx[:, 1] - ctx[:, 0], ctx[:, 3] - ctx[:, 2]], axis=1)
+        off, shape = _pack(sizes, 1)
+        mfree = np.zeros(shape, bool)
+        md2 = np.zeros(shape, np.int64)
+        mor = np.zeros(shape, np.int32)
+        moc = np.zeros(shape, np.int32)
+        gid = np.full(shape, -1, np.int64)
+        wid = np.full(shape, -1, np.int64)
+        free = self._pad[1:-1, 1:-1]
+        for j, ((q0, q1, p0, p1), (r0, r1, c0, c1), (y, x)) in enumerate(
+                zip(ctx.tolist(), reg.tolist(), off.tolist())):
+            sl = (slice(y, y + q1 - q0), slice(x, x + p1 - p0))
+            mfree[sl] = free[q0:q1, p0:p1]
+            md2[sl] = self.dist2[q0:q1, p0:p1]
+            mor[sl] = self.obst_r[q0:q1, p0:p1] + (y - q0)
+            moc[sl] = self.obst_c[q0:q1, p0:p1] + (x - p0)
+            rs = (slice(y + r0 - q0, y + r1 - q0), slice(x + c0 - p0, x + c1 - p0))
+            gid[rs] = np.arange(r0, r1)[:, None] * w + np.arange(c0, c1)[None, :]
+            wid[rs] = j
+        new = voronoi_marks(mfree, DistanceMap(md2, mor, moc))
+        ys, xs = np.nonzero(gid >= 0)
+        g = gid[ys, xs]
+        nm = new[ys, xs]
+        mf = self.marks.reshape(-1)
+        diff = mf[g] != nm
+        g, nm, win = g[diff], nm[diff], wid[ys[diff], xs[diff]]
+        mf[g] = nm
+        g, first = np.unique(g, return_index=True)
+        return g, win[first], reg
 
-    def _rethin(self, old_marks: np.ndarray, boxes: list[tuple[int, int, int, int]]) -> int:
-        """Re-thin windows around the changed marks; returns the GVD cells changed."""
+    def _rethin(self, flipped: np.ndarray, boxes: np.ndarray) -> int:
+        """Re-thin windows around the changed marks; returns the GVD cells changed.
+
+        Each window is thinned with the old and with the new marks (all
+        windows in one array, far enough apart not to interact).  Where the two
+        differ, the new result is taken, provided those cells keep
+        ``_SKEL_GAP`` cells from the window's edge and from the cells where
+        thinning the cut-out old marks did not reproduce the stored GVD;
+        otherwise the window is enlarged and thinned again.  `flipped` are the
+        flat indices of the marks that changed (the old marks are the current
+        ones with those flipped).
+        """
         h, w = self.dist2.shape
-        old_gvd = self.gvd.copy()
         m = _SKEL_MARGIN
-        b = np.array(boxes, np.int64)
-        grown = np.stack([np.maximum(b[:, 0] - m, 0), np.minimum(b[:, 1] + m, h),
-                          np.maximum(b[:, 2] - m, 0), np.minimum(b[:, 3] + m, w)], axis=1)
-        windows, _ = _merge_boxes(grown)
-        done = []
-        for r0, r1, c0, c1 in windows.tolist():
-            while True:
-                sl = (slice(r0, r1), slice(c0, c1))
-                o, n = old_marks[sl], self.marks[sl]
-                so, sn = skeletonize(o), skeletonize(n)
-                cmask = (so != sn) | (o != n)
-                # the cut's artefacts, and the window's edge where it is not the grid's
-                art = so != old_gvd[sl]
-                art[:1, :] |= r0 > 0
-                art[-1:, :] |= r1 < h
-                art[:, :1] |= c0 > 0
-                art[:, -1:] |= c1 < w
-                if not (_dilate(cmask, _SKEL_GAP) & art).any():
-                    break
-                hh, ww = r1 - r0, c1 - c0
-                r0, r1 = max(0, r0 - hh // 2 - 1), min(h, r1 + hh // 2 + 1)
-                c0, c1 = max(0, c0 - ww // 2 - 1), min(w, c1 + ww // 2 + 1)
-            self.gvd[sl][cmask] = sn[cmask]
-            done.append((r0, r1, c0, c1))
-        d = np.array(done)
-        bb = (slice(d[:, 0].min(), d[:, 1].max()), slice(d[:, 2].min(), d[:, 3].max()))
-        return int(np.count_nonzero(old_gvd[bb] != self.gvd[bb]))
+        sep = _SKEL_GAP + 1
+        grown = np.stack([np.maximum(boxes[:, 0] - m, 0), np.minimum(boxes[:, 1] + m, h),
+                          np.maximum(boxes[:, 2] - m, 0), np.minimum(boxes[:, 3] + m, w)], axis=1)
+        pending, _ = _merge_boxes(grown)
+        mf = self.marks.reshape(-1)
+        gf = self.gvd.reshape(-1)
+        written, values = [], []
+        while len(pending):
+            sizes = np.stack([pending[:, 1] - pending[:, 0], pending[:, 3] - pending[:, 2]], axis=1)
+            off, shape = _pack(sizes, sep)
+            mo = np.zeros(shape, bool)
+            mn = np.zeros(shape, bool)
+            art = np.zeros(shape, bool)
+            gid = np.full(shape, -1, np.int64)
+            wid = np.full(shape, -1, np.int64)
+            for j, ((r0, r1, c0, c1), (y, x)) in enumerate(zip(pending.tolist(), off.tolist())):
+                sl = (slice(y, y + r1 - r0), slice(x, x + c1 - c0))
+                mn[sl] = self.marks[r0:r1, c0:c1]
+                art[sl] = self.gvd[r0:r1, c0:c1]          # not written before the end
+                gid[sl] = np.arange(r0, r1)[:, None] * w + np.arange(c0, c1)[None, :]
+                wid[sl] = j
+            mf[flipped] ^= True
+            for (r0, r1, c0, c1), (y, x) in zip(pending.tolist(), off.tolist()):
+                mo[y:y + r1 - r0, x:x + c1 - c0] = self.marks[r0:r1, c0:c1]
+            mf[flipped] ^= True
+            so, sn = skeletonize(mo), skeletonize(mn)
+            cm = (so != sn) | (mo != mn)
+            art ^= so                          # the cut's artefacts ...
+            for j, ((r0, r1, c0, c1), (y, x)) in enumerate(zip(pending.tolist(), off.tolist())):
+                hh, ww = r1 - r0, c1 - c0    # ... and the window's edge inside the grid
+                if r0 > 0:
+                    art[y, x:x + ww] = True
+                if r1 < h:
+                    art[y + hh - 1, x:x + ww] = True
+                if c0 > 0:
+                    art[y:y + hh, x] = True
+                if c1 < w:
+                    art[y:y + hh, x + ww - 1] = True
+            bad = _dilate(cm, _SKEL_GAP) & art
+            failed = np.unique(wid[bad])
+            failed = failed[failed >= 0]
+            ok = cm.copy()
+            if len(failed):
+                ok &= ~np.isin(wid, failed)
+            ys, xs = np.nonzero(ok)
+            written.append(gid[ys, xs])
+            values.append(sn[ys, xs])
+            if not len(failed):
+                break
+            fb = pending[failed]
+            hh, ww = fb[:, 1] - fb[:, 0], fb[:, 3] - fb[:, 2]
+            pending = np.stack([np.maximum(fb[:, 0] - hh // 2 - 1, 0), np.minimum(fb[:, 1] + hh // 2 + 1, h),
+                                np.maximum(fb[:, 2] - ww // 2 - 1, 0), np.minimum(fb[:, 3] + ww // 2 + 1, w)],
+                               axis=1)
+        g, first = np.unique(np.concatenate(written), return_index=True)
+        v = np.concatenate(values)[first]
+        n = int(np.count_nonzero(gf[g] != v))
+        gf[g] = v
+        return n

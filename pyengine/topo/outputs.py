@@ -1,0 +1,321 @@
+"""What a segmentation is written as: label image, GeoJSON, graph, facts, picture.
+
+- :func:`room_polygons`: each room as a shapely (Multi)Polygon in map
+  coordinates (metres), from the raster by contour tracing;
+- :func:`to_geojson`: those polygons as a GeoJSON FeatureCollection;
+- :func:`room_graph`: the room adjacency graph (networkx), each edge with
+  the doorway point between the two rooms;
+- :func:`load_into_kb`: the rooms and doorways as Prolog facts (``topo.pl``);
+- :func:`stage_picture`: the five maps side by side (figures 6.3 to 6.11);
+- :func:`write_outputs`: all of it into a directory.
+"""
+from __future__ import annotations
+
+import json
+import logging
+import os
+from pathlib import Path
+from typing import Any
+
+import networkx as nx
+import numpy as np
+from scipy import ndimage
+from shapely import MultiPolygon, Polygon
+from shapely.geometry import mapping
+from skimage.measure import find_contours
+
+from .grid import OccupancyGrid
+from .pipeline import Segmentation
+
+__all__ = ["room_polygons", "to_geojson", "room_graph", "load_into_kb", "stage_picture",
+           "write_label_image", "write_outputs", "palette"]
+
+log = logging.getLogger(__name__)
+
+
+def _to_world(grid: OccupancyGrid, rows: np.ndarray, cols: np.ndarray) -> np.ndarray:
+    """Map coordinates of (fractional) cell coordinates, cell centres at integers."""
+    h = grid.shape[0]
+    lx = (cols + 0.5) * grid.resolution
+    ly = (h - rows - 0.5) * grid.resolution
+    x0, y0, yaw = grid.origin
+    c, s = np.cos(yaw), np.sin(yaw)
+    return np.stack([x0 + c * lx - s * ly, y0 + s * lx + c * ly], axis=1)
+
+
+def _mask_polygon(mask: np.ndarray, offset: tuple[int, int], grid: OccupancyGrid,
+                  tolerance: float) -> MultiPolygon | Polygon | None:
+    padded = np.pad(mask, 1).astype(np.uint8)
+    geom: Polygon | MultiPolygon | None = None
+    rings = []
+    for contour in find_contours(padded, 0.5):
+        if len(contour) < 4:
+            continue
+        rows = contour[:, 0] - 1 + offset[0]
+        cols = contour[:, 1] - 1 + offset[1]
+        ring = Polygon(_to_world(grid, rows, cols))
+        if not ring.is_valid:
+            ring = ring.buffer(0)
+        if ring.area > 0:
+            rings.append(ring)
+    # shells and holes alternate in nesting: the largest first
+    for ring in sorted(rings, key=lambda g: -g.area):
+        if geom is not None and geom.contains(ring.representative_point()) and geom.covers(ring.buffer(-1e-9)):
+            geom = geom.difference(ring)
+        else:
+            geom = ring if geom is None else geom.union(ring)
+    if geom is None or geom.is_empty:
+        return None
+    return geom.simplify(tolerance * grid.resolution, preserve_topology=True)
+
+
+def room_polygons(seg: Segmentation, *, tolerance: float = 0.5,
+                  labels: np.ndarray | None = None) -> dict[int, Polygon | MultiPolygon]:
+    """Each room (or region, given stage-4 ``labels``) as a polygon in metres.
+
+    ``tolerance`` is the simplification tolerance in cells.
+    """
+    lab = seg.rooms.labels if labels is None else labels
+    out: dict[int, Polygon | MultiPolygon] = {}
+    for i, sl in enumerate(ndimage.find_objects(lab), start=1):
+        if sl is None:
+            continue
+        geom = _mask_polygon(lab[sl] == i, (sl[0].start, sl[1].start), seg.grid, tolerance)
+        if geom is not None:
+            out[i] = geom
+    return out
+
+
+def _doorways_between_rooms(seg: Segmentation) -> dict[tuple[int, int], tuple[float, float, float]]:
+    """For each pair of connected rooms, the narrowest doorway: (row, col, width in cells)."""
+    room_of = seg.rooms.room_of_region()
+    best: dict[tuple[int, int], tuple[float, float, float]] = {}
+    for door in seg.regions.doors:
+        a, b = (room_of.get(r) for r in door.regions)
+        if a is None or b is None or a == b:
+            continue
+        key = (min(a, b), max(a, b))
+        width = door.point.width
+        if key not in best or width < best[key][2]:
+            best[key] = (float(door.point.row), float(door.point.col), width)
+    return best
+
+
+def room_graph(seg: Segmentation, polygons: dict[int, Any] | None = None) -> nx.Graph:
+    """The room adjacency graph.
+
+    Nodes are room ids with ``name``, ``area`` (m^2) and ``centroid`` (x, y);
+    an edge joins rooms that touch, with ``door`` = (x, y) of the doorway
+    between them, ``width`` in metres, and ``border`` (cells of shared
+    border) for rooms that touch without a doorway line.
+    """
+    grid = seg.grid
+    lab = seg.rooms.labels
+    g = nx.Graph()
+    ids = list(seg.rooms.names)
+    areas = np.bincount(lab.ravel(), minlength=max(ids, default=0) + 1)
+    centres = ndimage.center_of_mass(np.ones_like(lab), lab, ids) if ids else []
+    for room, (r, c) in zip(ids, centres):
+        x, y = _to_world(grid, np.array([r]), np.array([c]))[0]
+        g.add_node(room, name=seg.rooms.names[room],
+                   area=float(areas[room] * grid.resolution ** 2),
+                   centroid=(float(x), float(y)))
+    doorways = _doorways_between_rooms(seg)
+    room_of = seg.rooms.room_of_region()
+    borders: dict[tuple[int, int], int] = {}
+    for (ra, rb), n in seg.regions.adjacency().items():
+        a, b = room_of.get(ra), room_of.get(rb)
+        if a is None or b is None or a == b:
+            continue
+        key = (min(a, b), max(a, b))
+        borders[key] = borders.get(key, 0) + n
+    for key, border in borders.items():
+        if key in doorways:
+            r, c, width = doorways[key]
+        else:
+            both = _border_cells(lab, *key)
+            r, c = (float(v) for v in both.mean(axis=0))
+            width = float(np.sqrt(len(both)))
+        x, y = _to_world(grid, np.array([r]), np.array([c]))[0]
+        g.add_edge(*key, door=(float(x), float(y)), width=float(width * grid.resolution),
+                   border=int(border))
+    return g
+
+
+def _border_cells(lab: np.ndarray, a: int, b: int) -> np.ndarray:
+    ma, mb = lab == a, lab == b
+    near = ma & ndimage.binary_dilation(mb, np.ones((3, 3), bool))
+    cells = np.argwhere(near)
+    return cells if len(cells) else np.argwhere(ma)[:1]
+
+
+def to_geojson(seg: Segmentation, polygons: dict[int, Any] | None = None) -> dict[str, Any]:
+    """The rooms as a GeoJSON FeatureCollection in map coordinates (metres)."""
+    polygons = room_polygons(seg) if polygons is None else polygons
+    features = []
+    for room, geom in sorted(polygons.items()):
+        features.append({
+            "type": "Feature",
+            "id": room,
+            "properties": {"room": room, "name": seg.rooms.names[room],
+                           "area_m2": round(float(geom.area), 4),
+                           "regions": seg.rooms.members.get(room, [])},
+            "geometry": mapping(geom),
+        })
+    return {"type": "FeatureCollection", "features": features,
+            "properties": {"resolution": seg.grid.resolution, "origin": list(seg.grid.origin),
+                           "source": seg.grid.source}}
+
+
+def _rings(geom: Polygon | MultiPolygon) -> list[list[list[tuple[float, float]]]]:
+    polys = list(geom.geoms) if isinstance(geom, MultiPolygon) else [geom]
+    out = []
+    for p in polys:
+        rings = [list(p.exterior.coords)[:-1]] + [list(i.coords)[:-1] for i in p.interiors]
+        out.append([[(float(x), float(y)) for x, y in ring] for ring in rings if len(ring) >= 3])
+    return [p for p in out if p]
+
+
+def load_into_kb(seg: Segmentation, polygons: dict[int, Any] | None = None,
+                 graph: nx.Graph | None = None) -> int:
+    """Replace the map facts of the open knowledge base with ``seg``'s rooms.
+
+    Returns the number of rooms loaded.  The knowledge base must be open
+    (:class:`pyengine.kb.KnowledgeBase`); the facts persist with it.
+    """
+    from ..bridge import query_once
+    from ..frames.terms import Compound, to_prolog
+
+    polygons = room_polygons(seg) if polygons is None else polygons
+    graph = room_graph(seg, polygons) if graph is None else graph
+    rooms = []
+    for room, geom in sorted(polygons.items()):
+        rings = [[[Compound("-", (x, y)) for x, y in ring] for ring in poly] for poly in _rings(geom)]
+        rooms.append(Compound("room", (room, seg.rooms.names[room], float(geom.area), rings)))
+    doors = [Compound("door", (a, b, d["door"][0], d["door"][1], d["width"]))
+             for a, b, d in graph.edges(data=True) if a in polygons and b in polygons]
+    query_once("pyterm:py_decode(R0, _R), pyterm:py_decode(D0, _D), "
+               "journal:journal_transaction(( topo:topo_clear, "
+               "forall(member(room(_I, _N, _A, _P), _R), topo:topo_add_region(_I, _N, _A, _P)), "
+               "forall(member(door(_A1, _A2, _X, _Y, _W), _D), "
+               "topo:topo_add_door(_A1, _A2, _X, _Y, _W)) ))",
+               R0=to_prolog(rooms), D0=to_prolog(doors))
+    return len(rooms)
+
+
+def palette(n: int, seed: int = 7) -> np.ndarray:
+    """``n + 1`` distinct light colours, index 0 dark grey."""
+    rng = np.random.default_rng(seed)
+    pal = rng.integers(90, 250, (n + 1, 3)).astype(np.uint8)
+    pal[0] = (40, 40, 40)
+    return pal
+
+
+def stage_picture(seg: Segmentation) -> np.ndarray:
+    """The five stages side by side as an RGB image (figures 6.3 to 6.11).
+
+    Raw map; cleaned map; GVD with critical points; regions; merged rooms.
+    """
+    from skimage.draw import disk, line
+
+    grid = seg.grid
+    h, w = grid.shape
+    raw = np.full((h, w, 3), 0, np.uint8)
+    raw[grid.free] = 255
+    raw[grid.unknown] = 180
+    cleaned = np.where(seg.free[..., None], 255, 0).astype(np.uint8).repeat(3, 2)
+    gvd_img = cleaned.copy()
+    gvd_img[seg.free] = (235, 235, 235)
+    gvd_img[seg.gvd] = (200, 30, 30)
+    thick = max(1, min(h, w) // 300)
+    for p in seg.critical:
+        for end in p.ends:
+            rr, cc = line(p.row, p.col, int(end[0]), int(end[1]))
+            ok = (rr >= 0) & (rr < h) & (cc >= 0) & (cc < w)
+            gvd_img[rr[ok], cc[ok]] = (30, 60, 220)
+        rr, cc = disk((p.row, p.col), 1 + thick, shape=(h, w))
+        gvd_img[rr, cc] = (30, 60, 220)
+    regions = palette(seg.regions.count, 3)[seg.regions.labels]
+    rooms = palette(seg.rooms.count, 11)[seg.rooms.labels]
+    for img in (regions, rooms):
+        img[~seg.free] = 0
+    gap = np.full((h, max(4, w // 60), 3), 255, np.uint8)
+    return np.concatenate([raw, gap, cleaned, gap, gvd_img, gap, regions, gap, rooms], axis=1)
+
+
+def write_label_image(labels: np.ndarray, path: str | os.PathLike[str]) -> None:
+    """Write a label image as a 16-bit PNG (room ids, 0 = none)."""
+    from PIL import Image
+
+    if labels.max(initial=0) > 65535:
+        raise ValueError("more than 65535 labels do not fit a 16-bit PNG")
+    Image.fromarray(labels.astype(np.uint16)).save(path)
+
+
+def write_outputs(seg: Segmentation, out: str | os.PathLike[str], *, picture: bool = True) -> dict[str, Path]:
+    """Write every output of ``seg`` into the directory ``out``.
+
+    Files: ``rooms.png`` (16-bit room ids), ``regions.png`` (16-bit stage-4
+    region ids), ``rooms.geojson``, ``graph.json`` (networkx node-link),
+    ``rooms.pl`` (the Prolog facts, loadable with consult/1), ``stages.png``
+    (the five maps) and ``summary.json``.
+    """
+    from PIL import Image
+
+    d = Path(out)
+    d.mkdir(parents=True, exist_ok=True)
+    polygons = room_polygons(seg)
+    graph = room_graph(seg, polygons)
+    files = {"rooms": d / "rooms.png", "regions": d / "regions.png",
+             "geojson": d / "rooms.geojson", "graph": d / "graph.json",
+             "facts": d / "rooms.pl", "summary": d / "summary.json"}
+    write_label_image(seg.rooms.labels, files["rooms"])
+    write_label_image(seg.regions.labels, files["regions"])
+    files["geojson"].write_text(json.dumps(to_geojson(seg, polygons)))
+    files["graph"].write_text(json.dumps(nx.node_link_data(graph, edges="edges")))
+    files["facts"].write_text(_facts_text(seg, polygons, graph))
+    if picture:
+        files["stages"] = d / "stages.png"
+        Image.fromarray(stage_picture(seg)).save(files["stages"])
+    summary = {"map": seg.grid.source, "shape": list(seg.grid.shape),
+               "resolution": seg.grid.resolution, "merge": seg.merge,
+               "critical_points": len(seg.critical), "regions": seg.regions.count,
+               "rooms": {str(k): v for k, v in seg.rooms.names.items()},
+               "regions": _region_summary(seg),
+               "seconds": {k: round(v, 4) for k, v in seg.seconds.items()}}
+    files["summary"].write_text(json.dumps(summary, indent=2))
+    return files
+
+
+def _region_summary(seg: Segmentation) -> list[dict[str, Any]]:
+    """Stage-4 regions with centre and area, for a person writing a label file."""
+    lab = seg.regions.labels
+    ids = list(range(1, seg.regions.count + 1))
+    if not ids:
+        return []
+    centres = ndimage.center_of_mass(np.ones_like(lab), lab, ids)
+    room_of = seg.rooms.room_of_region()
+    out = []
+    for i, (r, c) in zip(ids, centres):
+        x, y = _to_world(seg.grid, np.array([r]), np.array([c]))[0]
+        out.append({"region": i, "room": room_of.get(i), "x": round(float(x), 3),
+                    "y": round(float(y), 3), "row": int(round(r)), "col": int(round(c)),
+                    "area_m2": round(float(seg.regions.areas[i] * seg.grid.resolution ** 2), 3)})
+    return out
+
+
+def _facts_text(seg: Segmentation, polygons: dict[int, Any], graph: nx.Graph) -> str:
+    from ..frames.terms import format_term
+
+    lines = ["% Rooms of " + str(seg.grid.source or "a map") + ", as written by pyengine.topo.",
+             "% region(Id, Name, AreaM2, Polygons): polygons are lists of rings of X-Y (metres).",
+             "% door(Room1, Room2, X, Y, WidthM).", ""]
+    for room, geom in sorted(polygons.items()):
+        rings = "[" + ",".join(
+            "[" + ",".join("[" + ",".join(f"{x:.3f}-{y:.3f}" for x, y in ring) + "]" for ring in poly) + "]"
+            for poly in _rings(geom)) + "]"
+        lines.append(f"region({room}, {format_term(seg.rooms.names[room])}, {geom.area:.3f}, {rings}).")
+    for a, b, data in sorted(graph.edges(data=True)):
+        x, y = data["door"]
+        lines.append(f"door({a}, {b}, {x:.3f}, {y:.3f}, {data['width']:.3f}).")
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,350 @@
+"""Topological mapping: map input, the five stages, outputs, evaluation, CLI."""
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from pyengine.topo.clean import clean_grid, seal_gaps
+from pyengine.topo.critical import critical_points, gvd_chains
+from pyengine.topo.evaluate import ground_truth_rooms, score
+from pyengine.topo.grid import FREE, OCCUPIED, UNKNOWN, MapError, OccupancyGrid, load_map
+from pyengine.topo.gvd import distance_map, gvd
+from pyengine.topo.merge import merge_regions, read_label_file
+from pyengine.topo.outputs import (load_into_kb, room_graph, room_polygons, to_geojson,
+                                   write_outputs)
+from pyengine.topo.pipeline import segment
+from pyengine.topo.regions import build_regions, circles_respect_doorways
+from pyengine.topo.synth import generate_floor_plan
+
+BENCHMARK = Path(__file__).resolve().parents[2] / "shared" / "maps" / "bormann"
+
+
+def text(path: Path, content: str) -> Path:
+    path.write_text(content)
+    return path
+
+
+def write_png(path: Path, grey: np.ndarray) -> Path:
+    Image.fromarray(grey.astype(np.uint8)).save(path)
+    return path
+
+
+# -- map input -------------------------------------------------------------
+
+def test_plain_image_convention(tmp_path: Path) -> None:
+    grey = np.array([[255, 250, 249, 205, 0, 178]] * 2, np.uint8)
+    g = load_map(write_png(tmp_path / "m.png", grey))
+    assert g.cells[0].tolist() == [FREE, FREE, OCCUPIED, UNKNOWN, OCCUPIED, OCCUPIED]
+
+
+def test_ros_yaml_honours_thresholds_negate_and_origin(tmp_path: Path) -> None:
+    grey = np.array([[0, 100, 200, 254]], np.uint8)
+    write_png(tmp_path / "m.pgm", grey)
+    (tmp_path / "m.yaml").write_text("image: m.pgm\nresolution: 0.1\norigin: [1.0, 2.0, 0.0]\n"
+                                     "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n")
+    g = load_map(tmp_path / "m.yaml")
+    # p = (255 - v) / 255: 1.0 occupied, 0.61 unknown, 0.22 unknown, 0.004 free
+    assert g.cells[0].tolist() == [OCCUPIED, UNKNOWN, UNKNOWN, FREE]
+    assert g.resolution == 0.1 and g.origin == (1.0, 2.0, 0.0)
+    assert g.cell_to_world(0, 0) == pytest.approx((1.05, 2.05))
+    (tmp_path / "n.yaml").write_text("image: m.pgm\nresolution: 0.1\norigin: [0, 0, 0]\nnegate: 1\n")
+    assert load_map(tmp_path / "n.yaml").cells[0].tolist() == [FREE, UNKNOWN, OCCUPIED, OCCUPIED]
+
+
+def test_world_and_cell_coordinates_round_trip() -> None:
+    g = OccupancyGrid(np.zeros((50, 80), np.uint8), resolution=0.05, origin=(-3.0, 4.0, 0.3))
+    for r, c in [(0, 0), (49, 79), (10, 33)]:
+        assert g.world_to_cell(*g.cell_to_world(r, c)) == (r, c)
+
+
+@pytest.mark.parametrize("make, problem", [
+    (lambda d: d / "missing.png", "no such file"),
+    (lambda d: text(d / "t.png", "not an image"), "not an image"),
+    (lambda d: write_png(d / "u.png", np.full((20, 20), 205)), "every cell is unknown"),
+    (lambda d: write_png(d / "o.png", np.zeros((20, 20))), "no free space"),
+    (lambda d: text(d / "y.yaml", "image: nothere.pgm\nresolution: 0.05\n"),
+     "nothere.pgm, which does not exist"),
+    (lambda d: text(d / "b.yaml", "image: [unclosed\n"), "not valid YAML"),
+    (lambda d: text(d / "r.yaml", "image: x.pgm\n"), "no 'resolution'"),
+])
+def test_bad_maps_raise_one_clear_error(tmp_path: Path, make, problem: str) -> None:
+    path = make(tmp_path)
+    with pytest.raises(MapError, match=problem) as info:
+        load_map(path)
+    assert str(path) in str(info.value)
+
+
+def test_empty_grid_is_refused() -> None:
+    with pytest.raises(MapError, match="empty"):
+        segment(OccupancyGrid(np.zeros((0, 0), np.uint8)))
+
+
+# -- stages ----------------------------------------------------------------
+
+def test_unknown_touching_occupied_becomes_occupied_and_lone_unknown_free() -> None:
+    cells = np.full((7, 7), FREE, np.uint8)
+    cells[0, :] = OCCUPIED
+    cells[1, 3] = UNKNOWN          # touches the wall
+    cells[4, 4] = UNKNOWN          # surrounded by free cells
+    free = clean_grid(cells, min_free=0)
+    assert not free[1, 3] and free[4, 4]
+
+
+def test_unknown_outside_is_not_flooded_into_free_space() -> None:
+    plan = generate_floor_plan(2, unknown_outside=True)
+    free = clean_grid(plan.grid.cells)
+    assert not free[plan.grid.unknown].any()
+
+
+def test_seal_closes_one_cell_wall_gaps() -> None:
+    free = np.ones((20, 21), bool)
+    free[:, 10] = False
+    free[5, 10] = True                         # a one-cell hole in the wall
+    assert not seal_gaps(free)[5, 10]
+
+
+def test_gvd_lies_in_free_space_and_centres_a_corridor() -> None:
+    free = np.zeros((11, 60), bool)
+    free[1:10, 1:59] = True
+    d = distance_map(free)
+    skel = gvd(free, d)
+    assert not skel[~free].any()
+    assert skel[5, 10:50].all()
+    assert int(d.dist2[5, 30]) == 25
+
+
+def test_distance_map_is_exact() -> None:
+    from scipy import ndimage
+
+    plan = generate_floor_plan(5, clutter=0.2)
+    free = clean_grid(plan.grid.cells)
+    d = distance_map(free)
+    ref = ndimage.distance_transform_edt(np.pad(free, 1))[1:-1, 1:-1]
+    assert np.array_equal(d.dist2, np.rint(ref ** 2).astype(np.int64))
+
+
+def test_door_is_a_critical_point_and_an_empty_corridor_has_none_inside() -> None:
+    free = np.zeros((41, 121), bool)
+    free[1:40, 1:40] = True
+    free[1:40, 41:120] = True
+    free[17:24, 40] = True
+    d = distance_map(free)
+    cps = critical_points(gvd(free, d), d)
+    assert [(p.row, p.col) for p in cps] == [(20, 40)]
+    corridor = np.zeros((15, 200), bool)
+    corridor[1:14, 1:199] = True
+    d = distance_map(corridor)
+    inside = [p for p in critical_points(gvd(corridor, d), d) if 20 < p.col < 180]
+    assert inside == []
+
+
+def test_chains_cover_the_skeleton() -> None:
+    plan = generate_floor_plan(1)
+    free = clean_grid(plan.grid.cells)
+    skel = gvd(free)
+    covered = np.zeros_like(skel)
+    for ch in gvd_chains(skel):
+        covered[ch.cells[:, 0], ch.cells[:, 1]] = True
+    assert covered[skel].mean() > 0.97
+
+
+def test_regions_cover_free_space_and_respect_algorithm_12() -> None:
+    plan = generate_floor_plan(4)
+    seg = segment(plan.grid, merge="none")
+    assert np.array_equal(seg.regions.labels > 0, seg.free)
+    assert np.array_equal(seg.rooms.labels > 0, seg.free)
+    assert circles_respect_doorways(seg.regions, np.argwhere(seg.gvd), seg.distance.dist)
+
+
+def test_merge_none_keeps_the_regions() -> None:
+    plan = generate_floor_plan(6)
+    seg = segment(plan.grid, merge="none")
+    assert seg.rooms.count == seg.regions.count
+
+
+def test_merge_unions_only_touching_regions_with_one_label() -> None:
+    lab = np.array([[1, 1, 2, 2, 3, 3, 4]], np.int32)
+    rooms = merge_regions(lab, {1: "a", 2: "a", 3: "b", 4: "a"}, {(1, 2): 1, (2, 3): 1, (3, 4): 1})
+    assert rooms.labels.tolist() == [[1, 1, 1, 1, 2, 2, 3]]
+    assert rooms.names == {1: "a", 2: "b", 3: "a_2"}
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_auto_merge_finds_the_rooms_of_synthetic_plans(seed: int) -> None:
+    plan = generate_floor_plan(seed)
+    s = score(segment(plan.grid).rooms.labels, plan.rooms)
+    assert s.precision >= 0.95 and s.recall >= 0.95
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_oracle_merge_on_synthetic_plans(seed: int) -> None:
+    plan = generate_floor_plan(seed, clutter=0.1)
+    s = score(segment(plan.grid, merge="oracle", ground_truth=plan.rooms).rooms.labels, plan.rooms)
+    assert s.precision >= 0.97 and s.recall >= 0.9
+
+
+def test_labels_from_objects_name_the_rooms() -> None:
+    plan = generate_floor_plan(3)
+    objects = [(o.cls, o.cell) for o in plan.objects]
+    seg = segment(plan.grid, merge="objects", objects=objects)
+    kitchen = [o for o in plan.objects if o.cls == "fridge"][0]
+    room = seg.rooms.labels[kitchen.cell]
+    assert seg.rooms.names[room] == "kitchen"
+
+
+def test_label_file(tmp_path: Path) -> None:
+    plan = generate_floor_plan(0)
+    first = segment(plan.grid, merge="none")
+    names = {i: "all" for i in range(1, first.regions.count + 1)}
+    (tmp_path / "labels.json").write_text(json.dumps({str(k): v for k, v in names.items()}))
+    seg = segment(plan.grid, merge="labels", labels=read_label_file(tmp_path / "labels.json"))
+    assert seg.rooms.count == 1 and seg.rooms.names == {1: "all"}
+    (tmp_path / "bad.json").write_text('{"one": "kitchen"}')
+    with pytest.raises(MapError, match="region id 'one' is not a number"):
+        read_label_file(tmp_path / "bad.json")
+
+
+# -- outputs ---------------------------------------------------------------
+
+def test_polygons_match_the_rooms_in_map_coordinates() -> None:
+    plan = generate_floor_plan(7)
+    seg = segment(plan.grid)
+    polys = room_polygons(seg)
+    res2 = seg.grid.resolution ** 2
+    for room, geom in polys.items():
+        cells = int((seg.rooms.labels == room).sum())
+        assert geom.area == pytest.approx(cells * res2, rel=0.08)
+    gj = to_geojson(seg, polys)
+    assert gj["type"] == "FeatureCollection" and len(gj["features"]) == seg.rooms.count
+
+
+def test_graph_has_a_doorway_on_every_edge() -> None:
+    plan = generate_floor_plan(8)
+    seg = segment(plan.grid)
+    g = room_graph(seg)
+    assert g.number_of_nodes() == seg.rooms.count
+    import networkx as nx
+    assert nx.is_connected(g)
+    h, w = seg.grid.shape
+    for _, _, data in g.edges(data=True):
+        x, y = data["door"]
+        r, c = seg.grid.world_to_cell(x, y)
+        assert 0 <= r < h and 0 <= c < w and data["width"] > 0
+
+
+def test_prolog_facts_ground_objects_to_their_rooms(kb) -> None:
+    from pyengine.bridge import query_once
+
+    plan = generate_floor_plan(3)
+    seg = segment(plan.grid)
+    assert load_into_kb(seg) == seg.rooms.count
+    for o in plan.objects:
+        x, y = plan.grid.cell_to_world(*o.cell)
+        answer = query_once("topo:topo_region_at(X, Y, R)", X=x, Y=y)
+        assert answer is not None and answer["R"] == seg.rooms.labels[o.cell]
+
+
+def test_write_outputs(tmp_path: Path) -> None:
+    plan = generate_floor_plan(0)
+    seg = segment(plan.grid)
+    files = write_outputs(seg, tmp_path)
+    rooms = np.asarray(Image.open(files["rooms"]))
+    assert np.array_equal(rooms, seg.rooms.labels)
+    summary = json.loads(files["summary"].read_text())
+    assert len(summary["regions"]) == seg.regions.count
+    stages = Image.open(files["stages"])
+    assert stages.size[1] == seg.grid.shape[0] and stages.size[0] > 5 * seg.grid.shape[1]
+    facts = files["facts"].read_text().splitlines()
+    assert sum(line.startswith("region(") for line in facts) == seg.rooms.count
+
+
+# -- evaluation ------------------------------------------------------------
+
+def test_protocol_ignores_small_segments_and_rooms() -> None:
+    gt = np.zeros((30, 30), np.int32)
+    gt[:, :15] = 1
+    gt[:, 15:] = 2
+    gt[0:5, 0:5] = 3                          # 25 px: not a room
+    seg = gt.copy()
+    seg[20:30, 20:30] = 9                     # 100 px: not a segment
+    s = score(seg, gt)
+    assert s.rooms == 2 and s.segments == 2
+
+
+def test_ground_truth_rooms_are_8_connected_over_250() -> None:
+    grey = np.zeros((30, 30), np.uint8)
+    grey[1:15, 1:15] = 255
+    grey[15:29, 15:29] = 251                  # touches the first diagonally
+    grey[20:29, 1:10] = 250                   # not > 250
+    assert ground_truth_rooms(grey).max() == 1
+
+
+@pytest.mark.skipif(not BENCHMARK.is_dir(), reason="benchmark maps not present")
+def test_benchmark_figures_hold() -> None:
+    from pyengine.topo.commands import evaluate_folder
+
+    auto = evaluate_folder(BENCHMARK, "auto")["mean"]
+    assert auto["plain"]["precision"] >= 0.96 and auto["plain"]["recall"] >= 0.95
+    assert auto["furnished"]["precision"] >= 0.95 and auto["furnished"]["recall"] >= 0.88
+    oracle = evaluate_folder(BENCHMARK, "oracle")["mean"]
+    assert oracle["plain"]["precision"] >= 0.98 and oracle["plain"]["recall"] >= 0.96
+
+
+# -- command line ----------------------------------------------------------
+
+def run(*args: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, "-m", "pyengine", *args],
+                          capture_output=True, text=True, timeout=600)
+
+
+def test_cli_segment_writes_outputs_and_memory(tmp_path: Path) -> None:
+    from pyengine.topo.synth import save_floor_plan
+
+    files = save_floor_plan(generate_floor_plan(2), tmp_path, "plan")
+    proc = run("topo", "segment", str(files["yaml"]), "--out", str(tmp_path / "out"),
+               "--memory", str(tmp_path / "mem"))
+    assert proc.returncode == 0, proc.stderr
+    for name in ("rooms.png", "regions.png", "rooms.geojson", "graph.json", "rooms.pl", "stages.png"):
+        assert (tmp_path / "out" / name).is_file()
+    assert "rooms stored" in proc.stdout
+
+
+def test_cli_eval_prints_the_protocol_json(tmp_path: Path) -> None:
+    from pyengine.topo.synth import save_floor_plan
+
+    for seed in (1, 2):
+        save_floor_plan(generate_floor_plan(seed, clutter=0.1), tmp_path, f"plan{seed}")
+    proc = run("topo", "eval", str(tmp_path), "--merge", "oracle", "--json")
+    assert proc.returncode == 0, proc.stderr
+    out = json.loads(proc.stdout)
+    assert {m["variant"] for m in out["maps"]} == {"plain", "furnished"}
+    assert set(out["maps"][0]) == {"map", "variant", "precision", "recall", "precision_pooled",
+                                   "recall_pooled", "seconds"}
+    assert set(out["mean"]) == {"plain", "furnished"}
+
+
+@pytest.mark.parametrize("setup, needle", [
+    (lambda d: d / "none.png", "no such file"),
+    (lambda d: text(d / "t.png", "text"), "not an image"),
+    (lambda d: write_png(d / "e.png", np.full((8, 8), 205)), "every cell is unknown"),
+    (lambda d: write_png(d / "o.png", np.zeros((8, 8))), "no free space"),
+    (lambda d: text(d / "y.yaml", "image: gone.png\nresolution: 0.05\n"),
+     "gone.png, which does not exist"),
+])
+def test_cli_bad_map_is_one_line_exit_2(tmp_path: Path, setup, needle: str) -> None:
+    path = setup(tmp_path)
+    proc = run("topo", "segment", str(path), "--out", str(tmp_path / "out"))
+    assert proc.returncode == 2
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and needle in lines[0] and "Traceback" not in proc.stderr
+
+
+def test_cli_eval_bad_folder(tmp_path: Path) -> None:
+    proc = run("topo", "eval", str(tmp_path), "--json")
+    assert proc.returncode == 2 and "ground truth" in proc.stderr
