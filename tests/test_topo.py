@@ -259,7 +259,7 @@ def test_write_outputs(tmp_path: Path) -> None:
     summary = json.loads(files["summary"].read_text())
     assert len(summary["regions"]) == seg.regions.count
     stages = Image.open(files["stages"])
-    assert stages.size[1] == seg.grid.shape[0] and stages.size[0] > 5 * seg.grid.shape[1]
+    assert stages.size[1] <= seg.grid.shape[0] and stages.size[0] > 4 * stages.size[1]
     facts = files["facts"].read_text().splitlines()
     assert sum(line.startswith("region(") for line in facts) == seg.rooms.count
 

@@ -211,10 +211,11 @@ def palette(n: int, seed: int = 7) -> np.ndarray:
     return pal
 
 
-def stage_picture(seg: Segmentation) -> np.ndarray:
+def stage_picture(seg: Segmentation, *, crop: bool = True) -> np.ndarray:
     """The five stages side by side as an RGB image (figures 6.3 to 6.11).
 
     Raw map; cleaned map; GVD with critical points; regions; merged rooms.
+    With ``crop`` every panel shows only the free space's bounding box.
     """
     from skimage.draw import disk, line
 
@@ -239,8 +240,18 @@ def stage_picture(seg: Segmentation) -> np.ndarray:
     rooms = palette(seg.rooms.count, 11)[seg.rooms.labels]
     for img in (regions, rooms):
         img[~seg.free] = 0
-    gap = np.full((h, max(4, w // 60), 3), 255, np.uint8)
-    return np.concatenate([raw, gap, cleaned, gap, gvd_img, gap, regions, gap, rooms], axis=1)
+    panels = [raw, cleaned, gvd_img, regions, rooms]
+    if crop and seg.free.any():
+        rows, cols = np.nonzero(seg.free)
+        m = max(4, min(h, w) // 50)
+        r0, r1 = max(0, rows.min() - m), min(h, rows.max() + m + 1)
+        c0, c1 = max(0, cols.min() - m), min(w, cols.max() + m + 1)
+        panels = [p[r0:r1, c0:c1] for p in panels]
+    gap = np.full((panels[0].shape[0], max(4, panels[0].shape[1] // 60), 3), 255, np.uint8)
+    out = [panels[0]]
+    for p in panels[1:]:
+        out += [gap, p]
+    return np.concatenate(out, axis=1)
 
 
 def write_label_image(labels: np.ndarray, path: str | os.PathLike[str]) -> None:
