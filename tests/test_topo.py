@@ -63,7 +63,7 @@ def test_world_and_cell_coordinates_round_trip() -> None:
         assert g.world_to_cell(*g.cell_to_world(r, c)) == (r, c)
 
 
-@pytest.mark.parametrize("make, problem", [
+BAD_MAPS = [
     (lambda d: d / "missing.png", "no such file"),
     (lambda d: text(d / "t.png", "not an image"), "not an image"),
     (lambda d: write_png(d / "u.png", np.full((20, 20), 205)), "every cell is unknown"),
@@ -72,7 +72,10 @@ def test_world_and_cell_coordinates_round_trip() -> None:
      "nothere.pgm, which does not exist"),
     (lambda d: text(d / "b.yaml", "image: [unclosed\n"), "not valid YAML"),
     (lambda d: text(d / "r.yaml", "image: x.pgm\n"), "no 'resolution'"),
-])
+]
+
+
+@pytest.mark.parametrize("make, problem", BAD_MAPS)
 def test_bad_maps_raise_one_clear_error(tmp_path: Path, make, problem: str) -> None:
     path = make(tmp_path)
     with pytest.raises(MapError, match=problem) as info:
@@ -329,14 +332,7 @@ def test_cli_eval_prints_the_protocol_json(tmp_path: Path) -> None:
     assert set(out["mean"]) == {"plain", "furnished"}
 
 
-@pytest.mark.parametrize("setup, needle", [
-    (lambda d: d / "none.png", "no such file"),
-    (lambda d: text(d / "t.png", "text"), "not an image"),
-    (lambda d: write_png(d / "e.png", np.full((8, 8), 205)), "every cell is unknown"),
-    (lambda d: write_png(d / "o.png", np.zeros((8, 8))), "no free space"),
-    (lambda d: text(d / "y.yaml", "image: gone.png\nresolution: 0.05\n"),
-     "gone.png, which does not exist"),
-])
+@pytest.mark.parametrize("setup, needle", BAD_MAPS)
 def test_cli_bad_map_is_one_line_exit_2(tmp_path: Path, setup, needle: str) -> None:
     path = setup(tmp_path)
     proc = run("topo", "segment", str(path), "--out", str(tmp_path / "out"))

@@ -22,14 +22,9 @@ log = logging.getLogger(__name__)
 
 
 def _read_objects(path: Path, grid: Any) -> list[tuple[str, tuple[int, int]]]:
-    from .grid import MapError
+    from .grid import MapError, read_json
 
-    if not path.is_file():
-        raise MapError(path, "no such objects file")
-    try:
-        data = json.loads(path.read_text())
-    except (json.JSONDecodeError, UnicodeDecodeError) as err:
-        raise MapError(path, f"not valid JSON ({err})") from None
+    data = read_json(path, "objects file")
     if not isinstance(data, list):
         raise MapError(path, 'an objects file is a list of {"class": ..., "x": ..., "y": ...}')
     out = []

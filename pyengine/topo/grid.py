@@ -25,7 +25,7 @@ import numpy as np
 
 from ..errors import EngineError
 
-__all__ = ["FREE", "OCCUPIED", "UNKNOWN", "OccupancyGrid", "MapError", "load_map", "check_usable",
+__all__ = ["FREE", "OCCUPIED", "UNKNOWN", "OccupancyGrid", "MapError", "load_map", "check_usable", "read_json",
            "grid_from_image", "PLAIN_FREE_MIN", "PLAIN_UNKNOWN"]
 
 log = logging.getLogger(__name__)
@@ -234,6 +234,19 @@ def load_map(path: str | os.PathLike[str], *, resolution: float = 0.05) -> Occup
     check_usable(grid, p)
     log.debug("loaded %s: %dx%d cells at %.3f m", p, grid.shape[1], grid.shape[0], grid.resolution)
     return grid
+
+
+def read_json(path: str | os.PathLike[str], what: str) -> object:
+    """The JSON data of ``path``, or a :class:`MapError` naming the file and the problem."""
+    import json
+
+    p = Path(path)
+    if not p.is_file():
+        raise MapError(p, f"no such {what}")
+    try:
+        return json.loads(p.read_text())
+    except (json.JSONDecodeError, UnicodeDecodeError) as err:
+        raise MapError(p, f"not valid JSON ({err})") from None
 
 
 def check_usable(grid: OccupancyGrid, name: str | os.PathLike[str] = "map") -> None:

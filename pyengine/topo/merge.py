@@ -29,7 +29,6 @@ Examples
 """
 from __future__ import annotations
 
-import json
 import os
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
@@ -38,7 +37,7 @@ from pathlib import Path
 import numpy as np
 from scipy import ndimage
 
-from .grid import MapError
+from .grid import MapError, read_json
 from .regions import Regions
 
 __all__ = ["Rooms", "merge_regions", "read_label_file", "labels_from_objects",
@@ -147,12 +146,7 @@ def read_label_file(path: str | os.PathLike[str]) -> dict[int, str]:
         When the file is missing or is not such a mapping.
     """
     p = Path(path)
-    if not p.is_file():
-        raise MapError(p, "no such label file")
-    try:
-        data = json.loads(p.read_text())
-    except (json.JSONDecodeError, UnicodeDecodeError) as err:
-        raise MapError(p, f"not valid JSON ({err})") from None
+    data = read_json(p, "label file")
     if not isinstance(data, dict):
         raise MapError(p, 'a label file maps region ids to names: {"1": "kitchen", ...}')
     out: dict[int, str] = {}
