@@ -104,19 +104,19 @@ def run_random_edits(free: np.ndarray, rng: np.random.Generator, batches: int, l
 # ------------------------------------------------------------------- tests
 
 
-@pytest.mark.parametrize("seed", range(10))
+@pytest.mark.parametrize("seed", range(20))
 def test_random_edits_rooms_and_corridors(seed: int) -> None:
     rng = np.random.default_rng(seed)
-    run_random_edits(rooms_grid(rng), rng, 14, f"rooms seed {seed}")
+    run_random_edits(rooms_grid(rng), rng, 20, f"rooms seed {seed}")
 
 
-@pytest.mark.parametrize("seed", range(8))
+@pytest.mark.parametrize("seed", range(16))
 def test_random_edits_random_obstacles(seed: int) -> None:
     rng = np.random.default_rng(100 + seed)
-    run_random_edits(random_grid(rng), rng, 12, f"random seed {seed}")
+    run_random_edits(random_grid(rng), rng, 16, f"random seed {seed}")
 
 
-@pytest.mark.parametrize("seed", range(3))
+@pytest.mark.parametrize("seed", range(6))
 def test_random_edits_open_room(seed: int) -> None:
     """Large distances: one open room with a few pillars."""
     rng = np.random.default_rng(200 + seed)
@@ -130,11 +130,12 @@ def test_random_edits_open_room(seed: int) -> None:
 def test_floor_plan() -> None:
     synth = pytest.importorskip("pyengine.topo.synth")
     try:
-        plan = synth.generate_floor_plan(4, rows=200, cols=300, clutter=0.5)
+        plans = [synth.generate_floor_plan(seed, rows=200, cols=300, clutter=0.5) for seed in (4, 5)]
     except (TypeError, ValueError) as exc:       # the generator is still changing
         pytest.skip(f"generate_floor_plan: {exc}")
     rng = np.random.default_rng(4)
-    run_random_edits(np.asarray(plan.grid.free, bool), rng, 10, "floor plan")
+    for plan in plans:
+        run_random_edits(np.asarray(plan.grid.free, bool), rng, 15, "floor plan")
 
 
 @pytest.mark.parametrize("seed", range(4))
@@ -162,14 +163,14 @@ def test_opening_a_door_puts_the_gvd_through_it() -> None:
     free[1:-1, 1:30] = True
     free[1:-1, 31:-1] = True                           # two rooms, wall at column 30
     dyn = DynamicGVD(free, full_fraction=NEVER)
-    assert not dyn.gvd[:, 25:36].any()
+    assert not dyn.gvd[:, 29:32].any()
     st = dyn.remove_obstacles([(r, 30) for r in range(12, 18)])
     assert st.removed_cells == 6 and st.changed > 0 and st.gvd_changed > 0
     assert_matches_full(dyn, "door opened")
-    assert dyn.gvd[12:18, 30].any() and dyn.gvd[:, 25:36].sum() >= 11
+    assert dyn.gvd[12:18, 30].any() and dyn.gvd[14, 27:34].all()
     dyn.set_obstacles([(r, 30) for r in range(12, 18)])
     assert_matches_full(dyn, "door closed")
-    assert not dyn.gvd[:, 25:36].any()
+    assert not dyn.gvd[:, 29:32].any()
 
 
 def test_edits_on_the_border() -> None:
@@ -300,10 +301,46 @@ def test_window_transform_equals_full_transform(seed: int) -> None:
         pr = np.arange(r0, r1)[:, None]
         pc = np.arange(c0, c1)[None, :]
         big = 1 << 40
-        lim = np.minimum(np.minimum(np.where(r0 > 0, (pr - r0 + 1) ** 2, big), np.where(r1 < hp, (r1 - pr) ** 2, big)),
-                         np.minimum(np.where(c0 > 0, (pc - c0 + 1) ** 2, big), np.where(c1 < wp, (c1 - pc) ** 2, big)))
+        lim = np.minimum(np.minimum(np.where(r0 > 0, (pr - r0 + 1) ** 2, big),
+                                    np.where(r1 < hp, (r1 - pr) ** 2, big)),
+                         np.minimum(np.where(c0 > 0, (pc - c0 + 1) ** 2, big),
+                                    np.where(c1 < wp, (c1 - pc) ** 2, big)))
         ok = wd2 < lim
         same = (wd2 == d2[r0:r1, c0:c1]) & (wr + r0 == ir[r0:r1, c0:c1]) & (wc + c0 == ic[r0:r1, c0:c1])
         assert same[ok].all()
         checked += int(ok.sum())
     assert checked > 10_000
+
+
+def test_a_change_travelling_along_a_two_cell_wide_line() -> None:
+    """Thinning peels a two-cell-wide diagonal from its ends, so a change at one
+    end moves the skeleton's kink far up the line (found by a stress run)."""
+    rng = np.random.default_rng(383)
+    free = np.ones((70, 90), bool)
+    for _ in range(8):
+        r, c = rng.integers(0, 70), rng.integers(0, 90)
+        free[r:r + rng.integers(1, 12), c:c + rng.integers(1, 12)] = False
+    toggled = np.array([(6, 55), (7, 60), (18, 4), (50, 5), (55, 6)])
+    free[toggled[:, 0], toggled[:, 1]] ^= True
+    dyn = DynamicGVD(free, full_fraction=NEVER)
+    cluster = [(36, 59), (36, 60), (36, 63), (36, 64), (37, 60), (39, 61), (39, 63), (39, 64),
+               (40, 64), (41, 58), (41, 62), (41, 63), (41, 64)]
+    st = dyn.set_obstacles(cluster)
+    assert st.gvd_changed > 0
+    assert_matches_full(dyn, "double line")
+    assert not np.array_equal(dyn.gvd[25:27, 37:39], gvd(free)[25:27, 37:39])   # the far kink moved
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_random_edits_default_thresholds(seed: int) -> None:
+    """With the default thresholds an update may also thin, or recompute, all."""
+    rng = np.random.default_rng(500 + seed)
+    free = rooms_grid(rng, 90, 120) if seed % 2 else random_grid(rng, 90, 120)
+    dyn = DynamicGVD(free)
+    for i in range(10):
+        s, r = random_batch(rng, np.array(dyn.free))
+        if i % 3 == 2:                                   # and now and then a lot at once
+            more = np.argwhere(dyn.free)[rng.choice(int(dyn.free.sum()), 40, replace=False)]
+            s = np.unique(np.concatenate([s, more]), axis=0)
+        dyn.apply(set_cells=s, remove_cells=r)
+        assert_matches_full(dyn, f"default seed {seed} batch {i}")

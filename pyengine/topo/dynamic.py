@@ -34,39 +34,36 @@ from ``scipy.ndimage.distance_transform_edt`` on a window.
   bound is consistent).  This set (``examined`` in :class:`UpdateStats`) is
   everything the raise and lower waves would put on the open list, ties
   included.
-* Algorithm 5, ``updateDistanceMap``, empties the queue; here the affected
-  cells are grouped into windows (boxes that overlap are merged) and each
-  window is transformed in one call.  A cell's result in a window is exact
-  when the disc of its window distance lies inside the window (or beyond the
-  grid's edge, where the frame of obstacle cells is included): every obstacle
-  at most that far is then in the window, so the window's nearest obstacle is
-  the grid's nearest one.  A window whose affected cells are not all exact in
-  this sense is grown to the boxes those discs need and transformed again.
-  Only cells whose distance or obstacle actually changed are written.
+* Algorithm 5, ``updateDistanceMap``, empties the queue.  Here the boxes
+  the reached cells need are merged where they overlap, packed side by side
+  into one array and transformed in one call.  A reached cell's result is
+  exact when the disc of its distance lies inside its own box (a side on the
+  grid's frame of obstacle cells does not limit it): every obstacle at most
+  that far is then in the box, so neither the cut nor a neighbouring box can
+  have changed the distance or the choice among equidistant obstacles.  Boxes
+  with a cell that is not exact (a raised cell's new obstacle can lie further
+  out) grow to what those discs need and are transformed again.  Only cells
+  whose distance or obstacle changed are written.
 * Algorithm 8, ``callAllMapUpdates(s, n)``, runs the later stages on the pairs
   the lower wave meets.  Only stage 2 (``checkVoro``, algorithm 10) is kept
   incremental: a cell's mark depends on its own and its 8 neighbours' state,
-  so the marks are recomputed on the box around the changed cells grown by
-  one cell (with one more cell of context).  Stages 3-5 run on the finished
-  GVD.
+  so the marks are recomputed, in one call, on the boxes around the changed
+  cells grown by one cell (with one more cell of context).  Stages 3-5 run on
+  the finished GVD.
 
 The thinning (``skimage.morphology.skeletonize``, Zhang and Suen's parallel
-algorithm) is local: a pixel's fate in each sub-iteration depends on its 3x3
-neighbourhood, so a change spreads at most one pixel per sub-iteration.  The
-window ``U`` around the changed marks is thinned twice, with the new and with
-the old marks.  Where the two results differ (set ``C``, with the changed
-marks) is what the change did; where the old result differs from the stored
-GVD is what cutting the window did (artefacts near its edge).  When ``C``
-keeps a margin from both the artefacts and the window's edge, the two effects
-did not meet and the new GVD is the old one with ``C`` taken from the new
-result; otherwise the window is doubled and thinned again.  That criterion
-sees the final images, not the intermediate ones, so it is checked
-empirically (the tests compare against a full recomputation after every
-batch) rather than proved.
+algorithm) is re-run on windows around the changed marks, which are exact
+by the argument in :meth:`DynamicGVD._rethin`: a sub-iteration only deletes
+pixels, each according to its 3x3 neighbourhood, so two runs can only come
+to differ through pixels that one of them deletes.  Along a two-cell-wide
+line such differences travel far (the line is peeled from its ends), so a
+window must hold the whole connected set of deleted pixels around a change,
+which is what the check asks for; it needs only the final images.
 
-When the windows needed would cover most of the grid (many scattered
-changes), :meth:`DynamicGVD.apply` recomputes everything instead, which is
-then faster; :attr:`UpdateStats.full` says so.
+When the windows would cover most of the grid (many scattered changes), an
+update recomputes the distance map, or thins the whole grid, instead, which
+is then as fast; :attr:`UpdateStats.full` says when everything was
+recomputed.
 
 Examples
 --------
@@ -104,9 +101,9 @@ from .gvd import DistanceMap, distance_map, voronoi_marks
 __all__ = ["DynamicGVD", "UpdateStats"]
 
 _TILE = 16                 # side of the tiles whose maxima bound the waves
+_THIN_MARGIN = 8           # cells added around the changed marks' components for thinning
+_FULL_THIN = 0.3           # thin the whole grid when the windows would cover more than this
 _FULL_FRACTION = 0.5       # by default, recompute when the windows cover more than this
-_SKEL_MARGIN = 12          # first margin of a thinning window, in cells
-_SKEL_GAP = 4              # cells kept between a change and the window's artefacts
 _BIG = np.int64(1) << 60
 
 Cells = np.ndarray | Sequence[Sequence[int]] | Iterable[tuple[int, int]] | None
@@ -202,13 +199,6 @@ def _merge_boxes(boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return cur, label
 
 
-def _dilate(mask: np.ndarray, k: int) -> np.ndarray:
-    """Dilate by a (2k+1) x (2k+1) square."""
-    if k <= 0 or not mask.any():
-        return mask.copy()
-    return ndimage.maximum_filter(mask, size=2 * k + 1, mode="constant", cval=False)
-
-
 def _pack(sizes: np.ndarray, sep: int) -> tuple[np.ndarray, tuple[int, int]]:
     """Place boxes of the given (height, width) side by side in one array.
 
@@ -253,8 +243,9 @@ class DynamicGVD:
     full_fraction : float
         An update recomputes everything when the boxes its changes can reach,
         or the windows it would transform, cover more than this fraction of
-        the grid (then recomputing is about as fast).  ``float('inf')`` never
-        does.
+        the grid, and thins the whole grid when its thinning windows would
+        cover more than 0.6 times this fraction (then that is about as fast).
+        ``float('inf')`` never does either.
 
     Attributes
     ----------
@@ -650,76 +641,193 @@ class DynamicGVD:
         g, first = np.unique(g, return_index=True)
         return g, win[first], reg
 
+    def _z_windows(self, flip: np.ndarray, boxes: np.ndarray) -> np.ndarray:
+        """First thinning windows, around an estimate of each change's ``Z``.
+
+        ``Z`` (see :meth:`_rethin`) is estimated from what is known before
+        thinning: the 8-connected components of (old marks the old run deleted,
+        changed marks) holding a changed mark.  They are searched in a region
+        around each box that grows while they reach its edge.  The estimate
+        only saves rounds; :meth:`_rethin` checks the windows.
+        """
+        h, w = self.dist2.shape
+        m = _THIN_MARGIN
+        eight = np.ones((3, 3), bool)
+        out = []
+        reach = 4 * m
+        todo = boxes
+        while len(todo):
+            reg = np.stack([np.maximum(todo[:, 0] - reach, 0), np.minimum(todo[:, 1] + reach, h),
+                            np.maximum(todo[:, 2] - reach, 0), np.minimum(todo[:, 3] + reach, w)], axis=1)
+            reg, _ = _merge_boxes(reg)
+            sizes = np.stack([reg[:, 1] - reg[:, 0], reg[:, 3] - reg[:, 2]], axis=1)
+            off, shape = _pack(sizes, 1)
+            q = np.zeros(shape, bool)
+            dz = np.zeros(shape, bool)
+            wid = np.full(shape, -1, np.int64)
+            for j, ((r0, r1, c0, c1), (y, x)) in enumerate(zip(reg.tolist(), off.tolist())):
+                sl = (slice(y, y + r1 - r0), slice(x, x + c1 - c0))
+                f = flip[r0:r1, c0:c1]
+                q[sl] = ((self.marks[r0:r1, c0:c1] ^ f) & ~self.gvd[r0:r1, c0:c1]) | f
+                dz[sl] = f
+                wid[sl] = j
+            lab, nlab = ndimage.label(q, eight)
+            in_z = np.zeros(nlab + 1, bool)
+            in_z[lab[dz]] = True
+            ys, xs = np.nonzero(in_z[lab])
+            zb = _group_boxes(wid[ys, xs], ys, xs, len(reg))     # mosaic coordinates
+            has = zb[:, 0] < zb[:, 1]
+            zb[has] -= np.stack([off[has, 0], off[has, 0], off[has, 1], off[has, 1]], axis=1)
+            edge = has & (((zb[:, 0] == 0) & (reg[:, 0] > 0))
+                          | ((zb[:, 1] == sizes[:, 0]) & (reg[:, 1] < h))
+                          | ((zb[:, 2] == 0) & (reg[:, 2] > 0))
+                          | ((zb[:, 3] == sizes[:, 1]) & (reg[:, 3] < w)))
+            found = zb + np.stack([reg[:, 0], reg[:, 0], reg[:, 2], reg[:, 2]], axis=1)
+            out.append(found[has & ~edge])
+            todo = found[edge]
+            reach *= 2
+        win = np.concatenate(out)
+        win = np.stack([np.maximum(win[:, 0] - m, 0), np.minimum(win[:, 1] + m, h),
+                        np.maximum(win[:, 2] - m, 0), np.minimum(win[:, 3] + m, w)], axis=1)
+        return _merge_boxes(win)[0]
+
     def _rethin(self, flipped: np.ndarray, boxes: np.ndarray) -> int:
         """Re-thin windows around the changed marks; returns the GVD cells changed.
 
-        Each window is thinned with the old and with the new marks (all
-        windows in one array, far enough apart not to interact).  Where the two
-        differ, the new result is taken, provided those cells keep
-        ``_SKEL_GAP`` cells from the window's edge and from the cells where
-        thinning the cut-out old marks did not reproduce the stored GVD;
-        otherwise the window is enlarged and thinned again.  `flipped` are the
-        flat indices of the marks that changed (the old marks are the current
-        ones with those flipped).
+        `flipped` are the flat indices of the marks that changed (the old marks
+        are the current ones with those flipped), `boxes` grid boxes holding
+        them.  Each window ``U`` is thinned with the new marks (all windows in
+        one array, apart).  In ``U``, let ``Q`` be the pixels that the old run
+        deleted (old marks not in the old GVD), that the window's run deleted
+        (new marks not in its result) or whose mark changed; ``Z`` the
+        8-connected components of ``Q`` holding a changed mark, and ``Y`` those
+        reaching the outermost ring of a side of ``U`` inside the grid.  If
+        ``Z`` keeps three cells from ``Y`` and two from such sides, the new
+        GVD is the window's result on ``Z`` and the old GVD everywhere else;
+        otherwise the window grows.  Proof, by induction over the
+        sub-iterations: thinning only deletes, and decides each pixel from its
+        3x3 neighbourhood, so two runs can come to differ at a pixel only if
+        it is deleted in one of them and a neighbour already differs.  The
+        new run differs from the old one only inside ``Z`` (it can spread only
+        through ``Q``, and near ``Z`` the new run agrees with the window's),
+        and from the window's run only inside ``Y`` (the same argument from
+        the cut).  Disjoint windows do not interact: ``Z`` keeps two cells
+        from the window's sides.  When the windows would cover much of the
+        grid, the whole grid is thinned instead.
         """
         h, w = self.dist2.shape
-        m = _SKEL_MARGIN
-        sep = _SKEL_GAP + 1
-        grown = np.stack([np.maximum(boxes[:, 0] - m, 0), np.minimum(boxes[:, 1] + m, h),
+        m = _THIN_MARGIN
+        whole = _FULL_THIN / _FULL_FRACTION * self.full_fraction * h * w
+        flip = np.zeros((h, w), bool)
+        flip.reshape(-1)[flipped] = True
+        first = np.stack([np.maximum(boxes[:, 0] - m, 0), np.minimum(boxes[:, 1] + m, h),
                           np.maximum(boxes[:, 2] - m, 0), np.minimum(boxes[:, 3] + m, w)], axis=1)
-        pending, _ = _merge_boxes(grown)
-        mf = self.marks.reshape(-1)
+        first, _ = _merge_boxes(first)
+        if int(((first[:, 1] - first[:, 0]) * (first[:, 3] - first[:, 2])).sum()) > whole / 3:
+            pending = np.array([[0, h, 0, w]], np.int64)      # thinned whole below (their
+            # components would merge the windows into most of the grid anyway)
+        else:
+            pending = self._z_windows(flip, boxes)
+        accepted: list[tuple[list[int], np.ndarray, np.ndarray]] = []
+        eight = np.ones((3, 3), bool)
+        near = [(dy, dx) for dy in range(-2, 3) for dx in range(-2, 3) if dy or dx]
         gf = self.gvd.reshape(-1)
-        written, values = [], []
         while len(pending):
             sizes = np.stack([pending[:, 1] - pending[:, 0], pending[:, 3] - pending[:, 2]], axis=1)
-            off, shape = _pack(sizes, sep)
-            mo = np.zeros(shape, bool)
+            if int(sizes.prod(axis=1).sum()) + sum(len(a[1]) for a in accepted) > whole:
+                new = skeletonize(self.marks)
+                n = int(np.count_nonzero(new != self.gvd))
+                self.gvd[...] = new
+                return n
+            off, shape = _pack(sizes, 3)
+            shape = (shape[0] + 4, shape[1] + 4)    # room for the 5x5 look-up below
+            off += 2
             mn = np.zeros(shape, bool)
-            art = np.zeros(shape, bool)
-            gid = np.full(shape, -1, np.int64)
+            q = np.zeros(shape, bool)               # old marks the old run deleted, changed marks
+            dz = np.zeros(shape, bool)              # changed marks
+            ring = np.zeros(shape, bool)            # outermost ring of the sides inside the grid
+            band = np.zeros(shape, bool)            # their two outermost rings
             wid = np.full(shape, -1, np.int64)
             for j, ((r0, r1, c0, c1), (y, x)) in enumerate(zip(pending.tolist(), off.tolist())):
-                sl = (slice(y, y + r1 - r0), slice(x, x + c1 - c0))
+                hh, ww = r1 - r0, c1 - c0
+                sl = (slice(y, y + hh), slice(x, x + ww))
+                f = flip[r0:r1, c0:c1]
                 mn[sl] = self.marks[r0:r1, c0:c1]
-                art[sl] = self.gvd[r0:r1, c0:c1]          # not written before the end
-                gid[sl] = np.arange(r0, r1)[:, None] * w + np.arange(c0, c1)[None, :]
+                q[sl] = ((mn[sl] ^ f) & ~self.gvd[r0:r1, c0:c1]) | f
+                dz[sl] = f
                 wid[sl] = j
-            mf[flipped] ^= True
-            for (r0, r1, c0, c1), (y, x) in zip(pending.tolist(), off.tolist()):
-                mo[y:y + r1 - r0, x:x + c1 - c0] = self.marks[r0:r1, c0:c1]
-            mf[flipped] ^= True
-            so, sn = skeletonize(mo), skeletonize(mn)
-            cm = (so != sn) | (mo != mn)
-            art ^= so                          # the cut's artefacts ...
-            for j, ((r0, r1, c0, c1), (y, x)) in enumerate(zip(pending.tolist(), off.tolist())):
-                hh, ww = r1 - r0, c1 - c0    # ... and the window's edge inside the grid
                 if r0 > 0:
-                    art[y, x:x + ww] = True
+                    ring[y, x:x + ww] = True
+                    band[y:y + 2, x:x + ww] = True
                 if r1 < h:
-                    art[y + hh - 1, x:x + ww] = True
+                    ring[y + hh - 1, x:x + ww] = True
+                    band[y + hh - 2:y + hh, x:x + ww] = True
                 if c0 > 0:
-                    art[y:y + hh, x] = True
+                    ring[y:y + hh, x] = True
+                    band[y:y + hh, x:x + 2] = True
                 if c1 < w:
-                    art[y:y + hh, x + ww - 1] = True
-            bad = _dilate(cm, _SKEL_GAP) & art
-            failed = np.unique(wid[bad])
-            failed = failed[failed >= 0]
-            ok = cm.copy()
-            if len(failed):
-                ok &= ~np.isin(wid, failed)
-            ys, xs = np.nonzero(ok)
-            written.append(gid[ys, xs])
-            values.append(sn[ys, xs])
-            if not len(failed):
+                    ring[y:y + hh, x + ww - 1] = True
+                    band[y:y + hh, x + ww - 2:x + ww] = True
+            sn = skeletonize(mn)
+            q |= mn & ~sn                           # ... and what the window's run deleted
+            lab, nlab = ndimage.label(q, eight)
+            in_z = np.zeros(nlab + 1, bool)
+            in_z[lab[dz]] = True
+            in_y = np.zeros(nlab + 1, bool)
+            in_y[lab[ring & q]] = True
+            ys, xs = np.nonzero(in_z[lab])
+            j = wid[ys, xs]
+            bad = band[ys, xs]
+            hit = np.zeros(nlab + 1, bool)           # Y components too close to a Z
+            for dy, dx in near:
+                lb = lab[ys + dy, xs + dx]
+                close = in_y[lb]
+                bad |= close
+                hit[lb[close]] = True
+            failed = np.unique(j[bad])
+            ok = np.ones(len(pending), bool)
+            ok[failed] = False
+            keep = ok[j]
+            if keep.any():
+                jk, yk, xk = j[keep], ys[keep], xs[keep]
+                g = (pending[jk, 0] + yk - off[jk, 0]) * w + pending[jk, 2] + xk - off[jk, 1]
+                v = sn[yk, xk]
+                order = np.argsort(jk, kind="stable")
+                jk = jk[order]
+                for k in np.nonzero(ok)[0].tolist():
+                    a, b = np.searchsorted(jk, k), np.searchsorted(jk, k, side="right")
+                    accepted.append((pending[k].tolist(), g[order[a:b]], v[order[a:b]]))
+            if len(failed) == 0:
                 break
-            fb = pending[failed]
-            hh, ww = fb[:, 1] - fb[:, 0], fb[:, 3] - fb[:, 2]
-            pending = np.stack([np.maximum(fb[:, 0] - hh // 2 - 1, 0), np.minimum(fb[:, 1] + hh // 2 + 1, h),
-                                np.maximum(fb[:, 2] - ww // 2 - 1, 0), np.minimum(fb[:, 3] + ww // 2 + 1, w)],
-                               axis=1)
-        g, first = np.unique(np.concatenate(written), return_index=True)
-        v = np.concatenate(values)[first]
+            # grow each failed window around its Z and the Y components too
+            # close to it (they reach the cut: the window grows across it)
+            hy, hx = np.nonzero(hit[lab])
+            zb = _group_boxes(np.concatenate([j, wid[hy, hx]]), np.concatenate([ys, hy]),
+                              np.concatenate([xs, hx]), len(pending))[failed]
+            fo = off[failed]
+            fp = pending[failed]
+            zb -= np.stack([fo[:, 0], fo[:, 0], fo[:, 1], fo[:, 1]], axis=1)
+            gr = np.maximum(2 * m, (zb[:, 1] - zb[:, 0]) // 2)
+            gc = np.maximum(2 * m, (zb[:, 3] - zb[:, 2]) // 2)
+            grow = np.stack([np.clip(np.minimum(fp[:, 0], fp[:, 0] + zb[:, 0] - gr), 0, h),
+                             np.clip(np.maximum(fp[:, 1], fp[:, 0] + zb[:, 1] + gr), 0, h),
+                             np.clip(np.minimum(fp[:, 2], fp[:, 2] + zb[:, 2] - gc), 0, w),
+                             np.clip(np.maximum(fp[:, 3], fp[:, 2] + zb[:, 3] + gc), 0, w)], axis=1)
+            while True:                             # an accepted window they overlap joins them
+                grow, _ = _merge_boxes(grow)
+                hits = {i for i, (b, _, _) in enumerate(accepted)
+                        if ((grow[:, 0] < b[1]) & (b[0] < grow[:, 1])
+                            & (grow[:, 2] < b[3]) & (b[2] < grow[:, 3])).any()}
+                if not hits:
+                    break
+                grow = np.concatenate([grow, np.array([accepted[i][0] for i in hits], np.int64)])
+                accepted = [a for i, a in enumerate(accepted) if i not in hits]
+            pending = grow
+        # the new GVD: each window's result on its Z, the old one elsewhere
+        if not accepted:
+            return 0
+        g = np.concatenate([a[1] for a in accepted])
+        v = np.concatenate([a[2] for a in accepted])
         n = int(np.count_nonzero(gf[g] != v))
         gf[g] = v
         return n
