@@ -1,0 +1,260 @@
+:- module(rdr,
+          [ rdr_new/3,                  % +Policy, +Conclusion, +Comment
+            rdr_exists/1,               % ?Policy
+            rdr_add/6,                  % +Policy, +Parent, +Conditions, +Conclusion, +Cornerstone, -Id
+            rdr_rule/5,                 % ?Policy, ?Id, ?Parent, ?Conditions, ?Conclusion
+            rdr_children/3,             % +Policy, +Id, -Children
+            rdr_root/2,                 % +Policy, -Id
+            rdr_eval/5,                 % +Policy, :Holds, +Case, -Conclusion, -Path
+            rdr_cornerstone/3,          % ?Policy, ?Id, ?Case
+            rdr_copy/2,                 % +From, +To
+            rdr_delete/1,               % +Policy
+            rdr_clauses/3,              % +Policy, +Head, -Lines
+            rdr_policies/1              % -Policies
+          ]).
+:- use_module(library(error)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(yall)).
+:- use_module(journal).
+
+/** <module> Ripple-Down Rules as Prolog clauses
+
+A policy is a tree of rules, each `if Conditions then Conclusion`.  The
+root has no conditions (`if true then ...`, the default).  The children of
+a rule are its *exceptions*, tried in the order they were added; among
+them they are *alternatives* (`except if ... else if ...`).  A case is
+evaluated from the root: while some child of the current rule has all its
+conditions hold, descend into the first such child; the conclusion is that
+of the last rule reached (the corrected evaluation of algorithms 25 and
+35).  Every rule added for a case stores that case as its *cornerstone*.
+
+Conditions are terms interpreted by the caller: rdr_eval/5 takes a closure
+`Holds` called as call(Holds, Case, Condition).
+
+```
+?- rdr_new(fruit, unknown, default),
+   rdr_root(fruit, R),
+   rdr_add(fruit, R, [colour=yellow], banana, banana_1, _).
+```
+*/
+
+:- meta_predicate
+    rdr_eval(+, 3, +, -, -).
+
+:- dynamic
+    rule_/5,                        % Policy, Id, Parent, Conditions, Conclusion
+    cornerstone_/3,                 % Policy, Id, Case
+    comment_/3.                     % Policy, Id, Comment
+
+:- journal_persistent([rdr:rule_/5, rdr:cornerstone_/3, rdr:comment_/3]).
+
+%!  rdr_new(+Policy, +Conclusion, +Comment) is det.
+%
+%   Create Policy with only its default rule, `if true then Conclusion`.
+%
+%   @error permission_error(create, policy, Policy) if it exists.
+
+rdr_new(Policy, Conclusion, Comment) :-
+    must_be(ground, Policy),
+    must_be(ground, Conclusion),
+    (   rule_(Policy, _, _, _, _)
+    ->  permission_error(create, policy, Policy)
+    ;   journal_transaction(
+            ( journal_assert(rdr:rule_(Policy, 1, none, [], Conclusion)),
+              journal_assert(rdr:comment_(Policy, 1, Comment))
+            ))
+    ).
+
+%!  rdr_exists(?Policy) is nondet.
+%
+%   Policy has rules of its own.
+
+rdr_exists(Policy) :-
+    rule_(Policy, 1, none, _, _).
+
+%!  rdr_policies(-Policies) is det.
+%
+%   All policies, sorted.
+
+rdr_policies(Ps) :-
+    findall(P, rule_(P, 1, none, _, _), Ps0),
+    sort(Ps0, Ps).
+
+%!  rdr_root(+Policy, -Id) is det.
+%
+%   Id of the default rule of Policy.
+
+rdr_root(Policy, 1) :-
+    (   rule_(Policy, 1, none, _, _)
+    ->  true
+    ;   existence_error(policy, Policy)
+    ).
+
+%!  rdr_rule(?Policy, ?Id, ?Parent, ?Conditions, ?Conclusion) is nondet.
+%
+%   A rule of a policy.
+
+rdr_rule(P, Id, Parent, Conds, Concl) :-
+    rule_(P, Id, Parent, Conds, Concl).
+
+%!  rdr_children(+Policy, +Id, -Children) is det.
+%
+%   The exceptions of rule Id, in the order they are tried.
+
+rdr_children(P, Id, Children) :-
+    findall(C, rule_(P, C, Id, _, _), Children0),
+    msort(Children0, Children).
+
+%!  rdr_add(+Policy, +Parent, +Conditions, +Conclusion, +Cornerstone, -Id) is det.
+%
+%   Add `if Conditions then Conclusion` as the last exception of rule
+%   Parent, with Cornerstone as its cornerstone case.  An identical rule
+%   under the same parent is not added twice: Id is then the existing one
+%   and Cornerstone is added to it.
+
+rdr_add(P, Parent, Conds, Concl, Case, Id) :-
+    must_be(list, Conds),
+    must_be(ground, Conds),
+    must_be(ground, Concl),
+    (   rule_(P, Parent, _, _, _)
+    ->  true
+    ;   existence_error(rule, P:Parent)
+    ),
+    msort(Conds, Sorted),
+    (   rule_(P, Id0, Parent, Sorted, Concl)
+    ->  Id = Id0,
+        (   cornerstone_(P, Id, Case)
+        ->  true
+        ;   journal_transaction(journal_assert(rdr:cornerstone_(P, Id, Case)))
+        )
+    ;   aggregate_all(max(I), rule_(P, I, _, _, _), Max),
+        Id is Max + 1,
+        journal_transaction(
+            ( journal_assert(rdr:rule_(P, Id, Parent, Sorted, Concl)),
+              journal_assert(rdr:cornerstone_(P, Id, Case))
+            ))
+    ).
+
+%!  rdr_cornerstone(?Policy, ?Id, ?Case) is nondet.
+%
+%   Case is a cornerstone of rule Id of Policy.
+
+rdr_cornerstone(P, Id, Case) :-
+    cornerstone_(P, Id, Case).
+
+%!  rdr_copy(+From, +To) is det.
+%
+%   Give policy To the rules of From (with their cornerstones); used when
+%   a frame that inherited a policy gets one of its own.
+
+rdr_copy(From, To) :-
+    (   rule_(To, _, _, _, _)
+    ->  permission_error(create, policy, To)
+    ;   true
+    ),
+    journal_transaction(
+        ( forall(rule_(From, I, Pa, C, K), journal_assert(rdr:rule_(To, I, Pa, C, K))),
+          forall(cornerstone_(From, I, Case), journal_assert(rdr:cornerstone_(To, I, Case))),
+          forall(comment_(From, I, M), journal_assert(rdr:comment_(To, I, M)))
+        )).
+
+%!  rdr_delete(+Policy) is det.
+%
+%   Remove a policy and its cornerstones.
+
+rdr_delete(P) :-
+    journal_transaction(
+        ( forall(rule_(P, I, Pa, C, K), journal_retract(rdr:rule_(P, I, Pa, C, K))),
+          forall(cornerstone_(P, I, Case), journal_retract(rdr:cornerstone_(P, I, Case))),
+          forall(comment_(P, I, M), journal_retract(rdr:comment_(P, I, M)))
+        )).
+
+%!  rdr_eval(+Policy, :Holds, +Case, -Conclusion, -Path) is det.
+%
+%   Conclusion is what Policy concludes for Case; Path lists the rules
+%   reached from the root, the deciding rule last.
+
+rdr_eval(P, Holds, Case, Concl, Path) :-
+    rdr_root(P, Root),
+    descend(P, Root, Holds, Case, Path),
+    last(Path, Last),
+    rule_(P, Last, _, _, Concl).
+
+descend(P, Id, Holds, Case, [Id|Path]) :-
+    rdr_children(P, Id, Children),
+    (   member(C, Children),
+        rule_(P, C, Id, Conds, _),
+        forall(member(Cond, Conds), call(Holds, Case, Cond))
+    ->  descend(P, C, Holds, Case, Path)
+    ;   Path = []
+    ).
+
+%!  rdr_clauses(+Policy, +Head, -Lines) is det.
+%
+%   Lines are Policy written as Prolog clauses, root first, each exception
+%   indented under its rule with a comment saying what it is an exception
+%   to and its cornerstone cases.  A rule `if C1, C2 then K` becomes
+%   `Head(Case, K) :- C1, C2.` with every condition given the case as its
+%   first argument.
+
+rdr_clauses(P, Head, Lines) :-
+    rdr_root(P, Root),
+    phrase(show(P, Head, Root, 0, none), Lines).
+
+show(P, Head, Id, Depth, Kind) -->
+    { rule_(P, Id, _, Conds, Concl),
+      findall(C, cornerstone_(P, Id, C), Cs),
+      indent(Depth, Ind),
+      kind_text(Kind, Id, Cs, Comment),
+      clause_text(Head, Conds, Concl, Ind, Clause) },
+    { indent(Depth, Ind2), atom_concat(Ind2, Comment, CommentLine) },
+    [ CommentLine ], Clause,
+    { rdr_children(P, Id, Children) },
+    show_children(Children, P, Head, Id, Depth).
+
+show_children([], _, _, _, _) --> [].
+show_children([C|Cs], P, Head, Parent, Depth) -->
+    { D1 is Depth + 1 },
+    show(P, Head, C, D1, exception(Parent)),
+    show_children(Cs, P, Head, Parent, Depth).
+
+indent(D, Ind) :-
+    N is D * 4,
+    length(Cs, N), maplist(=(0' ), Cs), atom_codes(Ind, Cs).
+
+kind_text(none, Id, _, Text) :-
+    format(atom(Text), '% r~w: the default rule', [Id]).
+kind_text(exception(Parent), Id, Cs, Text) :-
+    (   Cs == []
+    ->  CsText = ''
+    ;   length(Cs, N), Cs = [C1|_],
+        (   N =:= 1 -> format(atom(CsText), '; cornerstone ~q', [C1])
+        ;   format(atom(CsText), '; cornerstones ~q and ~d more', [C1, N - 1])
+        )
+    ),
+    format(atom(Text), '% r~w: exception to r~w~w', [Id, Parent, CsText]).
+
+clause_text(Head, Conds, Concl, Ind, Lines) :-
+    format(atom(H), '~q(Case, ~q)', [Head, Concl]),
+    (   Conds == []
+    ->  format(atom(L), '~w~w.', [Ind, H]),
+        Lines = [L]
+    ;   format(atom(L1), '~w~w :-', [Ind, H]),
+        maplist(cond_text, Conds, Texts),
+        atomic_list_concat(Texts, ', ', Body),
+        format(atom(L2), '~w    ~w.', [Ind, Body]),
+        Lines = [L1, L2]
+    ).
+
+cond_text(S=V, T) :-
+    !,
+    cond_text(has(S, V), T).
+cond_text(C, T) :-
+    (   compound(C)
+    ->  compound_name_arguments(C, N, Args),
+        maplist([A, X]>>format(atom(X), '~q', [A]), Args, Xs),
+        atomic_list_concat(['Case'|Xs], ', ', ArgText),
+        format(atom(T), '~q(~w)', [N, ArgText])
+    ;   format(atom(T), '~q(Case)', [C])
+    ).

@@ -1,0 +1,169 @@
+:- module(scenario,
+          [ scenario_read/2,            % +File, -Scenario
+            time_stamp/2                % +IsoAtom, -Seconds
+          ]).
+:- use_module(library(error)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+
+/** <module> Reading scenario files (../shared/scenarios/FORMAT.md)
+
+A scenario is read term by term with read_term/3 and never consulted:
+nothing in it is called.  Every clause is checked; anything outside the
+format raises an error whose context names the file and line:
+
+  - a syntax error;
+  - an unknown clause, or a known one with arguments of the wrong kind
+    (domain_error(scenario_clause, Clause));
+  - background after the first snapshot;
+  - a snapshot earlier than the one before it (domain_error(time_order, ...));
+  - a label naming no snapshot (existence_error(snapshot, Time)).
+
+The result is a dict:
+
+```
+scenario{name:N, description:D, regions:Rs, objects:[Id-Class,...],
+         subclasses:[C-P,...], critical_classes:[critical_class(C,L,P),...],
+         critical_states:[critical_state(C,Pattern,Conds),...],
+         primary_arguments:[Name/Arity-Index,...],
+         steps:[snapshot(Line,Time,Seconds,Region,Atoms) | label(Line,Time,Type)]}
+```
+*/
+
+%!  scenario_read(+File, -Scenario) is det.
+%
+%   Read and check the scenario File (see the module documentation).
+
+scenario_read(File, Scenario) :-
+    must_be(atom, File),
+    (   exists_file(File)
+    ->  true
+    ;   existence_error(scenario_file, File)
+    ),
+    setup_call_cleanup(open(File, read, In, [encoding(utf8)]),
+                       read_clauses(In, File, Clauses),
+                       close(In)),
+    build(Clauses, File, Scenario).
+
+read_clauses(In, File, Clauses) :-
+    read_term(In, T, [term_position(Pos), variable_names(_)]),
+    (   T == end_of_file
+    ->  Clauses = []
+    ;   stream_position_data(line_count, Pos, Line),
+        Clauses = [Line-T|Rest],
+        read_clauses(In, File, Rest)
+    ).
+
+in_file(File, Line, Formal) :-
+    throw(error(Formal, file(File, Line, -1, _))).
+
+build(Clauses, File, Scenario) :-
+    foldl(clause_(File), Clauses, s(none, "", [], [], [], [], [], [], [], background), S),
+    S = s(Name, Desc, Rs, Os, Ss, CCs, CSs, PAs, Steps0, _),
+    reverse(Steps0, Steps),
+    check_labels(Steps, File),
+    Scenario = scenario{name:Name, description:Desc, regions:Rs, objects:Os,
+                        subclasses:Ss, critical_classes:CCs, critical_states:CSs,
+                        primary_arguments:PAs, steps:Steps}.
+
+clause_(File, Line-T, S0, S) :-
+    (   var(T)
+    ->  in_file(File, Line, instantiation_error)
+    ;   background(T)
+    ->  (   arg(10, S0, background)
+        ->  (   check_background(T)
+            ->  add_background(T, S0, S)
+            ;   in_file(File, Line, domain_error(scenario_clause, T))
+            )
+        ;   in_file(File, Line, permission_error(declare, background_after_snapshot, T))
+        )
+    ;   T = snapshot(Time, Region, Atoms)
+    ->  (   atom(Time), time_stamp(Time, Secs), atom(Region), is_list(Atoms),
+            ground(Atoms), maplist(observed_atom, Atoms)
+        ->  true
+        ;   in_file(File, Line, domain_error(scenario_clause, T))
+        ),
+        last_time(S0, Prev),
+        (   Secs >= Prev
+        ->  true
+        ;   in_file(File, Line, domain_error(time_order, Time))
+        ),
+        S0 = s(N, D, Rs, Os, Ss, CCs, CSs, PAs, Steps, _),
+        S = s(N, D, Rs, Os, Ss, CCs, CSs, PAs, [snapshot(Line, Time, Secs, Region, Atoms)|Steps], observations)
+    ;   T = label(Time, Type)
+    ->  (   atom(Time), atom(Type)
+        ->  true
+        ;   in_file(File, Line, domain_error(scenario_clause, T))
+        ),
+        S0 = s(N, D, Rs, Os, Ss, CCs, CSs, PAs, Steps, Phase),
+        S = s(N, D, Rs, Os, Ss, CCs, CSs, PAs, [label(Line, Time, Type)|Steps], Phase)
+    ;   in_file(File, Line, domain_error(scenario_clause, T))
+    ).
+
+background(scenario(_, _)).
+background(region(_)).
+background(object(_, _)).
+background(subclass(_, _)).
+background(critical_class(_, _, _)).
+background(critical_state(_, _, _)).
+background(primary_argument(_, _)).
+
+check_background(scenario(N, D)) :- atom(N), ( string(D) ; atom(D) ).
+check_background(region(R)) :- atom(R).
+check_background(object(I, C)) :- atom(I), atom(C).
+check_background(subclass(C, P)) :- atom(C), atom(P).
+check_background(critical_class(C, L, P)) :- atom(C), integer(L), L >= 1, atom(P).
+check_background(critical_state(C, Pattern, Conds)) :-
+    atom(C), callable(Pattern), is_list(Conds), maplist(condition, Conds).
+check_background(primary_argument(Name/Arity, Index)) :-
+    atom(Name), integer(Arity), Arity >= 1, integer(Index), between(1, Arity, Index).
+
+condition(C) :- var(C), !, fail.
+condition(isa(V, C)) :- !, var(V), atom(C).
+condition(\+ A) :- !, callable(A).
+condition(A) :- callable(A).
+
+observed_atom(not(A)) :- !, callable(A), \+ A = not(_).
+observed_atom(A) :- callable(A).
+
+add_background(scenario(N, D0), s(_, _, Rs, Os, Ss, CCs, CSs, PAs, St, P),
+               s(N, D, Rs, Os, Ss, CCs, CSs, PAs, St, P)) :-
+    ( string(D0) -> D = D0 ; atom_string(D0, D) ).
+add_background(region(R), s(N, D, Rs, Os, Ss, CCs, CSs, PAs, St, P),
+               s(N, D, Rs1, Os, Ss, CCs, CSs, PAs, St, P)) :- append(Rs, [R], Rs1).
+add_background(object(I, C), s(N, D, Rs, Os, Ss, CCs, CSs, PAs, St, P),
+               s(N, D, Rs, Os1, Ss, CCs, CSs, PAs, St, P)) :- append(Os, [I-C], Os1).
+add_background(subclass(C, Pa), s(N, D, Rs, Os, Ss, CCs, CSs, PAs, St, P),
+               s(N, D, Rs, Os, Ss1, CCs, CSs, PAs, St, P)) :- append(Ss, [C-Pa], Ss1).
+add_background(critical_class(C, L, Pa), s(N, D, Rs, Os, Ss, CCs, CSs, PAs, St, P),
+               s(N, D, Rs, Os, Ss, CCs1, CSs, PAs, St, P)) :- append(CCs, [critical_class(C, L, Pa)], CCs1).
+add_background(critical_state(C, Pat, Co), s(N, D, Rs, Os, Ss, CCs, CSs, PAs, St, P),
+               s(N, D, Rs, Os, Ss, CCs, CSs1, PAs, St, P)) :- append(CSs, [critical_state(C, Pat, Co)], CSs1).
+add_background(primary_argument(PI, I), s(N, D, Rs, Os, Ss, CCs, CSs, PAs, St, P),
+               s(N, D, Rs, Os, Ss, CCs, CSs, PAs1, St, P)) :- append(PAs, [PI-I], PAs1).
+
+last_time(s(_, _, _, _, _, _, _, _, Steps, _), T) :-
+    (   member(snapshot(_, _, T0, _, _), Steps)
+    ->  T = T0
+    ;   T = -inf
+    ).
+
+check_labels(Steps, File) :-
+    findall(T, member(snapshot(_, T, _, _, _), Steps), Times),
+    forall(member(label(Line, T, _), Steps),
+           (   memberchk(T, Times)
+           ->  true
+           ;   in_file(File, Line, existence_error(snapshot, T))
+           )).
+
+%!  time_stamp(+Iso, -Seconds) is semidet.
+%
+%   Seconds since the epoch of the local ISO 8601 time Iso
+%   ('2026-03-02T08:40:00'), read as UTC so that weekdays and hours are the
+%   local ones.  Fails if Iso is not such a time.
+
+time_stamp(Iso, Secs) :-
+    catch(parse_time(Iso, iso_8601, Secs0), _, fail),
+    number(Secs0),
+    atom_length(Iso, Len), Len >= 16,
+    Secs = Secs0.
