@@ -10,7 +10,9 @@ generic(object, [],
 generic(predicate, [],
         [ name-[type(atom)],
           arity-[type(nonneg)],
-          arguments-[type(list), doc("the arguments in order: one value, a conjunction")]
+          arguments-[type(list), doc("the arguments in order: one value, a conjunction")],
+          negated-[one_of([true, false]),
+                   doc("true for not(P), a precondition or effect that P stopped holding")]
         ]).
 
 generic(action, [],

@@ -21,7 +21,7 @@ test(core_frames_of_section_4_2_3, [setup(kb_open_memory([])), cleanup(kb_close)
     EventSlots == [action, start_time, end_time, start_location, end_location,
                    other_information, connected_events],
     frame_slot_names(action, [name, parameters, preconditions, effects]),
-    frame_slot_names(predicate, [name, arity, arguments]),
+    frame_slot_names(predicate, [name, arity, arguments, negated]),
     frame_slot_names(object, [name, class]),
     frame_slot_names(location, [room_name]),
     frame_slot_names(connected_event, [event, temporal_relation]).

@@ -9,6 +9,7 @@
             rdr_cornerstone/3,          % ?Policy, ?Id, ?Case
             rdr_copy/2,                 % +From, +To
             rdr_delete/1,               % +Policy
+            rdr_remove/2,               % +Policy, +Id
             rdr_clauses/3,              % +Policy, +Head, -Lines
             rdr_policies/1              % -Policies
           ]).
@@ -169,6 +170,23 @@ rdr_delete(P) :-
           forall(cornerstone_(P, I, Case), journal_retract(rdr:cornerstone_(P, I, Case))),
           forall(comment_(P, I, M), journal_retract(rdr:comment_(P, I, M)))
         )).
+
+%!  rdr_remove(+Policy, +Id) is det.
+%
+%   Remove rule Id, which must have no exceptions, with its cornerstones.
+%
+%   @error permission_error(remove, rule, Id) for the root or a rule with
+%   exceptions.
+
+rdr_remove(P, Id) :-
+    (   rule_(P, Id, Parent, Conds, Concl), Parent \== none, \+ rule_(P, _, Id, _, _)
+    ->  journal_transaction(
+            ( journal_retract(rdr:rule_(P, Id, Parent, Conds, Concl)),
+              forall(cornerstone_(P, Id, C), journal_retract(rdr:cornerstone_(P, Id, C))),
+              forall(comment_(P, Id, M), journal_retract(rdr:comment_(P, Id, M)))
+            ))
+    ;   permission_error(remove, rule, P:Id)
+    ).
 
 %!  rdr_eval(+Policy, :Holds, +Case, -Conclusion, -Path) is det.
 %
