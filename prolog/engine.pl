@@ -1,5 +1,5 @@
 :- module(engine, []).
-:- reexport([kb, frames, ontology, topo]).
+:- reexport([kb, frames, ontology, topo, rdr, world, scenario, episodic, replay]).
 
 /** <module> The episodic-memory engine: the one module to load
 
@@ -10,7 +10,12 @@ Loading this module gives the whole Prolog API of the engine:
     frame_get/3, frame_subclass/3, ...);
   - ontology.pl: ontology files and Allen's interval relations;
   - topo.pl: the rooms of the topological map, their doorways, and the
-    grounding of points and objects to rooms (topo_region_at/3).
+    grounding of points and objects to rooms (topo_region_at/3);
+  - rdr.pl: Ripple-Down Rules with cornerstone cases, shown as clauses;
+  - world.pl: the world model and critical states (checkIsCritical);
+  - scenario.pl: reading scenario files;
+  - episodic.pl: events, recall by per-type policies, training;
+  - replay.pl: replaying a scenario into the memory.
 
 ```
 ?- use_module(library(engine)).      % with the engine's prolog/ on the path

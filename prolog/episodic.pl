@@ -94,7 +94,7 @@ ensure_default(F, Conds) :-
     ;   rdr_new(F, no_match, default),
         (   Conds == none
         ->  true
-        ;   rdr_add(F, 1, Conds, match, default, _)
+        ;   rdr_add(F, 1, Conds, match, 'the default policy (4.4.1)', _)
         )
     ).
 
@@ -479,23 +479,31 @@ preferred_order(Ps0, Ps) :-
 path_rank(_/Leaf, R) :-
     (   nth1(R, [weekday, part_of_day, room_name, hour], Leaf) -> true ; R = 99 ).
 
-% Add a rule only if no cornerstone case of the policy changes conclusion;
-% semidet: fails, leaving the policy as it was, if one would.
+% Add a rule only if it makes no cornerstone case of the policy conclude
+% other than the rule it is the cornerstone of; semidet: fails, leaving the
+% policy as it was, if it would.
 try_rule(P, Parent, Conds, Concl, Case) :-
-    findall(C-K, ( rdr_cornerstone(P, _, C), is_frame(C), frames_match(P, C, K, _) ), Before0),
-    sort(Before0, Before),
+    violations(P, Before),
     (   rdr_rule(P, _, Parent, Sorted, Concl), msort(Conds, Sorted)
     ->  New = false
     ;   New = true
     ),
     rdr_add(P, Parent, Conds, Concl, Case, Id),
-    (   forall(member(C-K, Before), frames_match(P, C, K, _))
+    violations(P, After),
+    (   ord_subset(After, Before)
     ->  true
     ;   New == true
     ->  rdr_remove(P, Id),
         fail
     ;   fail
     ).
+
+violations(P, Vs) :-
+    findall(C, ( rdr_cornerstone(P, Id, C), is_frame(C),
+                 \+ ( rdr_cornerstone(P, Id2, C), Id2 > Id ),
+                 rdr_rule(P, Id, _, _, Expected),
+                 frames_match(P, C, Got, _), Got \== Expected ), Vs0),
+    sort(Vs0, Vs).
 
 calendar(year).
 calendar(month).
@@ -625,7 +633,7 @@ ensure_generic(F) :-
 %   observation (an instance) that is its cornerstone.
 
 induce_policy(G, Case) :-
-    findall(S, ( frame_own_values(G, S, _), \+ unconditioned(S) ), Slots),
+    findall(S, ( frame_own_values(G, S, Vs), \+ unconditioned(S), conditionable(Vs) ), Slots),
     forall(( frame_own_values(G, S, Vs), member(V, Vs), is_frame(V),
              frame_kind(V, generic), \+ unconditioned(S) ),
            ( case_part(Case, S, V, Sub) -> induce_policy(V, Sub) ; induce_policy(V, none) )),
@@ -639,6 +647,12 @@ induce_policy(G, Case) :-
         ;   ignore(try_rule(G, Root, Conds, match, Case))
         )
     ).
+
+% A value is worth a condition unless it is a frame with nothing left to
+% condition on (a time frame that kept only its calendar fields).
+conditionable(Vs) :-
+    \+ ( Vs = [V], is_frame(V), frame_kind(V, generic),
+         \+ ( frame_own_values(V, S, _), \+ unconditioned(S) ) ).
 
 case_part(Case, S, V, Sub) :-
     Case \== none,
@@ -686,10 +700,17 @@ policy_lines(F, P, Lines) :-
     rdr_clauses(P, F, Cl),
     append([''], [C|Cl], Lines).
 
+% The nested generic frames whose policies the conditions of G's policy
+% reach (through match(Slot) conditions), depth first.
 nested_generics(G, Gs) :-
-    findall(V, ( frame_own_values(G, S, Vs), \+ unconditioned(S),
-                 member(V, Vs), is_frame(V), frame_kind(V, generic) ), Vs0),
-    findall(X, ( member(V, Vs0), ( X = V ; nested_generics(V, Sub), member(X, Sub) ) ), Xs),
+    policy_of(G, P),
+    findall(S, ( rdr_rule(P, _, _, Conds, _), member(match(S), Conds) ), Ss0),
+    sort(Ss0, Ss),
+    findall(V, ( member(S, Ss), values(G, S, Vs), member(V0, Vs),
+                 ( is_list(V0) -> member(V, V0) ; V = V0 ),
+                 is_frame(V), frame_kind(V, generic) ), Vs1),
+    list_to_set(Vs1, Direct),
+    findall(X, ( member(V, Direct), ( X = V ; nested_generics(V, Sub), member(X, Sub) ) ), Xs),
     list_to_set(Xs, Gs).
 
 %!  memory_explain(+Recall, -Lines) is det.

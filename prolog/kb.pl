@@ -11,6 +11,7 @@
 :- use_module(journal).
 :- use_module(frames).
 :- use_module(ontology).
+:- use_module(episodic).
 
 /** <module> Opening and closing a knowledge base
 
@@ -57,7 +58,8 @@ load_ontologies(Options) :-
     ),
     frames_reset,
     ontology_core_file(Core),
-    catch(maplist(ontology_load, [Core|Files]), E, ( frames_reset, throw(E) )).
+    catch(maplist(ontology_load, [Core|Files]), E, ( frames_reset, throw(E) )),
+    memory_init.
 
 %!  kb_close is det.
 %

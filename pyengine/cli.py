@@ -73,9 +73,10 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def _extensions() -> list[Callable[[argparse._SubParsersAction], None]]:
+    from .commands import register as memory
     from .topo.commands import register as topo
 
-    return [topo]
+    return [topo, memory]
 
 
 def main(argv: Sequence[str] | None = None) -> int:

@@ -1,0 +1,81 @@
+"""``episodic run`` and ``episodic rules show``: scenarios and learned rules.
+
+::
+
+    episodic run SCENARIO [--memory DIR] [--json]
+    episodic rules show TYPE [--memory DIR]
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+from typing import Any
+
+__all__ = ["register"]
+
+
+def _cmd_run(args: argparse.Namespace) -> int:
+    from .memory import Memory, score_records
+
+    if not args.scenario.is_file():
+        from .cli import UsageError
+
+        raise UsageError(f"episodic: {args.scenario}: no such scenario file")
+    records = []
+    with Memory(args.memory, ontology=args.ontology) as memory:
+        for record in memory.replay(args.scenario):
+            records.append(record)
+            if args.json:
+                print(json.dumps(record), flush=True)
+            else:
+                mark = "ok" if record["recalled"] == record["label"] else "--"
+                print(f"{record['time']}  {record['critical']:14s} recalled "
+                      f"{record['recalled'] or 'none':28s} label {record['label'] or 'none':28s} {mark}")
+        types = memory.types()
+    summary = {"summary": {**score_records(records).as_dict(), "types": types,
+                           "scenario": str(args.scenario),
+                           "memory": str(args.memory) if args.memory else None}}
+    print(json.dumps(summary) if args.json else _summary_text(summary["summary"]))
+    return 0
+
+
+def _summary_text(s: dict[str, Any]) -> str:
+    rate = "n/a" if s["after_three_rate"] is None else f"{100 * s['after_three_rate']:.1f}%"
+    return (f"{s['events']} events: {s['correct']} correct, {s['false_positive']} false positives, "
+            f"{s['false_negative']} false negatives, {s['unscored']} new types; after three "
+            f"labelled occurrences {s['after_three_correct']}/{s['after_three']} recalled ({rate})")
+
+
+def _cmd_rules_show(args: argparse.Namespace) -> int:
+    from .errors import EngineError
+    from .memory import Memory
+
+    with Memory(args.memory, ontology=args.ontology) as memory:
+        try:
+            print(memory.rules(args.type))
+        except EngineError as err:
+            known = ", ".join(sorted(memory.types())) or "none"
+            raise EngineError(f"event type {args.type!r}: {err.message} (known types: {known})",
+                              err.kind, err.culprit) from None
+    return 0
+
+
+def register(sub: Any) -> None:
+    """Add ``run`` and ``rules`` to the ``episodic`` parser."""
+    from .cli import _add_memory_options, _Parser
+
+    run = sub.add_parser("run", help="replay a scenario into the memory")
+    run.add_argument("scenario", type=Path, help="a scenario file (../shared/scenarios/FORMAT.md)")
+    _add_memory_options(run)
+    run.add_argument("--json", action="store_true",
+                     help="one JSON object per event, then a summary object")
+    run.set_defaults(func=_cmd_run)
+
+    rules = sub.add_parser("rules", help="the recall policies learned")
+    rsub = rules.add_subparsers(dest="rules_command", required=True, parser_class=_Parser)
+    show = rsub.add_parser("show", help="print an event type's policy as Prolog clauses")
+    show.add_argument("type", help="the event type")
+    _add_memory_options(show)
+    show.set_defaults(func=_cmd_rules_show)

@@ -1,0 +1,266 @@
+"""The episodic memory from Python.
+
+Examples
+--------
+>>> from pyengine.memory import Memory
+>>> with Memory() as memory:                                   # doctest: +SKIP
+...     for record in memory.replay("friend_visits.pl"):
+...         print(record["time"], record["recalled"], record["label"])
+...     print(memory.rules("jack_visits_monday_morning"))
+
+A robot feeds its own observations instead::
+
+    memory.load_background("my_world.pl")        # objects, classes, critical states
+    event = memory.observe("2026-03-02T08:40:00", "hallway",
+                           [Compound("at_house", ("jack",))])
+    if event is not None:
+        print(event.recall.type, memory.explain(event))
+        memory.label(event, "jack_visits_monday_morning")
+"""
+from __future__ import annotations
+
+import logging
+import os
+from collections import Counter
+from collections.abc import Iterator, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from .bridge import query_once
+from .frames.terms import Compound, Value, from_prolog, to_prolog
+from .kb import KnowledgeBase
+
+__all__ = ["Memory", "Event", "Recall", "Score", "score_records"]
+
+log = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class Recall:
+    """What the memory recalled for an event.
+
+    Attributes
+    ----------
+    type : str or None
+        The recalled event type, or ``None`` (a new type).
+    candidates : list of str
+        The types the shallow indexed query found.
+    matches : list of str
+        The candidates whose policy concluded ``match``.
+    collection : str
+        ``semantic``, ``episodic`` or ``none``.
+    explanation : list of str
+        The rules that fired and the slots that matched.
+    """
+
+    type: str | None
+    candidates: list[str]
+    matches: list[str]
+    collection: str
+    explanation: list[str] = field(default_factory=list)
+
+
+@dataclass(frozen=True)
+class Event:
+    """An event the memory made from a critical action."""
+
+    id: str
+    time: str
+    critical: str
+    kind: str
+    recall: Recall
+
+
+def _recall(term: Any, lines: Any) -> Recall:
+    # recall(Type, Candidates, Matches, Collection)
+    args = term.args
+    matches = [m.args[0] for m in args[2]] if args[2] else []
+    return Recall(type=None if args[0] == "none" else str(args[0]),
+                  candidates=[str(c) for c in args[1]], matches=[str(m) for m in matches],
+                  collection=str(args[3]), explanation=[str(x) for x in lines])
+
+
+@dataclass
+class Score:
+    """Scores of a replay, as FORMAT.md defines them."""
+
+    events: int = 0
+    correct: int = 0
+    false_positive: int = 0
+    false_negative: int = 0
+    unscored: int = 0
+    after_three: int = 0
+    after_three_correct: int = 0
+
+    def as_dict(self) -> dict[str, Any]:
+        """The scores, with the share of later occurrences recalled correctly."""
+        d = dict(self.__dict__)
+        d["after_three_rate"] = (round(self.after_three_correct / self.after_three, 4)
+                                 if self.after_three else None)
+        return d
+
+
+def score_records(records: Sequence[dict[str, Any]]) -> Score:
+    """Score event records: correct, false positives, false negatives, unscored.
+
+    ``after_three`` counts the occurrences of a type after its first three
+    labelled ones, and ``after_three_correct`` how many of them were
+    recalled as that type.
+    """
+    s = Score()
+    seen: Counter[str] = Counter()
+    for r in records:
+        s.events += 1
+        label, recalled = r.get("label"), r.get("recalled")
+        if label is None:
+            continue
+        if recalled == label:
+            s.correct += 1
+        elif recalled is not None:
+            s.false_positive += 1
+        elif seen[label]:
+            s.false_negative += 1
+        else:
+            s.unscored += 1
+        if seen[label] >= 3:
+            s.after_three += 1
+            s.after_three_correct += recalled == label
+        seen[label] += 1
+    return s
+
+
+_Q_BACKGROUND = ("pyterm:py_decode(F0, _F), scenario:scenario_read(_F, _S), "
+                 "episodic:memory_background(_S)")
+_Q_OBSERVE = ("pyterm:py_decode(T0, _T), pyterm:py_decode(R0, _R), pyterm:py_decode(A0, _A), "
+              "( scenario:time_stamp(_T, _Secs) -> true "
+              "; domain_error(iso_8601_time, _T) ), "
+              "episodic:memory_observe(_T, _Secs, _R, _A, _Res), "
+              "( _Res = event(_E, _C, _K) "
+              "-> episodic:memory_recall(_E, _Rec), replay:remember_recall(_E, _Rec), "
+              "   episodic:memory_explain(_Rec, _Lines), "
+              "   pyterm:py_encode(ev(_E, _C, _K, _Rec, _Lines), Out) "
+              "; Out = none )")
+_Q_LABEL = "pyterm:py_decode(E0, _E), pyterm:py_decode(L0, _L), replay:replay_train(_E, _L)"
+_Q_RULES = ("pyterm:py_decode(T0, _T), episodic:memory_rules(_T, Lines)")
+_Q_TYPES = "episodic:memory_types(_Ts), pyterm:py_encode(_Ts, Ts)"
+_Q_OPEN = "pyterm:py_decode(F0, _F), replay:replay_open(_F, N)"
+_Q_STEP = "replay:replay_step(I, _R), pyterm:py_encode(_R, R)"
+
+
+class Memory:
+    """An episodic memory: events, recall by per-type policies, training.
+
+    Parameters
+    ----------
+    path : str or Path, optional
+        A directory to keep the memory in; without it the memory lives in
+        this process only.  A later Memory on the same directory continues
+        from it.
+    ontology : iterable of paths
+        Ontology files of your own (see :class:`pyengine.kb.KnowledgeBase`).
+    sync : {"fsync", "flush", "none"}
+        How each change is written (see :class:`pyengine.kb.KnowledgeBase`).
+    """
+
+    def __init__(self, path: str | os.PathLike[str] | None = None, *,
+                 ontology: Sequence[str | os.PathLike[str]] = (), sync: str = "fsync") -> None:
+        self.kb = KnowledgeBase(path, ontology=ontology, sync=sync)
+
+    def close(self) -> None:
+        """Close the memory (its journal is synced)."""
+        self.kb.close()
+
+    def __enter__(self) -> "Memory":
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    # -- feeding observations --------------------------------------------
+
+    def load_background(self, scenario: str | os.PathLike[str]) -> None:
+        """Add the background knowledge of a scenario file (objects, classes,
+        critical states); its snapshots and labels are not replayed."""
+        query_once(_Q_BACKGROUND, F0=str(Path(scenario).resolve()))
+
+    def observe(self, time: str, region: str, atoms: Sequence[Value]) -> Event | None:
+        """Feed one snapshot: the robot in ``region`` at ``time`` (ISO 8601)
+        observes ``atoms`` (Compounds; ``Compound("not", (atom,))`` for one
+        that stopped holding).  Returns the event a critical action made,
+        already recalled, or ``None``."""
+        answer = query_once(_Q_OBSERVE, T0=time, R0=region, A0=to_prolog(list(atoms)))
+        assert answer is not None
+        out = from_prolog(answer["Out"])
+        if out == "none":
+            return None
+        e, critical, kind, rec, lines = out.args
+        return Event(str(e), time, str(critical), str(kind), _recall(rec, lines))
+
+    def label(self, event: Event | str, type: str) -> None:
+        """The trainer's label for an event: train the memory with it."""
+        query_once(_Q_LABEL, E0=event.id if isinstance(event, Event) else event, L0=type)
+
+    def recall(self, event: Event) -> Recall:
+        """What was recalled for ``event`` before its label."""
+        return event.recall
+
+    def explain(self, event: Event) -> list[str]:
+        """Why the event was recalled as it was: the rules that fired and the
+        slots that matched."""
+        return list(event.recall.explanation)
+
+    # -- what it has learned ---------------------------------------------
+
+    def rules(self, type: str) -> str:
+        """The recall policy of an event type (and of its nested frames) as
+        Prolog clauses, with exceptions and cornerstones."""
+        answer = query_once(_Q_RULES, T0=type)
+        assert answer is not None
+        return "\n".join(str(x) for x in answer["Lines"])
+
+    def types(self) -> dict[str, int]:
+        """Event types with how many labelled occurrences made them."""
+        answer = query_once(_Q_TYPES)
+        assert answer is not None
+        return {str(p.args[0]): int(p.args[1]) for p in from_prolog(answer["Ts"])}
+
+    # -- scenarios -------------------------------------------------------
+
+    def replay(self, scenario: str | os.PathLike[str]) -> Iterator[dict[str, Any]]:
+        """Replay a scenario file, yielding one record per event.
+
+        A record is ``{"time", "event", "recalled", "candidates", "label",
+        "critical", "explanation"}``: the type is recalled before the
+        event's label is read, and the memory is trained on the label
+        afterwards.  The whole file is checked before anything is fed in:
+        a malformed one raises an EngineError naming the file and line and
+        leaves the memory unchanged.
+        """
+        answer = query_once(_Q_OPEN, F0=str(Path(scenario).resolve()))
+        assert answer is not None
+        pending: dict[str, Any] | None = None
+        for i in range(1, int(answer["N"]) + 1):
+            step = query_once(_Q_STEP, I=i)
+            assert step is not None
+            r = from_prolog(step["R"])
+            if r.name == "snapshot" and r.args[2] != "none":
+                if pending is not None:
+                    yield pending
+                e, critical, _kind, rec, lines = r.args[2].args
+                recall = _recall(rec, lines)
+                pending = {"time": str(r.args[0]), "event": str(e), "recalled": recall.type,
+                           "candidates": recall.candidates, "label": None,
+                           "critical": str(critical), "explanation": recall.explanation}
+            elif r.name == "label":
+                time, label = str(r.args[0]), str(r.args[2])
+                if pending is None or pending["time"] != time:
+                    log.warning("%s:%s: the label %s at %s names a snapshot that made no event",
+                                scenario, r.args[1], label, time)
+                    continue
+                self.label(pending["event"], label)
+                pending["label"] = label
+                yield pending
+                pending = None
+        if pending is not None:
+            yield pending
