@@ -160,6 +160,10 @@ memory_observe(Iso, Secs, Region, Atoms, Result) :-
     journal_transaction(observe(Iso, Secs, Region, Atoms, Result)).
 
 observe(Iso, Secs, Region, Atoms, Result) :-
+    % a snapshot earlier than the intermediate actions held (a new replay
+    % into an old memory) starts a new sequence of them
+    forall(( pending_(N, S, I, R, X), S > Secs ),
+           journal_retract(episodic:pending_(N, S, I, R, X))),
     world_observe(Atoms, Pre, Eff, Change),
     set_region(Region),
     (   Pre == [], Eff == []
