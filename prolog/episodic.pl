@@ -346,7 +346,7 @@ path_value(F, S, V) :-
 %   collection used (semantic, then episodic).
 
 memory_recall(E, recall(Type, Candidates, Matches, Collection)) :-
-    event_keys(E, Keys),
+    query_keys(E, Keys),
     findall(T, ( member(K, Keys), index_(K, T) ), Ts0),
     sort(Ts0, Candidates),
     partition([T]>>( type_(T, _, N), N >= 2 ), Candidates, Semantic, Episodic),
@@ -378,16 +378,37 @@ match_rank(T-Path, k(NegConds, NegCount, T)) :-
     length(Conds, NC),
     NegConds is -NC, NegCount is -Count.
 
-% The shallow query's keys: the names of the effects of the critical action.
+% The shallow query's keys: the effects of the critical action, by name,
+% arity, sign and the class of their first argument.  A type is indexed
+% under its own classes; an observation is looked up under its classes and
+% all their ancestors, so that a type generalised to fruit is found for an
+% apple.
 event_keys(E, Keys) :-
-    frame_get(E, action, A),
-    findall(K, ( frame_get(A, effects, P), predicate_key(P, K) ), Ks),
+    findall(K, ( effect(E, P), predicate_key(P, K) ), Ks),
     sort(Ks, Keys).
 
-predicate_key(P, key(N, Ar, Neg)) :-
+query_keys(E, Keys) :-
+    findall(key(N, Ar, Neg, C),
+            ( effect(E, P), predicate_key(P, key(N, Ar, Neg, C0)),
+              ( C = C0 ; C0 \== none, class_ancestor(C0, C) ) ), Ks),
+    sort(Ks, Keys).
+
+effect(E, P) :-
+    frame_get(E, action, A),
+    frame_get(A, effects, P).
+
+predicate_key(P, key(N, Ar, Neg, Class)) :-
     frame_values(P, name, [N]),
     frame_values(P, arity, [Ar]),
-    (   frame_values(P, negated, [Neg]) -> true ; Neg = false ).
+    (   values(P, negated, [Neg]) -> true ; Neg = false ),
+    (   values(P, arguments, [[A1|_]]), is_frame(A1), values(A1, class, [Class0])
+    ->  Class = Class0
+    ;   Class = none
+    ).
+
+class_ancestor(C, A) :-
+    world:subclass_(C, P),
+    ( A = P ; class_ancestor(P, A) ).
 
 index_type(T) :-
     type_(T, G, _),

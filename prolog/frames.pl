@@ -80,10 +80,11 @@ N = 'Jane Doe'.
     isa_/2,                         % Frame, Parent
     slot_def_/3,                    % Generic, Slot, Facets
     value_/3,                       % Frame, Slot, Value
-    origin_/2.                      % Generic, Instance (createFrameSubclass)
+    origin_/2,                      % Generic, Instance (createFrameSubclass)
+    name_counter_/2.                % Generic, last N of Generic_N
 
 :- journal_persistent([ frames:frame_/2, frames:isa_/2, frames:slot_def_/3,
-                        frames:value_/3, frames:origin_/2 ]).
+                        frames:value_/3, frames:origin_/2, frames:name_counter_/2 ]).
 
 %!  frames_reset is det.
 %
@@ -208,10 +209,7 @@ frame_new(Generic, Name, SlotValues) :-
 
 new_instance(Generic, Name, SlotValues) :-
     (   var(Name)
-    ->  between(1, inf, N),
-        atomic_list_concat([Generic, N], '_', Name),
-        \+ frame_(Name, _)
-    ->  true
+    ->  instance_name(Generic, Name)
     ;   must_be(atom, Name),
         not_existing(Name)
     ),
@@ -262,6 +260,25 @@ run_if_new(Frame) :-
            ->  put_checked(Frame, S, Fs, V)
            ;   true
            )).
+
+% instance_name(+Generic, -Name): the next free Generic_N, from a counter
+% kept with the frames (a search from 1 would make naming quadratic).
+instance_name(Generic, Name) :-
+    (   name_counter_(Generic, N0) -> true ; N0 = 0 ),
+    next_free(Generic, N0, N, Name),
+    (   name_counter_(Generic, N0)
+    ->  journal_retract(frames:name_counter_(Generic, N0))
+    ;   true
+    ),
+    journal_assert(frames:name_counter_(Generic, N)).
+
+next_free(Generic, N0, N, Name) :-
+    N1 is N0 + 1,
+    atomic_list_concat([Generic, N1], '_', Name1),
+    (   frame_(Name1, _)
+    ->  next_free(Generic, N1, N, Name)
+    ;   N = N1, Name = Name1
+    ).
 
 %!  fresh_name(+Base, -Name) is det.
 %
