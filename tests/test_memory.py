@@ -101,10 +101,12 @@ def test_memory_persists_and_a_later_run_continues(tmp_path: Path) -> None:
         before = memory.types()
     with Memory(d) as memory:
         assert memory.types() == before
-        records = list(memory.replay(SCENARIOS / "falling_glass.pl"))
+        records = list(memory.replay(SCENARIOS / "household.pl"))
         after = memory.types()
-    assert all(r["recalled"] == r["label"] for r in records)     # known from the first run
-    assert after["glass_breaks"] == 2 * before["glass_breaks"]
+    glass = [r for r in records if r["label"] in ("glass_breaks", "sweep_glass")]
+    # known from the first run: recalled from their first occurrence on
+    assert glass and all(r["recalled"] == r["label"] for r in glass)
+    assert after["glass_breaks"] == before["glass_breaks"] + 8
 
 
 def test_observe_label_recall_explain_from_python(tmp_path: Path) -> None:
