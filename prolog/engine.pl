@@ -1,5 +1,5 @@
 :- module(engine, []).
-:- reexport([kb, frames, ontology, topo, rdr, world, scenario, episodic, replay]).
+:- reexport([kb, frames, ontology, topo, rdr, world, scenario, episodic, replay, trainer]).
 
 /** <module> The episodic-memory engine: the one module to load
 
@@ -15,7 +15,8 @@ Loading this module gives the whole Prolog API of the engine:
   - world.pl: the world model and critical states (checkIsCritical);
   - scenario.pl: reading scenario files;
   - episodic.pl: events, recall by per-type policies, training;
-  - replay.pl: replaying a scenario into the memory.
+  - replay.pl: replaying a scenario into the memory;
+  - trainer.pl: training a policy with a person (train_manual/4).
 
 ```
 ?- use_module(library(engine)).      % with the engine's prolog/ on the path

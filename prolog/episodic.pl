@@ -282,6 +282,7 @@ frames_match(G, I, Concl, Path) :-
 
 holds(G, I, match(S)) :- !, slot_match(G, I, S).
 holds(G, I, differs(Path)) :- !, path_differs(G, I, Path).
+holds(G, I, mismatch(S)) :- !, \+ slot_match(G, I, S).
 holds(_, _, true).
 
 % doSlotsMatch (algorithm 30) over the values of a slot
