@@ -2,11 +2,13 @@
           [ py_encode/2,                % +Term, -Py
             py_decode/2,                % +Py, -Term
             error_info/5,               % +Error, -Kind, -Formal, -Culprit, -Message
-            py_frame/2                  % +Frame, -Dict
+            py_frame/2,                 % +Frame, -Dict
+            py_ask/2                    % +Question, -Answer
           ]).
 :- use_module(library(error)).
 :- use_module(library(apply)).
 :- use_module(frames).
+:- autoload(library(janus), [py_call/2]).
 
 /** <module> Terms to and from Python
 
@@ -125,3 +127,14 @@ py_slot(slot(Name, Multi, DeclaredIn, Facets, Values, Source),
     ->  format(string(SourceText), 'inherited from ~w', [From])
     ;   format(string(SourceText), '~w', [Source])
     ).
+
+%!  py_ask(+Question, -Answer) is det.
+%
+%   The question closure of train_manual/4 when a Python program trains:
+%   the question goes to the callable given to pyengine.memory.Memory.train,
+%   whose answer (yes or no) comes back as an atom.
+
+py_ask(Q, A) :-
+    py_encode(Q, PQ),
+    py_call('pyengine.memory':'_ask'(PQ), A0),
+    atom_string(A, A0).

@@ -28,10 +28,11 @@ from pathlib import Path
 from typing import Any
 
 from .bridge import query_once
+from .errors import EngineError
 from .frames.terms import Compound, Value, from_prolog, to_prolog
 from .kb import KnowledgeBase
 
-__all__ = ["Memory", "Event", "Recall", "Score", "score_records"]
+__all__ = ["Memory", "Event", "Recall", "Score", "score_records", "terminal_asker"]
 
 log = logging.getLogger(__name__)
 
@@ -145,6 +146,41 @@ _Q_LABEL = "pyterm:py_decode(E0, _E), pyterm:py_decode(L0, _L), replay:replay_tr
 _Q_RULES = ("pyterm:py_decode(T0, _T), episodic:memory_rules(_T, Lines)")
 _Q_TYPES = "episodic:memory_types(_Ts), pyterm:py_encode(_Ts, Ts)"
 _Q_OPEN = "pyterm:py_decode(F0, _F), replay:replay_open(_F, N)"
+_Q_TRAIN = ("pyterm:py_decode(G0, _G), pyterm:py_decode(O0, _O), "
+            "trainer:train_manual(_G, _O, pyterm:py_ask, _Qs), pyterm:py_encode(_Qs, Qs)")
+_Q_GENERIC = "pyterm:py_decode(T0, _T), episodic:memory_type(_T, G, _)"
+
+# The callables of the trainings under way (Memory.train); pyterm:py_ask/2
+# calls _ask with each question.
+_asker: list[Any] = []
+
+
+def _ask(question: Any) -> str:
+    """Called from Prolog during Memory.train: put the question to the asker."""
+    q = from_prolog(question)
+    kind = q.name
+    if kind == "same":
+        answer = _asker[-1]({"question": "same", "type": q.args[0], "event": q.args[1]})
+    else:
+        frame, slot, matches = q.args
+        answer = _asker[-1]({"question": "relevant", "frame": frame, "slot": slot,
+                             "matches": matches == "true"})
+    return "yes" if answer else "no"
+
+
+def terminal_asker(question: dict[str, Any]) -> bool:
+    """Ask a person at the terminal (for :meth:`Memory.train`)."""
+    if question["question"] == "same":
+        text = f"Is event {question['event']} of type {question['type']}?"
+    elif question["matches"]:
+        text = f"{question['frame']}: the {question['slot']} slot matches. Is that relevant?"
+    else:
+        text = (f"{question['frame']}: the {question['slot']} slot differs. "
+                "May the difference be ignored?")
+    while True:
+        reply = input(text + " [y/n] ").strip().lower()
+        if reply in ("y", "yes", "n", "no"):
+            return reply.startswith("y")
 _Q_STEP = "replay:replay_step(I, _R), pyterm:py_encode(_R, R)"
 
 
@@ -209,6 +245,26 @@ class Memory:
         """Why the event was recalled as it was: the rules that fired and the
         slots that matched."""
         return list(event.recall.explanation)
+
+    def train(self, event: Event | str, type: str, ask: Any = terminal_asker) -> list[dict[str, Any]]:
+        """Train the policy of ``type`` on ``event`` with a person (algorithms
+        37 to 39): ``ask(question) -> bool`` answers each question (a dict:
+        ``{"question": "same", ...}`` whether they match, ``{"question":
+        "relevant", "frame", "slot", "matches"}`` about one slot).  Returns the
+        slot questions asked.  Use :func:`terminal_asker` for a person at a
+        terminal, a function with scripted answers in tests."""
+        answer = query_once(_Q_GENERIC, T0=type)
+        if answer is None:
+            raise EngineError(f"event type {type!r} does not exist", "existence_error", type)
+        _asker.append(ask)
+        try:
+            out = query_once(_Q_TRAIN, G0=str(answer["G"]),
+                             O0=event.id if isinstance(event, Event) else event)
+        finally:
+            _asker.pop()
+        assert out is not None
+        return [{"frame": q.args[0], "slot": q.args[1], "matches": q.args[2] == "true"}
+                for q in from_prolog(out["Qs"])]
 
     # -- what it has learned ---------------------------------------------
 

@@ -188,3 +188,31 @@ def test_cli_run_json_then_rules_show(tmp_path: Path) -> None:
 def test_cli_run_missing_file(tmp_path: Path) -> None:
     proc = run("run", str(tmp_path / "none.pl"))
     assert proc.returncode == 2 and "no such scenario file" in proc.stderr
+
+
+def test_train_with_a_person_through_a_callback(tmp_path: Path) -> None:
+    world = tmp_path / "world.pl"
+    world.write_text(
+        "object(g1, glass).\nobject(g2, glass).\nobject(table, table).\nobject(floor, floor).\n"
+        "critical_class(hazard, 1, none).\ncritical_state(hazard, on(G, floor), [isa(G, glass)]).\n")
+    asked: list[dict] = []
+
+    def trainer(question: dict) -> bool:
+        asked.append(question)
+        return True            # the same type; every difference may be ignored
+
+    with Memory() as memory:
+        memory.load_background(world)
+        memory.observe("2026-01-05T10:00:00", "kitchen", [Compound("on", ("g1", "table"))])
+        e1 = memory.observe("2026-01-05T10:05:00", "kitchen", [Compound("on", ("g1", "floor"))])
+        memory.label(e1, "glass_falls")
+        memory.observe("2026-01-07T20:00:00", "office", [Compound("on", ("g2", "table"))])
+        e2 = memory.observe("2026-01-07T20:05:00", "office", [Compound("on", ("g2", "floor"))])
+        assert e2 is not None
+        questions = memory.train(e2, "glass_falls", trainer)
+    assert asked[0]["question"] == "same"
+    assert all(q in [{k: a[k] for k in ("frame", "slot", "matches")} for a in asked[1:]]
+               for q in questions)
+    with pytest.raises(EngineError, match="does not exist"):
+        with Memory() as memory:
+            memory.train("event_1", "nope", trainer)

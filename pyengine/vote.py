@@ -1,0 +1,72 @@
+"""Voting over stored observations: a noise-robust generalisation (thesis 5.2.4).
+
+Frame intersection drops whatever one observation lacks: friends who drink
+whisky one week and beer the next end with no drink at all.  Voting keeps,
+of the items seen in a multivalued slot over every stored observation, the
+smallest set that explains the most observations, leaving out items too
+rare to be more than noise.  The choice is an optimisation problem solved by
+clingo (``asp/vote.lp``).
+
+Examples
+--------
+>>> vote([["whisky"], ["beer"], ["whisky", "crisps"], ["beer"], ["whisky"]])
+['beer', 'whisky']
+"""
+from __future__ import annotations
+
+import importlib.resources
+from collections.abc import Iterable, Sequence
+
+import clingo
+
+from .frames.terms import Value, format_term
+
+__all__ = ["vote", "vote_slot"]
+
+
+def vote(observations: Sequence[Iterable[Value]], *, min_share: float = 0.2,
+         miss_cost: int = 3, keep_cost: int = 1) -> list[Value]:
+    """The items to keep, sorted by their Prolog text.
+
+    Parameters
+    ----------
+    observations : sequence of iterables
+        The items of the slot in each stored observation.
+    min_share : float
+        An item seen in fewer than this share of the observations is never
+        kept.
+    miss_cost, keep_cost : int
+        The cost of an observation none of whose items is kept, and of
+        keeping an item.
+    """
+    by_text: dict[str, Value] = {}
+    ctl = clingo.Control([f"-c min_share={int(round(100 * min_share))}",
+                          f"-c miss_cost={miss_cost}", f"-c keep_cost={keep_cost}",
+                          "--opt-mode=opt"])
+    ctl.load(str(importlib.resources.files("pyengine.asp") / "vote.lp"))
+    with ctl.backend() as backend:
+        for k, items in enumerate(observations):
+            obs = clingo.Function("obs", [clingo.Number(k)])
+            backend.add_rule([backend.add_atom(obs)])
+            for item in items:
+                text = format_term(item)
+                by_text[text] = item
+                has = clingo.Function("has", [clingo.Number(k), clingo.String(text)])
+                backend.add_rule([backend.add_atom(has)])
+    ctl.ground([("base", [])])
+    best: list[str] = []
+    with ctl.solve(yield_=True) as handle:
+        for model in handle:                   # the last model is optimal
+            best = sorted(sym.arguments[0].string for sym in model.symbols(shown=True))
+    return [by_text[t] for t in best]
+
+
+def vote_slot(kb: object, generic: str, slot: str, instances: Sequence[str], **options: float) -> list[Value]:
+    """Set the multivalued ``slot`` of ``generic`` to the items voted over
+    the same slot of ``instances``; returns them."""
+    from .kb import KnowledgeBase
+
+    assert isinstance(kb, KnowledgeBase)
+    kept = vote([kb.values(i, slot) for i in instances], **options)  # type: ignore[arg-type]
+    kb.set(generic, slot, kept)
+    return kept

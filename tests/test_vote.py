@@ -1,0 +1,45 @@
+"""Voting over stored observations with clingo: the whisky-or-beer slot of 5.2.4."""
+from __future__ import annotations
+
+import importlib.resources
+
+import clingo
+
+from pyengine.bridge import query_once
+from pyengine.kb import KnowledgeBase
+from pyengine.vote import vote, vote_slot
+
+WEEKS = [["whisky"], ["beer"], ["whisky", "crisps"], ["beer"], ["whisky"]]
+
+
+def test_program_grounds_and_keeps_what_explains_most() -> None:
+    ctl = clingo.Control(["--opt-mode=opt"])
+    ctl.load(str(importlib.resources.files("pyengine.asp") / "vote.lp"))
+    ctl.add("base", [], "obs(1). obs(2). obs(3). has(1,a). has(2,b). has(3,a). has(3,c).")
+    ctl.ground([("base", [])])
+    shown: list[str] = []
+    ctl.solve(on_model=lambda m: shown.__setitem__(slice(None), sorted(map(str, m.symbols(shown=True)))))
+    assert shown == ["keep(a)", "keep(b)"]
+
+
+def test_whisky_or_beer_both_kept_noise_dropped() -> None:
+    assert vote(WEEKS) == ["beer", "whisky"]
+
+
+def test_rare_item_is_not_kept_even_alone() -> None:
+    assert vote([["whisky"]] * 9 + [["tea"]], min_share=0.2) == ["whisky"]
+
+
+def test_intersection_loses_the_drinks_but_voting_keeps_them(kb: KnowledgeBase) -> None:
+    kb.define("friends_drink", ["event"], {"drinks": {"multivalued": True}})
+    visits = [kb.new("friends_drink", values={"drinks": week}) for week in WEEKS]
+    g = kb.subclass(visits[0], "drinks_type")
+    # the thesis's minimal generalisation: whisky ∩ beer is empty
+    query_once("pyterm:py_decode(G0, _G), pyterm:py_decode(I0, _I), "
+               "episodic:frame_intersection(_G, _I)", G0=g, I0=visits[1])
+    assert kb.values(g, "drinks") == []
+    assert vote_slot(kb, g, "drinks", visits) == ["beer", "whisky"]
+    # the kept items are alternatives: either drink recalls the event
+    assert KnowledgeBase.values_match(True, kb.values(g, "drinks"), ["beer"])
+    assert KnowledgeBase.values_match(True, kb.values(g, "drinks"), ["whisky"])
+    assert not KnowledgeBase.values_match(True, kb.values(g, "drinks"), ["wine"])
