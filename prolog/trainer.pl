@@ -4,6 +4,7 @@
 :- use_module(library(error)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
+:- use_module(library(ordsets)).
 :- use_module(frames).
 :- use_module(rdr).
 :- use_module(episodic).
@@ -17,6 +18,8 @@ trainer, through the closure Ask, called as call(Ask, Question, Answer)
 with Answer `yes` or `no`:
 
   - `same(Candidate, Observation)`: do the two match?  Asked once, at the top.
+  - `confirm(rule(Policy, Id), Cases)`: the new rule would change the
+    conclusion for these stored cornerstone cases; keep it (`yes`)?
   - `relevant(Frame, Slot, Matches)`: when the policy concluded no_match
     but they match, for each slot that differs (Matches = false): may this
     difference be ignored?  `no` keeps it; when the policy concluded match
@@ -68,8 +71,7 @@ train(C, O, K, Ask) :-
             slot_values(C, O, Vals),
             include(keep_for_match(C, Ask), Vals, Kept),
             maplist(condition, Kept, Conds),
-            own_policy(C),
-            ( Conds == [] -> true ; rdr_add(C, Last, Conds, match, O, _) )
+            add_confirmed(C, Last, Conds, match, O, Ask)
         )
     ;   last(Path, Last),
         policy_of(C, P),
@@ -78,8 +80,23 @@ train(C, O, K, Ask) :-
         exclude(tested(Tested), Vals, Untested),
         include(relevant_for_no_match(C, Ask), Untested, Kept),
         maplist(condition, Kept, Conds),
-        own_policy(C),
-        ( Conds == [] -> true ; rdr_add(C, Last, Conds, no_match, O, _) )
+        add_confirmed(C, Last, Conds, no_match, O, Ask)
+    ).
+
+% Add the rule; if it changes the conclusion for stored cornerstone cases,
+% ask the trainer to confirm, and take it back on `no`.
+add_confirmed(_, _, [], _, _, _) :- !.
+add_confirmed(C, Parent, Conds, Concl, O, Ask) :-
+    own_policy(C),
+    episodic:violations(C, Before),
+    rdr_add(C, Parent, Conds, Concl, O, Id),
+    episodic:violations(C, After),
+    ord_subtract(After, Before, Changed),
+    (   Changed == []
+    ->  true
+    ;   ask(Ask, confirm(rule(C, Id), Changed), A), A == yes
+    ->  true
+    ;   rdr_remove(C, Id)
     ).
 
 % slot_values(+C, +O, -Pairs): Slot-Matches for the slots of C with values
@@ -99,7 +116,8 @@ keep_for_match(C, Ask, S-M) :-
     ).
 
 relevant_for_no_match(C, Ask, S-M) :-
-    ask(Ask, relevant(C, S, M), yes).
+    ask(Ask, relevant(C, S, M), A),
+    A == yes.
 
 tested(Tested, S-_) :-
     ( memberchk(match(S), Tested) ; memberchk(mismatch(S), Tested) ), !.

@@ -94,6 +94,7 @@ case_b :- meeting_type([match(action), match(end_time), match(end_location)]).
 
 trainer_a(same(_, _), no).                 % the room is booked: another meeting
 trainer_a(relevant(_, end_location, true), yes).
+trainer_a(confirm(_, _), yes).             % the first meeting's room is booked too
 
 trainer_b(same(_, _), yes).                % the same meeting in another room
 trainer_b(relevant(_, end_location, false), yes).   % the room may be ignored
@@ -103,7 +104,7 @@ test(case_a_exception_on_location, [setup(case_a), cleanup(kb_close)]) :-
     meeting(meets, monday, room_a, O),
     frames_match(meeting, O, match, _),
     train_manual(meeting, O, trainer_a, Qs),
-    Qs == [relevant(meeting, end_location, true)],
+    Qs = [relevant(meeting, end_location, true), confirm(rule(meeting, _), [_])],
     rdr_children(meeting, 2, [X]),
     rdr_rule(meeting, X, 2, [match(end_location)], no_match),
     meeting(meets, monday, room_a, O1), frames_match(meeting, O1, no_match, _),
@@ -124,6 +125,20 @@ test(case_b_alternative_without_location, [setup(case_b), cleanup(kb_close)]) :-
     meeting(meets, monday, room_a, O1), frames_match(meeting, O1, match, _),
     meeting(meets, monday, room_c, O2), frames_match(meeting, O2, match, _),
     meeting(lunch, monday, room_a, O3), frames_match(meeting, O3, no_match, _).
+
+% A rule that would change what a stored cornerstone case concludes needs
+% the trainer's confirmation.
+trainer_refuses(same(_, _), no).
+trainer_refuses(relevant(_, end_location, true), yes).
+trainer_refuses(confirm(_, _), no).
+
+test(cornerstone_change_needs_confirmation, [setup(case_a), cleanup(kb_close)]) :-
+    % the meeting made the type; it is the cornerstone of the match rule
+    rdr_cornerstone(meeting, 2, M1),
+    train_manual(meeting, M1, trainer_refuses, Qs),
+    Qs = [relevant(meeting, end_location, true), confirm(rule(meeting, _), [M1])],
+    \+ rdr_children(meeting, 2, [_|_]),
+    frames_match(meeting, M1, match, _).
 
 test(bad_answer, [setup(case_a), cleanup(kb_close), error(domain_error(yes_or_no, maybe))]) :-
     meeting(meets, monday, room_a, O),
