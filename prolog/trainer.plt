@@ -135,7 +135,8 @@ trainer_refuses(confirm(_, _), no).
 test(cornerstone_change_needs_confirmation, [setup(case_a), cleanup(kb_close)]) :-
     % the meeting made the type; it is the cornerstone of the match rule
     rdr_cornerstone(meeting, 2, M1),
-    train_manual(meeting, M1, trainer_refuses, Qs),
+    meeting(meets, monday, room_a, O),
+    train_manual(meeting, O, trainer_refuses, Qs),
     Qs = [relevant(meeting, end_location, true), confirm(rule(meeting, _), [M1])],
     \+ rdr_children(meeting, 2, [_|_]),
     frames_match(meeting, M1, match, _).
