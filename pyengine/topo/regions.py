@@ -200,9 +200,9 @@ def circles_respect_doorways(regions: Regions, gvd_cells: np.ndarray, dist: np.n
             if np.hypot(r - p.row, c - p.col) > 2 * p.clearance + 2:
                 continue
             c_v = Point(c, r).buffer(float(dist[r, c]), quad_segs=16)
-            relation = c_cp.relate(c_v)
-            # TPP or NTPP of c_cp in c_v: c_cp within c_v and not equal
-            if c_cp.within(c_v) and not c_cp.equals(c_v):
-                del relation
+            # TPP or NTPP of c_cp in c_v: c_cp lies inside c_v (DE-9IM
+            # T*F**F***, the interior meets and nothing is outside) and the
+            # two are not equal
+            if c_cp.relate_pattern(c_v, "T*F**F***") and not c_cp.equals(c_v):
                 return False
     return True
