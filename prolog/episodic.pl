@@ -7,7 +7,7 @@
             memory_types/1,             % -Types
             memory_type/3,              % ?Type, ?Generic, ?Count
             memory_rules/2,             % +Type, -Lines
-            memory_explain/2,           % +Recall, -Lines
+            memory_explain/2,           % +Recall, -Lines  (the last recalled event's)
             memory_event/5,             % ?Event, ?Seconds, ?Iso, ?Critical, ?Kind
             frames_match/4,             % +Generic, +Instance, -Conclusion, -Path
             frame_intersection/2,       % +Generic, +Instance
@@ -190,7 +190,7 @@ make_event(Iso, Secs, Region, Action, change(B0, B1), event(E, Class, Kind)) :-
     ord_subtract(B1, B0, New),
     ord_subtract(B0, B1, Gone),
     (   New \== [] -> Kind = appears, Changed = New ; Kind = resolves, Changed = Gone ),
-    most_significant(Changed, Class-_),
+    most_significant(Changed, Action, Class-_),
     time_frame(S0, T0),
     time_frame(Secs, T1),
     place(R0, P0), place(Region, P1),
@@ -204,9 +204,15 @@ make_event(Iso, Secs, Region, Action, change(B0, B1), event(E, Class, Kind)) :-
     forall(member(B, New), journal_assert(episodic:open_state_(B, E))),
     forall(pending_(N, S, I, R, X), journal_retract(episodic:pending_(N, S, I, R, X))).
 
-most_significant(Bindings, Best) :-
-    map_list_to_pairs([C-_, K]>>critical_priority(C, K), Bindings, Keyed),
+% The most significant binding (4.4.3.3); equally significant ones first
+% come, first served: in the order their atoms appear in the effects.
+most_significant(Bindings, action(_, Eff), Best) :-
+    map_list_to_pairs(binding_rank(Eff), Bindings, Keyed),
     keysort(Keyed, [_-Best|_]).
+
+binding_rank(Eff, C-A, K-Pos) :-
+    critical_priority(C, K),
+    (   nth1(Pos, Eff, E), ( E == A ; E = not(A) ) -> true ; Pos = 0 ).
 
 place(Region, Place) :-
     % with a topological map loaded, places are its rooms
@@ -347,6 +353,7 @@ path_value(F, S, V) :-
 %   collection used (semantic, then episodic).
 
 memory_recall(E, recall(Type, Candidates, Matches, Collection)) :-
+    nb_setval(explain_event, E),
     query_keys(E, Keys),
     findall(T, ( member(K, Keys), index_(K, T) ), Ts0),
     sort(Ts0, Candidates),
@@ -745,24 +752,82 @@ nested_generics(G, Gs) :-
 %   rules that fired and, for each condition of the deciding rule, the
 %   values that matched.
 
-memory_explain(recall(none, Candidates, _, _), [Line]) :-
+memory_explain(Recall, Lines) :-
+    Recall = recall(_, _, _, _),
+    nb_current(explain_event, E), E \== none,
+    !,
+    setup_call_cleanup(nb_setval(explain_case, E),
+                       explain(Recall, Lines),
+                       nb_setval(explain_case, none)).
+memory_explain(Recall, Lines) :-
+    explain(Recall, Lines).
+
+explain(recall(none, Candidates, _, _), [Line]) :-
     !,
     (   Candidates == []
     ->  Line = 'no type shares an effect with this event: a new type'
     ;   format(atom(Line), 'candidates ~q share an effect, but no policy concluded match', [Candidates])
     ).
-memory_explain(recall(Type, _, Matches, Coll), [Head|Lines]) :-
+explain(recall(Type, _, Matches, Coll), [Head|Lines]) :-
     memberchk(Type-Path, Matches),
     type_(Type, G, _),
     policy_of(G, P),
-    format(atom(Head), '~q recalled from the ~w collection by policy ~q: rules ~w',
-           [Type, Coll, P, Path]),
-    last(Path, Last),
-    rdr_rule(P, Last, _, Conds, Concl),
-    format(atom(L1), 'deciding rule r~w: if ~q then ~q', [Last, Conds, Concl]),
-    findall(L, ( member(match(S), Conds), slot_text(G, S, L) ), Ls),
-    Lines = [L1|Ls].
+    format(atom(Head), '~q recalled from the ~w collection by the policy of ~q',
+           [Type, Coll, P]),
+    explain_policy(G, P, Path, '  ', Lines).
 
-slot_text(G, S, Text) :-
-    frame_values(G, S, Vs),
-    format(atom(Text), '  ~w matched ~q', [S, Vs]).
+% The rules reached, root first, then for the deciding rule each condition
+% with the values it compared; frame-valued slots one level down.
+explain_policy(G, P, Path, Ind, Lines) :-
+    findall(L, ( member(Id, Path), rdr_rule(P, Id, _, Conds, K),
+                 rule_text(Id, Conds, K, T), atom_concat(Ind, T, L) ), RuleLines),
+    last(Path, Last),
+    rdr_rule(P, Last, _, Conds, _),
+    findall(L, ( member(C, Conds), condition_lines(G, C, Ind, Ls), member(L, Ls) ), CondLines),
+    append(RuleLines, CondLines, Lines).
+
+rule_text(Id, [], K, T) :- !,
+    format(atom(T), 'r~w: if true then ~q', [Id, K]).
+rule_text(Id, Conds, K, T) :-
+    format(atom(T), 'r~w: if ~q then ~q', [Id, Conds, K]).
+
+condition_lines(G, match(S), Ind, [L|Sub]) :- !,
+    values(G, S, Vs),
+    (   Vs = [V], is_frame(V), frame_kind(V, generic)
+    ->  format(atom(L), '~w  ~w: the ~q frame matched by its own policy', [Ind, S, V]),
+        (   nb_current(explain_case, Case), values(Case, S, [IV]), is_frame(IV),
+            frames_match(V, IV, match, SubPath)
+        ->  policy_of(V, SP), atom_concat(Ind, '    ', Ind2),
+            findall(X, ( last(SubPath, SL), rdr_rule(SP, SL, _, SC, _),
+                         member(match(SS), SC), values(V, SS, SVs),
+                         maplist(value_text, SVs, Ts),
+                         atomic_list_concat(Ts, ', ', TT),
+                         format(atom(X), '~w~w: ~w', [Ind2, SS, TT]) ), Sub)
+        ;   Sub = []
+        )
+    ;   format(atom(L), '~w  ~w matched ~q', [Ind, S, Vs]), Sub = []
+    ).
+condition_lines(G, differs(Path), Ind, [L]) :- !,
+    (   path_value(G, Path, V) -> true ; V = none ),
+    format(atom(L), '~w  ~w differs from ~q', [Ind, Path, V]).
+condition_lines(_, C, Ind, [L]) :-
+    format(atom(L), '~w  ~q held', [Ind, C]).
+
+% A value as a person reads it: a predicate frame as a literal, an object
+% by its name or class.
+value_text(V, T) :-
+    (   is_frame(V), values(V, name, [N]), values(V, arity, [_])
+    ->  values(V, arguments, As0),
+        ( As0 = [As] -> true ; As = [] ),
+        maplist(arg_text, As, ATs),
+        ( ATs == [] -> Lit = N ; atomic_list_concat(ATs, ', ', AT), format(atom(Lit), '~w(~w)', [N, AT]) ),
+        ( values(V, negated, [true]) -> format(atom(T), 'not ~w', [Lit]) ; T = Lit )
+    ;   format(atom(T), '~q', [V])
+    ).
+
+arg_text(A, T) :-
+    (   is_frame(A), values(A, name, [N]) -> T = N
+    ;   is_frame(A), values(A, class, [C]) -> format(atom(T), 'a ~w', [C])
+    ;   is_frame(A) -> T = 'anything'
+    ;   format(atom(T), '~q', [A])
+    ).
