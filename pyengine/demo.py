@@ -39,7 +39,7 @@ def demo_frames() -> None:
         e = kb.new("event", values={"start_time": t, "end_time": t,
                                     "action": kb.nested("action", {"name": "visit"})})
         g = kb.subclass(e, "jack_visits")
-        print(f"\ncreateFrameSubclass({e}) made the event type {g}; its end time:")
+        print(f"\ncreateFrameSubclass({e}) made the event type {g}; its time (start and end):")
         print(render(kb.frame(kb.get(g, "end_time"))))
 
 
@@ -130,6 +130,7 @@ def write_household_scenario(path: Path, places: dict[str, str]) -> None:
 def demo_map_and_memory(workdir: Path) -> None:
     """Segment the demo map, ground a scenario's places to its rooms, replay it."""
     from .topo.grid import load_map
+    from .topo.merge import name_rooms
     from .topo.outputs import load_into_kb, write_outputs
     from .topo.pipeline import segment
     from .topo.synth import generate_floor_plan, save_floor_plan
@@ -139,13 +140,16 @@ def demo_map_and_memory(workdir: Path) -> None:
     files = save_floor_plan(plan, workdir, "demo_house")
     grid = load_map(files["furnitures_yaml"])
     objects = [(o.cls, o.cell) for o in plan.objects]
-    seg = segment(grid, merge="objects", objects=objects)
+    seg = segment(grid)                          # rooms from geometry alone
+    seg.rooms = name_rooms(seg.rooms, objects)   # named from the objects seen in them
     out = write_outputs(seg, workdir / "map")
     print(f"{files['furnitures_yaml'].name}: {grid.shape[1]}x{grid.shape[0]} cells, "
           f"{len(seg.critical)} critical points, {seg.regions.count} regions, "
-          f"{seg.rooms.count} rooms in {seg.total_seconds:.2f} s (labels from the objects seen)")
+          f"{seg.rooms.count} rooms in {seg.total_seconds:.2f} s "
+          f"(the plan has {len(plan.names)}); rooms named from the objects seen in them")
     named = sorted({n for n in seg.rooms.names.values() if not n.startswith("room_")})
-    print("rooms named from their objects: " + ", ".join(named))
+    unnamed = sum(n.startswith("room_") for n in seg.rooms.names.values())
+    print("rooms named from their objects: " + ", ".join(named) + f"; {unnamed} without objects")
     print(f"outputs: {', '.join(p.name for p in out.values())} in {workdir / 'map'}")
 
     memory_dir = workdir / "memory"

@@ -344,3 +344,15 @@ def test_cli_bad_map_is_one_line_exit_2(tmp_path: Path, setup, needle: str) -> N
 def test_cli_eval_bad_folder(tmp_path: Path) -> None:
     proc = run("topo", "eval", str(tmp_path), "--json")
     assert proc.returncode == 2 and "ground truth" in proc.stderr
+
+
+def test_rooms_of_the_auto_merge_are_named_from_their_objects() -> None:
+    from pyengine.topo.merge import name_rooms
+
+    plan = generate_floor_plan(3)
+    seg = segment(plan.grid)
+    assert all(n.startswith("room_") for n in seg.rooms.names.values())
+    named = name_rooms(seg.rooms, [(o.cls, o.cell) for o in plan.objects])
+    fridge = next(o for o in plan.objects if o.cls == "fridge")
+    assert named.names[int(seg.rooms.labels[fridge.cell])].startswith("kitchen")
+    assert len(set(named.names.values())) == len(named.names)

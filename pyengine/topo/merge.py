@@ -41,7 +41,7 @@ from .grid import MapError, read_json
 from .regions import Regions
 
 __all__ = ["Rooms", "merge_regions", "read_label_file", "labels_from_objects",
-           "oracle_labels", "auto_labels", "OBJECT_ROOMS"]
+           "oracle_labels", "auto_labels", "name_rooms", "OBJECT_ROOMS"]
 
 OBJECT_ROOMS: dict[str, str] = {
     "fridge": "kitchen", "oven": "kitchen", "sink": "kitchen", "microwave": "kitchen",
@@ -279,3 +279,26 @@ def auto_labels(regions: Regions, dist: np.ndarray, *, door_ratio: float = 0.6,
                 changed = True
                 break
     return {i: f"auto_{uf.find(i)}" for i in ids.tolist()}
+
+
+def name_rooms(rooms: Rooms, objects: Iterable[tuple[str, tuple[int, int]]],
+               table: Mapping[str, str] = OBJECT_ROOMS) -> Rooms:
+    """Name rooms (of any merge) by a vote of the objects seen in them.
+
+    Rooms without a voting object keep their names; a name given twice gets
+    a suffix (``kitchen_2``).
+    """
+    votes: dict[int, dict[str, int]] = {}
+    h, w = rooms.labels.shape
+    for cls, (r, c) in objects:
+        if 0 <= r < h and 0 <= c < w and rooms.labels[r, c] and cls in table:
+            v = votes.setdefault(int(rooms.labels[r, c]), {})
+            v[table[cls]] = v.get(table[cls], 0) + 1
+    names: dict[int, str] = {}
+    used: dict[str, int] = {}
+    for room in sorted(rooms.names):
+        base = (max(votes[room].items(), key=lambda kv: (kv[1], kv[0]))[0]
+                if room in votes else rooms.names[room])
+        used[base] = used.get(base, 0) + 1
+        names[room] = base if used[base] == 1 else f"{base}_{used[base]}"
+    return Rooms(rooms.labels, names, rooms.members)

@@ -178,6 +178,9 @@ def segment(grid: OccupancyGrid, *, merge: MergeMode = "auto",
     else:
         raise ValueError(f"unknown merge mode {merge!r} (auto, labels, objects, oracle or none)")
     rooms = merge_regions(regions.labels, region_names, adjacency)
+    if merge in ("auto", "oracle"):
+        # their labels are internal: the rooms are room_1, room_2, ...
+        rooms = Rooms(rooms.labels, {k: f"room_{k}" for k in rooms.names}, rooms.members)
     clock.lap("merge")
     log.info("segmented %s: %d critical points, %d regions, %d rooms in %.2f s",
              grid.source or "map", len(cps), regions.count, rooms.count, sum(clock.seconds.values()))
