@@ -68,10 +68,12 @@ previous episode) never become conditions by induction.
     type_/3,                        % Type, Generic, Count
     index_/2,                       % Key, Type
     event_/5,                       % Event, Seconds, Iso, Critical, Kind
+    trained_/2,                     % Event, Label
     pending_/5,                     % N, Seconds, Iso, Region, action(Pre, Eff)
     open_state_/2.                  % Binding, Event
 
 :- journal_persistent([ episodic:type_/3, episodic:index_/2, episodic:event_/5,
+                        episodic:trained_/2,
                         episodic:pending_/5, episodic:open_state_/2 ]).
 
 		 /*******************************
@@ -155,9 +157,22 @@ object_frame(O, F) :-
 %   event(Event, Critical, Kind): a critical action made Event, where
 %   Critical is the class of the critical state that appeared or was
 %   resolved (the most significant one) and Kind `appears` or `resolves`.
+%   Region is the robot's region, or at(X, Y), its position in the map's
+%   coordinates, grounded to the room of the topological map there.  When
+%   a map is loaded, a named Region must be one of its rooms.
 
-memory_observe(Iso, Secs, Region, Atoms, Result) :-
+memory_observe(Iso, Secs, Region0, Atoms, Result) :-
+    must_be(atom, Iso),
+    must_be(number, Secs),
+    must_be(list, Atoms),
+    maplist(check_observed, Atoms),
+    place(Region0, Region),
     journal_transaction(observe(Iso, Secs, Region, Atoms, Result)).
+
+check_observed(A) :-
+    must_be(ground, A),
+    (   A = not(P) -> must_be(callable, P) ; must_be(callable, A) ),
+    (   atom(A) ; compound(A) ), !.
 
 observe(Iso, Secs, Region, Atoms, Result) :-
     % a snapshot earlier than the intermediate actions held (a new replay
@@ -193,7 +208,7 @@ make_event(Iso, Secs, Region, Action, change(B0, B1), event(E, Class, Kind)) :-
     most_significant(Changed, Action, Class-_),
     time_frame(S0, T0),
     time_frame(Secs, T1),
-    place(R0, P0), place(Region, P1),
+    place(R0, P0), P1 = Region,
     action_frame(Action, A),
     connected_events(Gone, S0, Secs, CEs),
     frame_new(event, E, [ action=A, start_time=T0, end_time=T1,
@@ -214,9 +229,25 @@ binding_rank(Eff, C-A, K-Pos) :-
     critical_priority(C, K),
     (   nth1(Pos, Eff, E), ( E == A ; E = not(A) ) -> true ; Pos = 0 ).
 
+% Places are the rooms of the topological map when one is loaded, else the
+% region names of the observations.
+place(at(X, Y), Place) :- !,
+    (   topo_region_at(X, Y, Id), topo_region(Id, Name)
+    ->  Place = Name
+    ;   \+ topo_region(_, _)
+    ->  existence_error(topological_map, at(X, Y))
+    ;   throw(error(existence_error(room_at, at(X, Y)),
+                    context(_, "the point is in no room of the map")))
+    ).
 place(Region, Place) :-
-    % with a topological map loaded, places are its rooms
-    (   topo_region(_, Region) -> Place = Region ; Place = Region ).
+    must_be(atom, Region),
+    (   \+ topo_region(_, _)
+    ->  Place = Region
+    ;   topo_region(_, Region)
+    ->  Place = Region
+    ;   throw(error(existence_error(room, Region),
+                    context(_, "the topological map has no room of that name")))
+    ).
 
 time_frame(Secs, T) :-
     stamp_date_time(Secs, date(Y, Mo, D, H, Mi, _, _, _, _), 'UTC'),
@@ -435,9 +466,20 @@ index_type(T) :-
 %   or generalise it with Event.
 
 memory_train(E, Label, recall(_, _, Matches, _)) :-
+    must_be(atom, E),
     must_be(atom, Label),
+    (   event_(E, _, _, _, _)
+    ->  true
+    ;   existence_error(event, E)
+    ),
+    (   trained_(E, L0)
+    ->  format(string(Msg), "it was labelled ~w already", [L0]),
+        throw(error(permission_error(train, labelled_event, E), context(_, Msg)))
+    ;   true
+    ),
     journal_transaction(
-        ( forall(( member(T-Path, Matches), T \== Label ),
+        ( journal_assert(episodic:trained_(E, Label)),
+          forall(( member(T-Path, Matches), T \== Label ),
                  specialise(T, E, Path)),
           (   type_(Label, G, N)
           ->  frame_intersection(G, E),

@@ -54,7 +54,8 @@ transaction is synced before it returns.
 
 :- dynamic
     persistent_/2,                  % Module, Name/Arity
-    state_/4.                       % Directory, Stream, Sync, JournalId
+    state_/4,                       % Directory, Stream, Sync, JournalId
+    lock_/2.                        % Directory, FileDescriptor
 
 :- thread_local
     pending_/1,                     % list of operations, newest first
@@ -101,6 +102,10 @@ journal_open(Dir0, Options) :-
     ),
     absolute_file_name(Dir0, Dir),
     (   exists_directory(Dir) -> true ; make_directory_path(Dir) ),
+    lock_directory(Dir),
+    catch(open_locked(Dir, Sync), E, ( unlock_directory(Dir), throw(E) )).
+
+open_locked(Dir, Sync) :-
     directory_file_path(Dir, 'snapshot.pl', Snapshot),
     directory_file_path(Dir, 'journal.pl', Journal),
     load_snapshot(Snapshot, Covers),
@@ -136,9 +141,30 @@ new_journal_id(Id) :-
 %   Close the open journal, if any.  The facts stay in memory.
 
 journal_close :-
-    (   retract(state_(_, Out, Sync, _))
+    (   retract(state_(Dir, Out, Sync, _))
     ->  sync_stream(Out, Sync),
-        close(Out)
+        close(Out),
+        unlock_directory(Dir)
+    ;   true
+    ).
+
+%   One process at a time may hold a journal: an exclusive flock(2) on the
+%   file `lock` in the directory, which the kernel releases when the
+%   process ends, however it ends.  Taken through Python's fcntl (janus is
+%   a dependency; SWI-Prolog has no flock).
+
+lock_directory(Dir) :-
+    directory_file_path(Dir, lock, File),
+    py_call(os:open(File, 66, 0o644), Fd),                  % O_RDWR | O_CREAT
+    catch(py_call(fcntl:flock(Fd, 6)), _,                     % LOCK_EX | LOCK_NB
+          ( py_call(os:close(Fd)),
+            throw(error(permission_error(open, memory, Dir),
+                        context(_, "it is in use by another process"))) )),
+    assertz(lock_(Dir, Fd)).
+
+unlock_directory(Dir) :-
+    (   retract(lock_(Dir, Fd))
+    ->  catch(py_call(os:close(Fd)), _, true)
     ;   true
     ).
 

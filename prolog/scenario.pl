@@ -5,6 +5,8 @@
 :- use_module(library(error)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
+:- use_module(library(yall)).
+:- use_module(library(dcg/basics), []).
 
 /** <module> Reading scenario files (../shared/scenarios/FORMAT.md)
 
@@ -61,6 +63,7 @@ build(Clauses, File, Scenario) :-
     foldl(clause_(File), Clauses, s(none, "", [], [], [], [], [], [], [], background), S),
     S = s(Name, Desc, Rs, Os, Ss, CCs, CSs, PAs, Steps0, _),
     reverse(Steps0, Steps),
+    check_background_meaning(Clauses, File),
     check_labels(Steps, File),
     Scenario = scenario{name:Name, description:Desc, regions:Rs, objects:Os,
                         subclasses:Ss, critical_classes:CCs, critical_states:CSs,
@@ -142,17 +145,56 @@ add_background(critical_state(C, Pat, Co), s(N, D, Rs, Os, Ss, CCs, CSs, PAs, St
 add_background(primary_argument(PI, I), s(N, D, Rs, Os, Ss, CCs, CSs, PAs, St, P),
                s(N, D, Rs, Os, Ss, CCs, CSs, PAs1, St, P)) :- append(PAs, [PI-I], PAs1).
 
+%   The background must make sense as a whole: one class per object, no
+%   cycle in the class hierarchy, critical classes declared once, with
+%   declared parents, and critical states of declared classes.
+
+check_background_meaning(Clauses, File) :-
+    forall(( nth1(I, Clauses, Line-object(O, C)),
+             nth1(J, Clauses, _-object(O, C2)), J < I, C2 \== C ),
+           in_file(File, Line, domain_error(one_class_per_object, object(O, C)))),
+    findall(C-P, member(_-subclass(C, P), Clauses), Edges),
+    forall(( member(Line-subclass(C, P), Clauses), reaches(Edges, P, C, [P]) ),
+           in_file(File, Line, domain_error(acyclic_subclass, subclass(C, P)))),
+    forall(( nth1(I, Clauses, Line-critical_class(C, L, P)),
+             nth1(J, Clauses, _-critical_class(C, L2, P2)), J < I, L2-P2 \== L-P ),
+           in_file(File, Line, permission_error(redeclare, critical_class, C))),
+    forall(( member(Line-critical_class(C, _, P), Clauses), P \== none,
+             \+ memberchk(_-critical_class(P, _, _), Clauses) ),
+           in_file(File, Line, existence_error(critical_class, P))),
+    forall(( member(Line-critical_state(C, _, _), Clauses),
+             \+ memberchk(_-critical_class(C, _, _), Clauses) ),
+           in_file(File, Line, existence_error(critical_class, C))),
+    findall(C-P, member(_-critical_class(C, _, P), Clauses), CEdges),
+    forall(( member(Line-critical_class(C, _, P), Clauses), P \== none,
+             reaches(CEdges, P, C, [P]) ),
+           in_file(File, Line, domain_error(acyclic_critical_class, critical_class(C, P)))).
+
+% reaches(+Edges, +From, +To, +Seen): To is From or above it
+reaches(_, X, X, _) :- !.
+reaches(Edges, X, Y, Seen) :-
+    member(X-Z, Edges), \+ memberchk(Z, Seen),
+    reaches(Edges, Z, Y, [Z|Seen]), !.
+
 last_time(s(_, _, _, _, _, _, _, _, Steps, _), T) :-
     (   member(snapshot(_, _, T0, _, _), Steps)
     ->  T = T0
     ;   T = -inf
     ).
 
+% A label names a snapshot before it, and a snapshot has one label.
 check_labels(Steps, File) :-
     findall(T, member(snapshot(_, T, _, _, _), Steps), Times),
-    forall(member(label(Line, T, _), Steps),
+    forall(nth1(I, Steps, label(Line, T, _)),
            (   memberchk(T, Times)
-           ->  true
+           ->  (   nth1(J, Steps, snapshot(_, T, _, _, _)), J < I
+               ->  true
+               ;   in_file(File, Line, permission_error(label, snapshot_not_yet_seen, T))
+               ),
+               (   nth1(K, Steps, label(_, T, _)), K < I
+               ->  in_file(File, Line, permission_error(label, snapshot_labelled_twice, T))
+               ;   true
+               )
            ;   in_file(File, Line, existence_error(snapshot, T))
            )).
 
@@ -163,7 +205,21 @@ check_labels(Steps, File) :-
 %   local ones.  Fails if Iso is not such a time.
 
 time_stamp(Iso, Secs) :-
-    catch(parse_time(Iso, iso_8601, Secs0), _, fail),
-    number(Secs0),
-    atom_length(Iso, Len), Len >= 16,
-    Secs = Secs0.
+    atom(Iso),
+    atom_codes(Iso, Cs),
+    phrase(local_time(Y, Mo, D, H, Mi, S), Cs),
+    date_time_stamp(date(Y, Mo, D, H, Mi, S, 0, -, -), Secs),
+    % it names a real moment: 2026-02-30 does not come back the same
+    stamp_date_time(Secs, date(Y, Mo, D, H, Mi, S1, _, _, _), 'UTC'),
+    S1 =:= S.
+
+% YYYY-MM-DDTHH:MM or YYYY-MM-DDTHH:MM:SS, local time (no zone)
+local_time(Y, Mo, D, H, Mi, S) -->
+    digits(4, Y), "-", digits(2, Mo), "-", digits(2, D), "T",
+    digits(2, H), ":", digits(2, Mi),
+    (   ":" -> digits(2, S) ; { S = 0 } ).
+
+digits(N, V) -->
+    { length(Ds, N) },
+    Ds,
+    { maplist([C]>>code_type(C, digit), Ds), number_codes(V, Ds) }.

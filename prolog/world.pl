@@ -180,9 +180,14 @@ world_isa(X, C) :-
     (   object_(X, C0) -> true ; C0 = X ),
     class_isa(C0, C).
 
-class_isa(_, thing) :- !.
-class_isa(C, C) :- !.
-class_isa(C, P) :- subclass_(C, X), class_isa(X, P), !.
+class_isa(C, P) :-
+    class_isa(C, P, [C]).
+
+class_isa(_, thing, _) :- !.
+class_isa(C, C, _) :- !.
+class_isa(C, P, Seen) :-                 % Seen: safe even on a cyclic hierarchy
+    subclass_(C, X), \+ memberchk(X, Seen),
+    class_isa(X, P, [X|Seen]), !.
 
 %!  world_lca(+Class1, +Class2, -Class) is det.
 %
@@ -196,8 +201,15 @@ world_lca(A, B, C) :-
     ;   C = thing
     ).
 
-ancestors(C, [C|As]) :-
-    (   subclass_(C, P) -> ancestors(P, As) ; As = [] ).
+ancestors(C, As) :-
+    ancestors(C, [C], Rev),
+    reverse(Rev, As).
+
+ancestors(C, Seen, As) :-
+    (   subclass_(C, P), \+ memberchk(P, Seen)
+    ->  ancestors(P, [P|Seen], As)
+    ;   As = Seen
+    ).
 
 %!  world_critical(+Change, -Conclusion, -Path) is det.
 %

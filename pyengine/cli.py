@@ -38,6 +38,8 @@ def _cmd_frames_show(args: argparse.Namespace) -> int:
     from .frames.view import render
     from .kb import KnowledgeBase
 
+    if args.memory is not None and not args.memory.is_dir():
+        raise UsageError(f"episodic: {args.memory}: no such memory (a directory)")
     with KnowledgeBase(args.memory, ontology=args.ontology) as kb:
         try:
             view = kb.frame(args.name)
@@ -94,6 +96,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     except EngineError as err:
         print(f"episodic: {err.message}", file=sys.stderr)
+        return 2
+    except OSError as err:                       # a file or directory we cannot use
+        where = f"{err.filename}: " if err.filename else ""
+        print(f"episodic: {where}{err.strerror or err}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("episodic: interrupted", file=sys.stderr)

@@ -220,12 +220,24 @@ class Memory:
         critical states); its snapshots and labels are not replayed."""
         query_once(_Q_BACKGROUND, F0=str(Path(scenario).resolve()))
 
-    def observe(self, time: str, region: str, atoms: Sequence[Value]) -> Event | None:
-        """Feed one snapshot: the robot in ``region`` at ``time`` (ISO 8601)
-        observes ``atoms`` (Compounds; ``Compound("not", (atom,))`` for one
-        that stopped holding).  Returns the event a critical action made,
-        already recalled, or ``None``."""
-        answer = query_once(_Q_OBSERVE, T0=time, R0=region, A0=to_prolog(list(atoms)))
+    def observe(self, time: str, region: str | tuple[float, float],
+                atoms: Sequence[Value]) -> Event | None:
+        """Feed one snapshot: the robot in ``region`` (a name, or its
+        position ``(x, y)`` in the map's metres, grounded to the room of the
+        loaded map there) at ``time`` (local ISO 8601) observes ``atoms``
+        (Compounds; ``Compound("not", (atom,))`` for one that stopped
+        holding).  Returns the event a critical action made, already
+        recalled, or ``None``."""
+        if isinstance(atoms, (str, bytes)) or not isinstance(atoms, Sequence):
+            raise EngineError(f"atoms must be a list of terms, not {type(atoms).__name__}",
+                              "type_error")
+        for a in atoms:
+            if not isinstance(a, (str, Compound)):
+                raise EngineError(f"{a!r} is not an atom or a Compound", "type_error", repr(a))
+        place: Value = region
+        if isinstance(region, tuple):
+            place = Compound("at", (float(region[0]), float(region[1])))
+        answer = query_once(_Q_OBSERVE, T0=time, R0=to_prolog(place), A0=to_prolog(list(atoms)))
         assert answer is not None
         out = from_prolog(answer["Out"])
         if out == "none":
@@ -256,6 +268,9 @@ class Memory:
         answer = query_once(_Q_GENERIC, T0=type)
         if answer is None:
             raise EngineError(f"event type {type!r} does not exist", "existence_error", type)
+        eid = event.id if isinstance(event, Event) else event
+        if query_once("pyterm:py_decode(E0, _E), episodic:memory_event(_E, _, _, _, _)", E0=eid) is None:
+            raise EngineError(f"event {eid!r} does not exist", "existence_error", eid)
         _asker.append(ask)
         try:
             out = query_once(_Q_TRAIN, G0=str(answer["G"]),

@@ -148,6 +148,16 @@ BAD = {
                                "label('2026-01-03T10:00:00', t).\n", ":2:", "does not exist"),
     "background late": ("snapshot('2026-01-02T10:00:00', k, []).\nregion(k).\n", ":2:",
                         "background_after_snapshot"),
+    "class cycle": ("subclass(a, b).\nsubclass(b, a).\n", ":1:", "acyclic_subclass"),
+    "undeclared critical class": ("critical_class(h, 1, nosuch).\n", ":1:", "nosuch"),
+    "state of no class": ("critical_state(nope, on(X, floor), [isa(X, glass)]).\n", ":1:", "nope"),
+    "two classes": ("object(j, friend).\nobject(j, person).\n", ":2:", "one_class_per_object"),
+    "label first": ("label('2026-01-01T10:00:00', t).\nsnapshot('2026-01-01T10:00:00', k, []).\n",
+                    ":1:", "snapshot_not_yet_seen"),
+    "label twice": ("snapshot('2026-01-01T10:00:00', k, []).\nlabel('2026-01-01T10:00:00', t).\n"
+                    "label('2026-01-01T10:00:00', u).\n", ":3:", "labelled_twice"),
+    "no such day": ("snapshot('2026-02-30T10:00:00', k, []).\n", ":1:", "scenario_clause"),
+    "time zone": ("snapshot('2026-02-03T10:00:00+02:00', k, []).\n", ":1:", "scenario_clause"),
 }
 
 
@@ -216,3 +226,60 @@ def test_train_with_a_person_through_a_callback(tmp_path: Path) -> None:
     with pytest.raises(EngineError, match="does not exist"):
         with Memory() as memory:
             memory.train("event_1", "nope", trainer)
+
+
+def test_an_event_is_trained_once(tmp_path: Path) -> None:
+    world = tmp_path / "world.pl"
+    world.write_text("object(g1, glass).\nobject(floor, floor).\ncritical_class(hazard, 1, none).\n"
+                     "critical_state(hazard, on(G, floor), [isa(G, glass)]).\n")
+    with Memory() as memory:
+        memory.load_background(world)
+        e = memory.observe("2026-01-05T10:05:00", "kitchen", [Compound("on", ("g1", "floor"))])
+        memory.label(e, "glass_falls")
+        with pytest.raises(EngineError, match="labelled glass_falls already"):
+            memory.label(e, "other")
+        with pytest.raises(EngineError, match="does not exist"):
+            memory.label("event_99", "glass_falls")
+        assert memory.types() == {"glass_falls": 1}
+        with pytest.raises(EngineError, match="not an atom or a Compound"):
+            memory.observe("2026-01-05T11:00:00", "kitchen", [42])
+        with pytest.raises(EngineError, match="list of terms"):
+            memory.observe("2026-01-05T11:00:00", "kitchen", "on")
+
+
+def test_places_are_the_rooms_of_a_loaded_map(tmp_path: Path) -> None:
+    from pyengine.topo.outputs import load_into_kb
+    from pyengine.topo.pipeline import segment
+    from pyengine.topo.synth import generate_floor_plan
+
+    plan = generate_floor_plan(3)
+    seg = segment(plan.grid)
+    world = tmp_path / "world.pl"
+    world.write_text("object(g1, glass).\nobject(floor, floor).\ncritical_class(hazard, 1, none).\n"
+                     "critical_state(hazard, on(G, floor), [isa(G, glass)]).\n")
+    with Memory() as memory:
+        load_into_kb(seg)
+        memory.load_background(world)
+        with pytest.raises(EngineError, match="no room of that name"):
+            memory.observe("2026-01-05T10:00:00", "attic", [])
+        r, c = plan.objects[0].cell
+        x, y = plan.grid.cell_to_world(r, c)
+        e = memory.observe("2026-01-05T10:05:00", (x, y), [Compound("on", ("g1", "floor"))])
+        assert e is not None
+        from pyengine.bridge import query_once
+        answer = query_once("pyterm:py_decode(E0, _E), frames:frame_get(_E, end_location, _L), "
+                            "frames:frame_get(_L, room_name, N)", E0=e.id)
+        assert answer is not None and answer["N"] == seg.rooms.names[int(seg.rooms.labels[r, c])]
+
+
+def test_a_memory_has_one_writer_at_a_time(tmp_path: Path) -> None:
+    with Memory(tmp_path / "m"):
+        proc = run("rules", "show", "x", "--memory", str(tmp_path / "m"))
+    assert proc.returncode == 2 and "in use by another process" in proc.stderr
+    assert len(proc.stderr.strip().splitlines()) == 1
+
+
+def test_read_commands_do_not_create_a_memory(tmp_path: Path) -> None:
+    proc = run("rules", "show", "x", "--memory", str(tmp_path / "none"))
+    assert proc.returncode == 2 and "no such memory" in proc.stderr
+    assert not (tmp_path / "none").exists()

@@ -356,3 +356,13 @@ def test_rooms_of_the_auto_merge_are_named_from_their_objects() -> None:
     fridge = next(o for o in plan.objects if o.cls == "fridge")
     assert named.names[int(seg.rooms.labels[fridge.cell])].startswith("kitchen")
     assert len(set(named.names.values())) == len(named.names)
+
+
+def test_cli_out_that_is_a_file_is_one_line(tmp_path: Path) -> None:
+    from pyengine.topo.synth import save_floor_plan
+
+    files = save_floor_plan(generate_floor_plan(2), tmp_path, "plan")
+    (tmp_path / "afile").write_text("x")
+    proc = run("topo", "segment", str(files["map"]), "--out", str(tmp_path / "afile"))
+    assert proc.returncode == 2 and "Traceback" not in proc.stderr
+    assert len(proc.stderr.strip().splitlines()) == 1 and "afile" in proc.stderr

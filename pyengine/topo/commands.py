@@ -31,12 +31,15 @@ def _read_objects(path: Path, grid: Any) -> list[tuple[str, tuple[int, int]]]:
     for i, item in enumerate(data):
         if not isinstance(item, dict) or "class" not in item:
             raise MapError(path, f"item {i} has no 'class'")
-        if "x" in item and "y" in item:
-            cell = grid.world_to_cell(float(item["x"]), float(item["y"]))
-        elif "row" in item and "col" in item:
-            cell = (int(item["row"]), int(item["col"]))
-        else:
-            raise MapError(path, f"item {i} needs x and y (metres) or row and col")
+        try:
+            if "x" in item and "y" in item:
+                cell = grid.world_to_cell(float(item["x"]), float(item["y"]))
+            elif "row" in item and "col" in item:
+                cell = (int(item["row"]), int(item["col"]))
+            else:
+                raise MapError(path, f"item {i} needs x and y (metres) or row and col")
+        except (TypeError, ValueError):
+            raise MapError(path, f"item {i}: x, y, row and col must be numbers") from None
         out.append((str(item["class"]), cell))
     return out
 
@@ -52,6 +55,9 @@ def _cmd_segment(args: argparse.Namespace) -> int:
         raise _usage("--merge labels needs --labels FILE")
     if merge == "objects" and not args.objects:
         raise _usage("--merge objects needs --objects FILE")
+    args.out.mkdir(parents=True, exist_ok=True)     # fail early, before the work
+    if args.memory is not None and args.memory.exists() and not args.memory.is_dir():
+        raise _usage(f"--memory {args.memory}: not a directory")
     grid = load_map(args.map)
     labels = read_label_file(args.labels) if args.labels else None
     objects = _read_objects(args.objects, grid) if args.objects else None
