@@ -34,7 +34,9 @@ def _cmd_run(args: argparse.Namespace) -> int:
                 print(f"{record['time']}  {record['critical']:14s} recalled "
                       f"{record['recalled'] or 'none':28s} label {record['label'] or 'none':28s} {mark}")
         types = memory.types()
+        unmatched = memory.unmatched_labels
     summary = {"summary": {**score_records(records).as_dict(), "types": types,
+                           "labels_without_event": unmatched,
                            "scenario": str(args.scenario),
                            "memory": str(args.memory) if args.memory else None}}
     print(json.dumps(summary) if args.json else _summary_text(summary["summary"]))
@@ -43,9 +45,13 @@ def _cmd_run(args: argparse.Namespace) -> int:
 
 def _summary_text(s: dict[str, Any]) -> str:
     rate = "n/a" if s["after_three_rate"] is None else f"{100 * s['after_three_rate']:.1f}%"
-    return (f"{s['events']} events: {s['correct']} correct, {s['false_positive']} false positives, "
+    text = (f"{s['events']} events: {s['correct']} correct, {s['false_positive']} false positives, "
             f"{s['false_negative']} false negatives, {s['unscored']} new types; after three "
             f"labelled occurrences {s['after_three_correct']}/{s['after_three']} recalled ({rate})")
+    if s["labels_without_event"]:
+        lines = ", ".join(str(u["line"]) for u in s["labels_without_event"])
+        text += f"; labels naming a snapshot that made no event (lines {lines})"
+    return text
 
 
 def _cmd_rules_show(args: argparse.Namespace) -> int:

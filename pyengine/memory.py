@@ -202,6 +202,8 @@ class Memory:
     def __init__(self, path: str | os.PathLike[str] | None = None, *,
                  ontology: Sequence[str | os.PathLike[str]] = (), sync: str = "fsync") -> None:
         self.kb = KnowledgeBase(path, ontology=ontology, sync=sync)
+        self.unmatched_labels: list[dict[str, Any]] = []
+        """Labels of the last replay that named a snapshot which made no event."""
 
     def close(self) -> None:
         """Close the memory (its journal is synced)."""
@@ -310,6 +312,7 @@ class Memory:
         """
         answer = query_once(_Q_OPEN, F0=str(Path(scenario).resolve()))
         assert answer is not None
+        self.unmatched_labels = []
         pending: dict[str, Any] | None = None
         for i in range(1, int(answer["N"]) + 1):
             step = query_once(_Q_STEP, I=i)
@@ -328,6 +331,8 @@ class Memory:
                 if pending is None or pending["time"] != time:
                     log.warning("%s:%s: the label %s at %s names a snapshot that made no event",
                                 scenario, r.args[1], label, time)
+                    self.unmatched_labels.append({"line": int(r.args[1]), "time": time,
+                                                  "label": label})
                     continue
                 self.label(pending["event"], label)
                 pending["label"] = label

@@ -283,3 +283,18 @@ def test_read_commands_do_not_create_a_memory(tmp_path: Path) -> None:
     proc = run("rules", "show", "x", "--memory", str(tmp_path / "none"))
     assert proc.returncode == 2 and "no such memory" in proc.stderr
     assert not (tmp_path / "none").exists()
+
+
+@needs_scenarios
+def test_labels_without_event_are_reported(tmp_path: Path) -> None:
+    lines = (SCENARIOS / "fallen_fruit.pl").read_text().splitlines()
+    # a label for the non-critical binning snapshot right after the first pick-up
+    i = next(k for k, line in enumerate(lines) if "in(apple_1, bin)" in line)
+    time = lines[i].split("'")[1]
+    lines.insert(i + 1, f"label('{time}', binning).")
+    f = tmp_path / "extra_label.pl"
+    f.write_text("\n".join(lines) + "\n")
+    proc = run("run", str(f), "--json")
+    assert proc.returncode == 0, proc.stderr
+    summary = json.loads(proc.stdout.splitlines()[-1])["summary"]
+    assert summary["labels_without_event"] == [{"line": i + 2, "time": time, "label": "binning"}]

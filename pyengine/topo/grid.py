@@ -181,6 +181,8 @@ def _ros_grid(yaml_path: Path) -> OccupancyGrid:
         raise MapError(yaml_path, "resolution, origin, negate and the thresholds must be numbers") from None
     if resolution <= 0:
         raise MapError(yaml_path, f"resolution must be positive, not {resolution}")
+    if negate not in (0, 1):
+        raise MapError(yaml_path, f"negate must be 0 or 1, not {negate}")
     if len(origin_list) != 3:
         raise MapError(yaml_path, "origin must be [x, y, yaw]")
     mode = str(meta.get("mode", "trinary"))

@@ -154,6 +154,10 @@ def segment(grid: OccupancyGrid, *, merge: MergeMode = "auto",
         cps = cps + jamb_points(sealed, max_gap=params.max_jamb_gap)
     clock.lap("critical")
     regions = build_regions(sealed, cps, min_region=params.min_region, cover=free)
+    if regions.count == 0:
+        from .grid import MapError
+        raise MapError(grid.source or "map", f"its free space is too small to hold a region "
+                       f"({int(free.sum())} free cells after cleaning)")
     clock.lap("regions")
     adjacency = regions.adjacency()
     if merge == "auto":
