@@ -603,7 +603,7 @@ frame_intersection(G, I) :-
 intersect_slot(G, I, S, GVs) :-
     (   catch(frame_values(I, S, IVs), _, fail), IVs \== []
     ->  (   slot_multivalued(G, S)
-        ->  include(item_kept(S, IVs), GVs, Kept),
+        ->  include(item_kept(IVs), GVs, Kept),
             frame_set(G, S, Kept)
         ;   GVs = [GV], IVs = [IV],
             (   intersect_value(S, GV, IV, NV)
@@ -617,7 +617,7 @@ intersect_slot(G, I, S, GVs) :-
 % listIntersection (algorithm 42) for a multivalued slot: a frame item is
 % kept (generalised) when it can be paired with an item of the same kind
 % and name that leaves something after intersection.
-item_kept(S, IVs, GV) :-
+item_kept(IVs, GV) :-
     (   is_frame(GV)
     ->  findall(Score-IV, ( member(IV, IVs), is_frame(IV), same_kind(GV, IV),
                             same_name(GV, IV), overlap(GV, IV, Score) ), Scored),
@@ -629,8 +629,7 @@ item_kept(S, IVs, GV) :-
         \+ empty_frame(GV),
         (   Had == true -> values(GV, arguments, [_]) ; true )
     ;   memberchk(GV, IVs)
-    ),
-    atom(S).
+    ).
 
 % A predicate that loses its arguments in the intersection is not the same
 % fact any more (on(magazine_1, table) and on(glass_3, floor) share only
@@ -692,8 +691,9 @@ frame_define_unique(Base, Parent, Name) :-
     ),
     frame_define(Name, [Parent], []).
 
-% Intersecting changes a generic frame only: a nested instance still shared
-% with an event is replaced by a generic copy first.
+% Intersecting changes generic frames only (a type's frames); an instance
+% here is a caller's error.  Instances inside argument lists are copied to
+% generic frames first (intersect_element/4).
 ensure_generic(F) :-
     frame_kind(F, generic), !.
 ensure_generic(F) :-
