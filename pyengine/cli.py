@@ -20,7 +20,7 @@ from pathlib import Path
 
 from .errors import EngineError
 
-__all__ = ["main", "UsageError"]
+__all__ = ["main", "UsageError", "existing_memory"]
 
 log = logging.getLogger("pyengine")
 
@@ -38,8 +38,7 @@ def _cmd_frames_show(args: argparse.Namespace) -> int:
     from .frames.view import render
     from .kb import KnowledgeBase
 
-    if args.memory is not None and not args.memory.is_dir():
-        raise UsageError(f"episodic: {args.memory}: no such memory (a directory)")
+    existing_memory(args)
     with KnowledgeBase(args.memory, ontology=args.ontology) as kb:
         try:
             view = kb.frame(args.name)
@@ -47,6 +46,12 @@ def _cmd_frames_show(args: argparse.Namespace) -> int:
             raise EngineError(f"frame {args.name!r}: {err.message}", err.kind, err.culprit) from None
         print(render(view))
     return 0
+
+
+def existing_memory(args: argparse.Namespace) -> None:
+    """A command that only reads a memory must not create one."""
+    if args.memory is not None and not args.memory.is_dir():
+        raise UsageError(f"episodic: {args.memory}: no such memory (a directory)")
 
 
 def _add_memory_options(p: argparse.ArgumentParser) -> None:

@@ -55,10 +55,11 @@ def _summary_text(s: dict[str, Any]) -> str:
 
 
 def _cmd_rules_show(args: argparse.Namespace) -> int:
+    from .cli import existing_memory
     from .errors import EngineError
     from .memory import Memory
 
-    _existing_memory(args)
+    existing_memory(args)
     with Memory(args.memory, ontology=args.ontology) as memory:
         try:
             print(memory.rules(args.type))
@@ -67,14 +68,6 @@ def _cmd_rules_show(args: argparse.Namespace) -> int:
             raise EngineError(f"event type {args.type!r}: {err.message} (known types: {known})",
                               err.kind, err.culprit) from None
     return 0
-
-
-def _existing_memory(args: argparse.Namespace) -> None:
-    """A command that only reads a memory must not create one."""
-    from .cli import UsageError
-
-    if args.memory is not None and not args.memory.is_dir():
-        raise UsageError(f"episodic: {args.memory}: no such memory (a directory)")
 
 
 def register(sub: Any) -> None:
