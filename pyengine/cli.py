@@ -106,6 +106,9 @@ def main(argv: Sequence[str] | None = None) -> int:
         where = f"{err.filename}: " if err.filename else ""
         print(f"episodic: {where}{err.strerror or err}", file=sys.stderr)
         return 2
+    except EOFError:
+        print("episodic: no answer (standard input closed)", file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
         print("episodic: interrupted", file=sys.stderr)
         return 130

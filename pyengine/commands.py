@@ -1,9 +1,10 @@
-"""``episodic run`` and ``episodic rules show``: scenarios and learned rules.
+"""``episodic run``, ``episodic rules show`` and ``episodic train``.
 
 ::
 
     episodic run SCENARIO [--memory DIR] [--json]
     episodic rules show TYPE [--memory DIR]
+    episodic train EVENT TYPE --memory DIR [--answers FILE]
 """
 from __future__ import annotations
 
@@ -70,6 +71,35 @@ def _cmd_rules_show(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_train(args: argparse.Namespace) -> int:
+    from .cli import UsageError, existing_memory
+    from .memory import Memory, terminal_asker
+
+    existing_memory(args)
+    asker = terminal_asker
+    if args.answers is not None:
+        if not args.answers.is_file():
+            raise UsageError(f"episodic: {args.answers}: no such answers file")
+        answers = [line.strip().lower() for line in args.answers.read_text().splitlines()
+                   if line.strip() and not line.lstrip().startswith("#")]
+        bad = [a for a in answers if a not in ("y", "yes", "n", "no")]
+        if bad:
+            raise UsageError(f"episodic: {args.answers}: answers are y or n, not {bad[0]!r}")
+        queue = iter(answers)
+
+        def asker(question: dict[str, Any]) -> bool:
+            try:
+                return next(queue).startswith("y")
+            except StopIteration:
+                raise UsageError(f"episodic: {args.answers}: ran out of answers") from None
+
+    with Memory(args.memory, ontology=args.ontology) as memory:
+        asked = memory.train(args.event, args.type, asker)
+        print(f"{args.event}: trained the policy of {args.type} with {len(asked)} questions")
+        print(memory.rules(args.type))
+    return 0
+
+
 def register(sub: Any) -> None:
     """Add ``run`` and ``rules`` to the ``episodic`` parser."""
     from .cli import _add_memory_options, _Parser
@@ -87,3 +117,12 @@ def register(sub: Any) -> None:
     show.add_argument("type", help="the event type")
     _add_memory_options(show)
     show.set_defaults(func=_cmd_rules_show)
+
+    train = sub.add_parser("train", help="train a policy on an event with a person "
+                                         "(algorithms 37-39)")
+    train.add_argument("event", help="the event (as in the output of run --json)")
+    train.add_argument("type", help="the event type whose policy is trained")
+    _add_memory_options(train)
+    train.add_argument("--answers", type=Path, metavar="FILE",
+                       help="scripted answers, y or n one a line, instead of asking at the terminal")
+    train.set_defaults(func=_cmd_train)

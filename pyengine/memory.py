@@ -153,18 +153,29 @@ _Q_GENERIC = "pyterm:py_decode(T0, _T), episodic:memory_type(_T, G, _)"
 # The callables of the trainings under way (Memory.train); pyterm:py_ask/2
 # calls _ask with each question.
 _asker: list[Any] = []
+_asker_errors: list[BaseException] = []
 
 
 def _ask(question: Any) -> str:
-    """Called from Prolog during Memory.train: put the question to the asker."""
+    """Called from Prolog during Memory.train: put the question to the asker.
+
+    An exception of the asker is kept, to be raised again by Memory.train
+    once Prolog has unwound the training.
+    """
     q = from_prolog(question)
-    kind = q.name
-    if kind == "same":
-        answer = _asker[-1]({"question": "same", "type": q.args[0], "event": q.args[1]})
-    else:
-        frame, slot, matches = q.args
-        answer = _asker[-1]({"question": "relevant", "frame": frame, "slot": slot,
-                             "matches": matches == "true"})
+    try:
+        if q.name == "same":
+            answer = _asker[-1]({"question": "same", "type": q.args[0], "event": q.args[1]})
+        elif q.name == "confirm":
+            answer = _asker[-1]({"question": "confirm", "rule": str(q.args[0]),
+                                 "cases": [str(c) for c in q.args[1]]})
+        else:
+            frame, slot, matches = q.args
+            answer = _asker[-1]({"question": "relevant", "frame": frame, "slot": slot,
+                                 "matches": matches == "true"})
+    except BaseException as err:
+        _asker_errors.append(err)
+        raise
     return "yes" if answer else "no"
 
 
@@ -172,6 +183,9 @@ def terminal_asker(question: dict[str, Any]) -> bool:
     """Ask a person at the terminal (for :meth:`Memory.train`)."""
     if question["question"] == "same":
         text = f"Is event {question['event']} of type {question['type']}?"
+    elif question["question"] == "confirm":
+        text = (f"The new rule {question['rule']} changes the conclusion for the stored "
+                f"cases {', '.join(question['cases'])}. Keep it?")
     elif question["matches"]:
         text = f"{question['frame']}: the {question['slot']} slot matches. Is that relevant?"
     else:
@@ -274,9 +288,14 @@ class Memory:
         if query_once("pyterm:py_decode(E0, _E), episodic:memory_event(_E, _, _, _, _)", E0=eid) is None:
             raise EngineError(f"event {eid!r} does not exist", "existence_error", eid)
         _asker.append(ask)
+        _asker_errors.clear()
         try:
             out = query_once(_Q_TRAIN, G0=str(answer["G"]),
                              O0=event.id if isinstance(event, Event) else event)
+        except EngineError:
+            if _asker_errors:                    # the asker's own exception, not Prolog's
+                raise _asker_errors.pop() from None
+            raise
         finally:
             _asker.pop()
         assert out is not None

@@ -298,3 +298,28 @@ def test_labels_without_event_are_reported(tmp_path: Path) -> None:
     assert proc.returncode == 0, proc.stderr
     summary = json.loads(proc.stdout.splitlines()[-1])["summary"]
     assert summary["labels_without_event"] == [{"line": i + 2, "time": time, "label": "binning"}]
+
+
+@needs_scenarios
+def test_cli_train_with_scripted_answers(tmp_path: Path) -> None:
+    memory = tmp_path / "memory"
+    proc = run("run", str(SCENARIOS / "friend_visits.pl"), "--memory", str(memory), "--json")
+    assert proc.returncode == 0, proc.stderr
+    records = [json.loads(line) for line in proc.stdout.splitlines()[:-1]]
+    friday = next(r for r in records if r["label"] == "jack_visits_friday_evening")
+    answers = tmp_path / "answers.txt"
+    # "is it a Monday visit?" no; then every slot question: yes (relevant)
+    answers.write_text("n\n" + "y\n" * 40)
+    proc = run("train", friday["event"], "jack_visits_monday_morning", "--memory", str(memory),
+               "--answers", str(answers))
+    assert proc.returncode == 0, proc.stderr
+    assert "trained the policy of jack_visits_monday_morning" in proc.stdout
+    assert "jack_visits_monday_morning(Case, no_match)" in proc.stdout
+    bad = tmp_path / "bad.txt"
+    bad.write_text("maybe\n")
+    proc = run("train", friday["event"], "serve_tea", "--memory", str(memory), "--answers", str(bad))
+    assert proc.returncode == 2 and "answers are y or n" in proc.stderr
+    proc = subprocess.run([sys.executable, "-m", "pyengine", "train", friday["event"], "serve_tea",
+                           "--memory", str(memory)], input="", capture_output=True, text=True,
+                          timeout=300)
+    assert proc.returncode == 2 and "no answer" in proc.stderr
