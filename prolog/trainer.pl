@@ -87,7 +87,7 @@ train(C, O, K, Ask) :-
 % ask the trainer to confirm, and take it back on `no`.
 add_confirmed(_, _, [], _, _, _) :- !.
 add_confirmed(C, Parent, Conds, Concl, O, Ask) :-
-    own_policy(C),
+    episodic:own_policy(C),
     episodic:violations(C, Before),
     rdr_add(C, Parent, Conds, Concl, O, Id),
     episodic:violations(C, After),
@@ -130,9 +130,6 @@ ask(Ask, Q, A) :-
     nb_setval(trainer_questions, [Q|Qs]),
     call(Ask, Q, A0),
     answer(A0, A).
-
-own_policy(F) :-
-    (   rdr_exists(F) -> true ; policy_of(F, P), rdr_copy(P, F) ).
 
 % The nested frames two frames share (algorithm 38): single frame values,
 % and the items of multivalued slots paired by parent and name.

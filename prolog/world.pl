@@ -53,7 +53,7 @@ world_add_background(S) :-
         ( forall(member(R, S.regions), add_once(world:region_(R))),
           forall(member(O-C, S.objects), add_once(world:object_(O, C))),
           forall(member(C-P, S.subclasses), add_once(world:subclass_(C, P))),
-          foldl(add_critical_class, S.critical_classes, 0, _),
+          forall(member(CC, S.critical_classes), add_critical_class(CC)),
           forall(member(critical_state(C, P, Co), S.critical_states),
                  add_variant(world:critical_state_(C, P, Co))),
           forall(member(PI-I, S.primary_arguments), add_once(world:primary_(PI, I))),
@@ -68,8 +68,8 @@ add_variant(M:F) :-
     functor(G, N, A),
     (   \+ \+ ( M:G, G =@= F ) -> true ; journal_assert(M:F) ).
 
-add_critical_class(critical_class(C, L, P), N0, N) :-
-    N is N0 + 1,
+% the declaration order is kept as the tie-break of critical_priority/2
+add_critical_class(critical_class(C, L, P)) :-
     (   critical_class_(C, _, _, _)
     ->  true
     ;   aggregate_all(count, critical_class_(_, _, _, _), K),

@@ -21,7 +21,7 @@ from scipy import ndimage
 from .clean import clean_grid, seal_gaps
 from .critical import CriticalPoint, critical_points, gvd_chains, jamb_points
 from .grid import OccupancyGrid, check_usable
-from .gvd import DistanceMap, distance_map, voronoi_marks
+from .gvd import DistanceMap, distance_map, gvd
 from .merge import (OBJECT_ROOMS, Rooms, auto_labels, labels_from_objects, merge_regions,
                     oracle_labels)
 from .regions import Regions, build_regions
@@ -144,8 +144,7 @@ def segment(grid: OccupancyGrid, *, merge: MergeMode = "auto",
     sealed = seal_gaps(free, params.seal)
     clock.lap("clean")
     dmap = distance_map(sealed)
-    from skimage.morphology import skeletonize
-    skeleton = skeletonize(voronoi_marks(sealed, dmap, separation=params.separation))
+    skeleton = gvd(sealed, dmap, separation=params.separation)
     clock.lap("gvd")
     chains = gvd_chains(skeleton)
     cps = critical_points(skeleton, dmap, min_rise=params.min_rise, rel_rise=params.rel_rise,
