@@ -1,5 +1,6 @@
 :- module(engine, []).
-:- reexport([kb, frames, ontology, topo, rdr, world, scenario, episodic, replay, trainer]).
+:- reexport([kb, frames, ontology, topo, rdr, world, scenario, events, matching, recall,
+             induction, explain, episodic, replay, trainer]).
 
 /** <module> The episodic-memory engine: the one module to load
 
@@ -14,7 +15,12 @@ Loading this module gives the whole Prolog API of the engine:
   - rdr.pl: Ripple-Down Rules with cornerstone cases, shown as clauses;
   - world.pl: the world model and critical states (checkIsCritical);
   - scenario.pl: reading scenario files;
-  - episodic.pl: events, recall by per-type policies, training;
+  - events.pl: observations to events (algorithms 15 to 20);
+  - matching.pl: frame matching and the default policies (29 to 36);
+  - recall.pl: event types and two-phase recall (27);
+  - induction.pl: frame intersection, induction, exceptions (40 to 47);
+  - explain.pl: why a recall came out as it did;
+  - episodic.pl: training from labels, learned rules, forgetting;
   - replay.pl: replaying a scenario into the memory;
   - trainer.pl: training a policy with a person (train_manual/4).
 

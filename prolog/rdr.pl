@@ -2,6 +2,10 @@
           [ rdr_new/3,                  % +Policy, +Conclusion, +Comment
             rdr_exists/1,               % ?Policy
             rdr_add/6,                  % +Policy, +Parent, +Conditions, +Conclusion, +Cornerstone, -Id
+            rdr_add/7,                  % +Policy, +Parent, +Conditions, +Conclusion, +Cornerstone, +Key, -Id
+            rdr_add_cornerstone/4,      % +Policy, +Id, +Cornerstone, +Key
+            rdr_subtree/3,              % +Policy, +Id, -Ids
+            rdr_forget_case/1,          % +Case
             rdr_rule/5,                 % ?Policy, ?Id, ?Parent, ?Conditions, ?Conclusion
             rdr_children/3,             % +Policy, +Id, -Children
             rdr_root/2,                 % +Policy, -Id
@@ -46,9 +50,10 @@ Conditions are terms interpreted by the caller: rdr_eval/5 takes a closure
 :- dynamic
     rule_/5,                        % Policy, Id, Parent, Conditions, Conclusion
     cornerstone_/3,                 % Policy, Id, Case
+    case_key_/4,                    % Digest, Policy, Id, Case: a cornerstone's key
     comment_/3.                     % Policy, Id, Comment
 
-:- journal_persistent([rdr:rule_/5, rdr:cornerstone_/3, rdr:comment_/3]).
+:- journal_persistent([rdr:rule_/5, rdr:cornerstone_/3, rdr:case_key_/4, rdr:comment_/3]).
 
 %!  rdr_new(+Policy, +Conclusion, +Comment) is det.
 %
@@ -112,9 +117,18 @@ rdr_children(P, Id, Children) :-
 %   Add `if Conditions then Conclusion` as the last exception of rule
 %   Parent, with Cornerstone as its cornerstone case.  An identical rule
 %   under the same parent is not added twice: Id is then the existing one
-%   and Cornerstone is added to it.
+%   and Cornerstone is added to it.  As rdr_add/7 with the case as its own
+%   key.
 
 rdr_add(P, Parent, Conds, Concl, Case, Id) :-
+    rdr_add(P, Parent, Conds, Concl, Case, Case, Id).
+
+%!  rdr_add(+Policy, +Parent, +Conditions, +Conclusion, +Cornerstone, +Key, -Id) is det.
+%
+%   As rdr_add/6, where Key (a ground term) says which cornerstones are the
+%   same case: a rule keeps one cornerstone per key (rdr_add_cornerstone/4).
+
+rdr_add(P, Parent, Conds, Concl, Case, Key, Id) :-
     must_be(list, Conds),
     must_be(ground, Conds),
     must_be(ground, Concl),
@@ -125,17 +139,53 @@ rdr_add(P, Parent, Conds, Concl, Case, Id) :-
     msort(Conds, Sorted),
     (   rule_(P, Id0, Parent, Sorted, Concl)
     ->  Id = Id0,
-        (   cornerstone_(P, Id, Case)
-        ->  true
-        ;   journal_transaction(journal_assert(rdr:cornerstone_(P, Id, Case)))
-        )
+        rdr_add_cornerstone(P, Id, Case, Key)
     ;   aggregate_all(max(I), rule_(P, I, _, _, _), Max),
         Id is Max + 1,
         journal_transaction(
             ( journal_assert(rdr:rule_(P, Id, Parent, Sorted, Concl)),
-              journal_assert(rdr:cornerstone_(P, Id, Case))
+              add_case(P, Id, Case, Key)
             ))
     ).
+
+%!  rdr_add_cornerstone(+Policy, +Id, +Cornerstone, +Key) is det.
+%
+%   Make Cornerstone a cornerstone case of rule Id, unless the rule has
+%   one with the same Key (a ground term; found through an index, not a
+%   scan of the rule's cases).
+
+rdr_add_cornerstone(P, Id, Case, Key) :-
+    must_be(ground, Key),
+    variant_sha1(Key, Digest),
+    (   case_key_(Digest, P, Id, _)
+    ->  true
+    ;   cornerstone_(P, Id, Case)
+    ->  true
+    ;   journal_transaction(add_case(P, Id, Case, Key))
+    ).
+
+add_case(P, Id, Case, Key) :-
+    variant_sha1(Key, Digest),
+    journal_assert(rdr:cornerstone_(P, Id, Case)),
+    journal_assert(rdr:case_key_(Digest, P, Id, Case)).
+
+%!  rdr_subtree(+Policy, +Id, -Ids) is det.
+%
+%   Ids are rule Id and all its exceptions, at any depth.
+
+rdr_subtree(P, Id, [Id|Ids]) :-
+    rdr_children(P, Id, Children),
+    maplist(rdr_subtree(P), Children, Subs),
+    append(Subs, Ids).
+
+%!  rdr_forget_case(+Case) is det.
+%
+%   Remove Case from the cornerstones of every rule (the rules stay).
+
+rdr_forget_case(Case) :-
+    journal_transaction(
+        ( forall(cornerstone_(P, Id, Case), journal_retract(rdr:cornerstone_(P, Id, Case))),
+          forall(case_key_(D, P, Id, Case), journal_retract(rdr:case_key_(D, P, Id, Case))) )).
 
 %!  rdr_cornerstone(?Policy, ?Id, ?Case) is nondet.
 %
@@ -157,6 +207,7 @@ rdr_copy(From, To) :-
     journal_transaction(
         ( forall(rule_(From, I, Pa, C, K), journal_assert(rdr:rule_(To, I, Pa, C, K))),
           forall(cornerstone_(From, I, Case), journal_assert(rdr:cornerstone_(To, I, Case))),
+          forall(case_key_(D, From, I, Case), journal_assert(rdr:case_key_(D, To, I, Case))),
           forall(comment_(From, I, M), journal_assert(rdr:comment_(To, I, M)))
         )).
 
@@ -168,6 +219,7 @@ rdr_delete(P) :-
     journal_transaction(
         ( forall(rule_(P, I, Pa, C, K), journal_retract(rdr:rule_(P, I, Pa, C, K))),
           forall(cornerstone_(P, I, Case), journal_retract(rdr:cornerstone_(P, I, Case))),
+          forall(case_key_(D, P, I, Case), journal_retract(rdr:case_key_(D, P, I, Case))),
           forall(comment_(P, I, M), journal_retract(rdr:comment_(P, I, M)))
         )).
 
@@ -183,6 +235,7 @@ rdr_remove(P, Id) :-
     ->  journal_transaction(
             ( journal_retract(rdr:rule_(P, Id, Parent, Conds, Concl)),
               forall(cornerstone_(P, Id, C), journal_retract(rdr:cornerstone_(P, Id, C))),
+              forall(case_key_(D, P, Id, C), journal_retract(rdr:case_key_(D, P, Id, C))),
               forall(comment_(P, Id, M), journal_retract(rdr:comment_(P, Id, M)))
             ))
     ;   permission_error(remove, rule, P:Id)

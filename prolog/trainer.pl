@@ -7,7 +7,8 @@
 :- use_module(library(ordsets)).
 :- use_module(frames).
 :- use_module(rdr).
-:- use_module(episodic).
+:- use_module(matching).
+:- use_module(induction, [policy_violations/3]).
 :- use_module(journal).
 
 /** <module> Training a recall policy with a person (algorithms 37 to 39)
@@ -68,7 +69,7 @@ train(C, O, K, Ask) :-
         (   K1 == match
         ->  true
         ;   last(Path1, Last),
-            slot_values(C, O, Vals),
+            slot_pairs(C, O, Vals),
             include(keep_for_match(C, Ask), Vals, Kept),
             maplist(condition, Kept, Conds),
             add_confirmed(C, Last, Conds, match, O, Ask)
@@ -76,7 +77,7 @@ train(C, O, K, Ask) :-
     ;   last(Path, Last),
         policy_of(C, P),
         rdr_rule(P, Last, _, Tested, _),
-        slot_values(C, O, Vals),
+        slot_pairs(C, O, Vals),
         exclude(tested(Tested), Vals, Untested),
         include(relevant_for_no_match(C, Ask), Untested, Kept),
         maplist(condition, Kept, Conds),
@@ -87,10 +88,10 @@ train(C, O, K, Ask) :-
 % ask the trainer to confirm, and take it back on `no`.
 add_confirmed(_, _, [], _, _, _) :- !.
 add_confirmed(C, Parent, Conds, Concl, O, Ask) :-
-    episodic:own_policy(C),
-    episodic:violations(C, Before),
+    own_policy(C),
+    policy_violations(C, Parent, Before),
     rdr_add(C, Parent, Conds, Concl, O, Id),
-    episodic:violations(C, After),
+    policy_violations(C, Parent, After),
     ord_subtract(After, Before, Changed),
     (   Changed == []
     ->  true
@@ -99,14 +100,14 @@ add_confirmed(C, Parent, Conds, Concl, O, Ask) :-
     ;   rdr_remove(C, Id)
     ).
 
-% slot_values(+C, +O, -Pairs): Slot-Matches for the slots of C with values
-slot_values(C, O, Pairs) :-
+% slot_pairs(+C, +O, -Pairs): Slot-Matches for the slots of C with values
+slot_pairs(C, O, Pairs) :-
     findall(S, frame_own_values(C, S, _), Ss0),
     sort(Ss0, Ss),
     maplist(slot_value(C, O), Ss, Pairs).
 
 slot_value(C, O, S, S-M) :-
-    (   episodic:holds(C, O, match(S)) -> M = true ; M = false ).
+    (   condition_holds(C, O, match(S)) -> M = true ; M = false ).
 
 keep_for_match(C, Ask, S-M) :-
     (   M == true
@@ -138,16 +139,16 @@ sub_pair(C, O, SC, SO) :-
     catch(frame_values(O, S, OVs), _, fail),
     (   slot_multivalued(C, S)
     ->  member(SC, CVs), is_generic(SC),
-        member(SO, OVs), episodic:is_frame(SO),
-        episodic:same_kind(SC, SO), episodic:same_name(SC, SO)
+        member(SO, OVs), is_frame(SO),
+        same_kind(SC, SO), same_name(SC, SO)
     ;   CVs = [SC0], OVs = [SO0],
-        (   is_generic(SC0), episodic:is_frame(SO0)
+        (   is_generic(SC0), is_frame(SO0)
         ->  SC = SC0, SO = SO0
         ;   is_list(SC0), is_list(SO0)
-        ->  nth1(I, SC0, SC), is_generic(SC), nth1(I, SO0, SO), episodic:is_frame(SO)
+        ->  nth1(I, SC0, SC), is_generic(SC), nth1(I, SO0, SO), is_frame(SO)
         )
     ),
-    episodic:same_kind(SC, SO).
+    same_kind(SC, SO).
 
 is_generic(F) :-
-    episodic:is_frame(F), frame_kind(F, generic).
+    is_frame(F), frame_kind(F, generic).

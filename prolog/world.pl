@@ -6,9 +6,12 @@
             world_isa/2,                % +Object/Class, ?Class
             world_class/2,              % +Object, -Class
             world_lca/3,                % +Class1, +Class2, -Class
+            world_superclass/2,         % +Class, -Ancestor
             world_critical/3,           % +Change, -Conclusion, -Path
             critical_priority/2,        % +Class, -Key
-            world_robot_region/1        % ?Region
+            world_primary_argument/2,   % +Name/Arity, -Index
+            world_robot_region/1,       % ?Region
+            world_set_robot_region/1    % +Region
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
@@ -98,6 +101,27 @@ world_holds(A) :-
 world_robot_region(R) :-
     robot_region_(R).
 
+%!  world_set_robot_region(+Region) is det.
+%
+%   The robot is now in Region.
+
+world_set_robot_region(R) :-
+    must_be(atom, R),
+    journal_transaction(
+        ( forall(robot_region_(R0), journal_retract(world:robot_region_(R0))),
+          journal_assert(world:robot_region_(R)) )).
+
+%!  world_primary_argument(+Name/Arity, -Index) is det.
+%
+%   The argument that owns an atom of Name/Arity (primary_argument/2 of
+%   the background, 1 by default; 0 for an atom without arguments).
+
+world_primary_argument(Name/Arity, I) :-
+    (   Arity =:= 0 -> I = 0
+    ;   primary_(Name/Arity, I0) -> I = I0
+    ;   I = 1
+    ).
+
 %!  world_observe(+Atoms, -Preconditions, -Effects, -Change) is det.
 %
 %   Apply a snapshot's observed Atoms to the world.  Preconditions and
@@ -136,11 +160,8 @@ has_key(K, A) :-
 
 key(A, Name/Arity-Primary) :-
     functor(A, Name, Arity),
-    (   Arity =:= 0
-    ->  Primary = none
-    ;   (   primary_(Name/Arity, I) -> true ; I = 1 ),
-        arg(I, A, Primary)
-    ).
+    world_primary_argument(Name/Arity, I),
+    (   I =:= 0 -> Primary = none ; arg(I, A, Primary) ).
 
 %!  world_bindings(-Bindings) is det.
 %
@@ -200,6 +221,15 @@ world_lca(A, B, C) :-
     ->  true
     ;   C = thing
     ).
+
+%!  world_superclass(+Class, -Ancestor) is nondet.
+%
+%   Ancestor is a proper ancestor of Class in the subclass hierarchy,
+%   nearest first (`thing` is not enumerated).
+
+world_superclass(C, A) :-
+    ancestors(C, [C|As]),
+    member(A, As).
 
 ancestors(C, As) :-
     ancestors(C, [C], Rev),

@@ -74,12 +74,12 @@ class Event:
 
 
 def _recall(term: Any, lines: Any) -> Recall:
-    # recall(Type, Candidates, Matches, Collection)
-    args = term.args
-    matches = [m.args[0] for m in args[2]] if args[2] else []
-    return Recall(type=None if args[0] == "none" else str(args[0]),
-                  candidates=[str(c) for c in args[1]], matches=[str(m) for m in matches],
-                  collection=str(args[3]), explanation=[str(x) for x in lines])
+    # recall(Event, Type, Candidates, Matches, Collection)
+    _event, type_, candidates, matches, collection = term.args
+    return Recall(type=None if type_ == "none" else str(type_),
+                  candidates=[str(c) for c in candidates],
+                  matches=[str(m.args[0]) for m in matches] if matches else [],
+                  collection=str(collection), explanation=[str(x) for x in lines])
 
 
 @dataclass
@@ -134,15 +134,8 @@ def score_records(records: Sequence[dict[str, Any]]) -> Score:
 _Q_BACKGROUND = ("pyterm:py_decode(F0, _F), scenario:scenario_read(_F, _S), "
                  "episodic:memory_background(_S)")
 _Q_OBSERVE = ("pyterm:py_decode(T0, _T), pyterm:py_decode(R0, _R), pyterm:py_decode(A0, _A), "
-              "( scenario:time_stamp(_T, _Secs) -> true "
-              "; domain_error(iso_8601_time, _T) ), "
-              "episodic:memory_observe(_T, _Secs, _R, _A, _Res), "
-              "( _Res = event(_E, _C, _K) "
-              "-> episodic:memory_recall(_E, _Rec), replay:remember_recall(_E, _Rec), "
-              "   episodic:memory_explain(_Rec, _Lines), "
-              "   pyterm:py_encode(ev(_E, _C, _K, _Rec, _Lines), Out) "
-              "; Out = none )")
-_Q_LABEL = "pyterm:py_decode(E0, _E), pyterm:py_decode(L0, _L), replay:replay_train(_E, _L)"
+              "episodic:memory_observe_recall(_T, _R, _A, _Out), pyterm:py_encode(_Out, Out)")
+_Q_LABEL = "pyterm:py_decode(E0, _E), pyterm:py_decode(L0, _L), episodic:memory_train(_E, _L)"
 _Q_RULES = ("pyterm:py_decode(T0, _T), episodic:memory_rules(_T, Lines)")
 _Q_TYPES = "episodic:memory_types(_Ts), pyterm:py_encode(_Ts, Ts)"
 _Q_OPEN = "pyterm:py_decode(F0, _F), replay:replay_open(_F, N)"
@@ -332,8 +325,14 @@ class Memory:
         answer = query_once(_Q_OPEN, F0=str(Path(scenario).resolve()))
         assert answer is not None
         self.unmatched_labels = []
+        try:
+            yield from self._replay_steps(scenario, int(answer["N"]))
+        finally:
+            query_once("replay:replay_close")
+
+    def _replay_steps(self, scenario: str | os.PathLike[str], steps: int) -> Iterator[dict[str, Any]]:
         pending: dict[str, Any] | None = None
-        for i in range(1, int(answer["N"]) + 1):
+        for i in range(1, steps + 1):
             step = query_once(_Q_STEP, I=i)
             assert step is not None
             r = from_prolog(step["R"])

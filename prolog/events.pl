@@ -1,0 +1,321 @@
+:- module(events,
+          [ memory_background/1,        % +Scenario
+            memory_observe/5,           % +Iso, +Seconds, +Region, +Atoms, -Result
+            memory_event/5,             % ?Event, ?Seconds, ?Iso, ?Critical, ?Kind
+            event_intermediate/2,       % ?Event, ?Actions
+            event_objects/2,            % +Event, -Objects
+            events_forget/1,            % +Event
+            object_frame/2              % +Object, -Frame
+          ]).
+:- use_module(library(error)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(ordsets)).
+:- use_module(library(pairs)).
+:- use_module(journal).
+:- use_module(frames).
+:- use_module(ontology).
+:- use_module(world).
+:- use_module(topo).
+
+/** <module> From observations to events (algorithms 15 to 20)
+
+A snapshot is applied to the world (world.pl); the difference is an
+action.  checkIsCritical decides whether it makes an event.  A critical
+action becomes an event frame (makeEvent, algorithm 20): its action, with
+its preconditions and effects as predicate frames whose arguments are
+object frames, the start and end time and location, and the connected
+events of the same critical state with their Allen relation.
+
+The event's action is the *critical part* of the change: the literals that
+mention an object whose critical state appeared or was resolved (the
+primary argument of each binding's atom, primary_argument/2).  Whatever
+else changed in the same snapshot (a remote put on a shelf as a glass
+breaks) is, like the non-critical actions since the last event, an
+intermediate action of the event, kept as plain literals
+(event_intermediate/2) and never matched or generalised, so clutter can
+neither make nor hide a type.
+*/
+
+:- dynamic
+    event_/5,                       % Event, Seconds, Iso, Critical, Kind
+    intermediate_/2,                % Event, [action(Seconds, Pre, Eff)]
+    pending_/5,                     % N, Seconds, Iso, Region, action(Pre, Eff)
+    open_state_/2.                  % Binding, Event
+
+:- journal_persistent([ events:event_/5, events:intermediate_/2,
+                        events:pending_/5, events:open_state_/2 ]).
+
+		 /*******************************
+		 *         BACKGROUND           *
+		 *******************************/
+
+%!  memory_background(+Scenario) is det.
+%
+%   Add a scenario's background (as read by scenario_read/2): the world's
+%   knowledge (world.pl) and an object frame for each object.
+
+memory_background(S) :-
+    journal_transaction(
+        ( world_add_background(S),
+          forall(member(O-_, S.objects), object_frame(O, _))
+        )).
+
+%!  object_frame(+Object, -Frame) is det.
+%
+%   The object frame `o_Object` of a named object, made on first use with
+%   its name and class (the object itself when the world does not know
+%   its class).
+
+object_frame(O, F) :-
+    atom_concat(o_, O, F),
+    (   frame_exists(F)
+    ->  true
+    ;   (   world_class(O, C) -> true ; C = O ),
+        frame_new(object, F, [name=O, class=C])
+    ).
+
+		 /*******************************
+		 *     OBSERVATION TO EVENT     *
+		 *******************************/
+
+%!  memory_observe(+Iso, +Seconds, +Region, +Atoms, -Result) is det.
+%
+%   Feed one snapshot, as one transaction.  Result is `none` (nothing
+%   changed, or the change is not critical: it is kept as an intermediate
+%   action) or event(Event, Critical, Kind): a critical action made Event,
+%   where Critical is the class of the critical state that appeared or was
+%   resolved (the most significant one) and Kind `appears` or `resolves`.
+%   Region is the robot's region, or at(X, Y), its position in the map's
+%   coordinates, grounded to the room of the topological map there.  When
+%   a map is loaded, a named Region must be one of its rooms.
+
+memory_observe(Iso, Secs, Region0, Atoms, Result) :-
+    must_be(atom, Iso),
+    must_be(number, Secs),
+    must_be(list, Atoms),
+    maplist(check_observed, Atoms),
+    place(Region0, Region),
+    journal_transaction(observe(Iso, Secs, Region, Atoms, Result)).
+
+check_observed(A) :-
+    must_be(ground, A),
+    (   A = not(P) -> must_be(callable, P) ; must_be(callable, A) ),
+    (   atom(A) ; compound(A) ), !.
+
+observe(Iso, Secs, Region, Atoms, Result) :-
+    % a snapshot earlier than the intermediate actions held (a new replay
+    % into an old memory) starts a new sequence of them
+    forall(( pending_(N, S, I, R, X), S > Secs ),
+           journal_retract(events:pending_(N, S, I, R, X))),
+    world_observe(Atoms, Pre, Eff, Change),
+    world_set_robot_region(Region),
+    (   Pre == [], Eff == []
+    ->  Result = none
+    ;   world_critical(Change, critical, _)
+    ->  make_event(Iso, Secs, Region, action(Pre, Eff), Change, Result)
+    ;   add_pending(Secs, Iso, Region, action(Pre, Eff)),
+        Result = none
+    ).
+
+add_pending(Secs, Iso, Region, Action) :-
+    (   aggregate_all(max(N), pending_(N, _, _, _, _), Max0)
+    ->  N1 is Max0 + 1
+    ;   N1 = 1
+    ),
+    journal_assert(events:pending_(N1, Secs, Iso, Region, Action)).
+
+% makeEvent (algorithm 20)
+make_event(Iso, Secs, Region, Action, change(B0, B1), event(E, Class, Kind)) :-
+    findall(N-p(S, I, R, X), pending_(N, S, I, R, X), Ps0),
+    keysort(Ps0, Ps),
+    (   Ps = [_-p(S0, _, R0, _)|_] -> true ; S0 = Secs, R0 = Region ),
+    ord_subtract(B1, B0, New),
+    ord_subtract(B0, B1, Gone),
+    (   New \== [] -> Kind = appears, Changed = New ; Kind = resolves, Changed = Gone ),
+    most_significant(Changed, Action, Class-_),
+    ord_union(New, Gone, AllChanged),
+    critical_part(AllChanged, Action, Critical, Rest),
+    time_frame(S0, T0),
+    time_frame(Secs, T1),
+    action_frame(Critical, A),
+    connected_events(Gone, S0, Secs, CEs),
+    frame_new(event, E, [ action=A, start_time=T0, end_time=T1,
+                          start_location=new(location, [room_name=R0]),
+                          end_location=new(location, [room_name=Region]),
+                          connected_events=CEs ]),
+    journal_assert(events:event_(E, Secs, Iso, Class, Kind)),
+    findall(action(S, Pre, Eff), member(_-p(S, _, _, action(Pre, Eff)), Ps), Before),
+    (   Rest = action([], [])
+    ->  Inter = Before
+    ;   Rest = action(RPre, REff),
+        append(Before, [action(Secs, RPre, REff)], Inter)
+    ),
+    (   Inter == [] -> true ; journal_assert(events:intermediate_(E, Inter)) ),
+    forall(member(B, New), journal_assert(events:open_state_(B, E))),
+    forall(pending_(N, S, I, R, X), journal_retract(events:pending_(N, S, I, R, X))).
+
+% The most significant binding (4.4.3.3); equally significant ones first
+% come, first served: in the order their atoms appear in the effects.
+most_significant(Bindings, action(_, Eff), Best) :-
+    map_list_to_pairs(binding_rank(Eff), Bindings, Keyed),
+    keysort(Keyed, [_-Best|_]).
+
+binding_rank(Eff, C-A, K-Pos) :-
+    critical_priority(C, K),
+    (   nth1(Pos, Eff, E), ( E == A ; E = not(A) ) -> true ; Pos = 0 ).
+
+% critical_part(+Bindings, +Action, -Critical, -Rest): the literals of
+% Action about the objects of the changed critical bindings (the primary
+% argument of each binding's atom; an atom without arguments stands for
+% itself), and the others.
+critical_part(Bindings, action(Pre, Eff), action(CPre, CEff), action(RPre, REff)) :-
+    findall(O, ( member(_-A, Bindings), binding_object(A, O) ), Os0),
+    sort(Os0, Os),
+    partition(critical_literal(Os), Pre, CPre, RPre),
+    partition(critical_literal(Os), Eff, CEff, REff).
+
+binding_object(A, O) :-
+    functor(A, N, Ar),
+    world_primary_argument(N/Ar, I),
+    (   I =:= 0 -> O = atom(A) ; arg(I, A, O) ).
+
+critical_literal(Os, L) :-
+    (   L = not(P) -> true ; P = L ),
+    (   memberchk(atom(P), Os)
+    ->  true
+    ;   compound(P),
+        P =.. [_|Args],
+        member(X, Args), memberchk(X, Os)
+    ->  true
+    ).
+
+% Places are the rooms of the topological map when one is loaded, else the
+% region names of the observations.
+place(at(X, Y), Place) :- !,
+    (   topo_region_at(X, Y, Id), topo_region(Id, Name)
+    ->  Place = Name
+    ;   \+ topo_region(_, _)
+    ->  existence_error(topological_map, at(X, Y))
+    ;   throw(error(existence_error(room_at, at(X, Y)),
+                    context(_, "the point is in no room of the map")))
+    ).
+place(Region, Place) :-
+    must_be(atom, Region),
+    (   \+ topo_region(_, _)
+    ->  Place = Region
+    ;   topo_region(_, Region)
+    ->  Place = Region
+    ;   throw(error(existence_error(room, Region),
+                    context(_, "the topological map has no room of that name")))
+    ).
+
+time_frame(Secs, T) :-
+    stamp_date_time(Secs, date(Y, Mo, D, H, Mi, _, _, _, _), 'UTC'),
+    day_of_the_week(date(Y, Mo, D), WD),
+    nth1(WD, [monday, tuesday, wednesday, thursday, friday, saturday, sunday], Day),
+    part_of_day(H, Part),
+    frame_new(time, T, [year=Y, month=Mo, day=D, weekday=Day, hour=H, minute=Mi,
+                        part_of_day=Part]).
+
+% The thesis names the parts of the day but not their bounds.
+part_of_day(H, morning)   :- H >= 5, H < 12, !.
+part_of_day(H, afternoon) :- H >= 12, H < 17, !.
+part_of_day(H, evening)   :- H >= 17, H < 21, !.
+part_of_day(_, night).
+
+action_frame(action(Pre, Eff), A) :-
+    maplist(predicate_spec, Pre, PreSpecs),
+    maplist(predicate_spec, Eff, EffSpecs),
+    frame_new(action, A, [preconditions=PreSpecs, effects=EffSpecs]).
+
+predicate_spec(L, new(predicate, [name=N, arity=Ar, arguments=Objs, negated=Neg])) :-
+    (   L = not(P) -> Neg = true ; P = L, Neg = false ),
+    P =.. [N|Args],
+    length(Args, Ar),
+    maplist(object_frame, Args, Objs).
+
+% The sequence of a critical state: the event that made it appear is a
+% connected event of the one that resolves it, with their Allen relation.
+connected_events(Gone, Start, End, CEs) :-
+    findall(E0, ( member(B, Gone), open_state_(B, E0) ), E0s0),
+    sort(E0s0, E0s),
+    findall(new(connected_event, [event=E0, temporal_relation=new(temporal_relation, [relation=R])]),
+            ( member(E0, E0s),
+              event_interval(E0, S0, End0),
+              allen_relation(interval(S0, End0), interval(Start, End), R) ),
+            CEs),
+    forall(( member(B, Gone), open_state_(B, E0) ),
+           journal_retract(events:open_state_(B, E0))).
+
+event_interval(E, S, End) :-
+    frame_get(E, start_time, T0), time_seconds(T0, S),
+    frame_get(E, end_time, T1), time_seconds(T1, End).
+
+time_seconds(T, S) :-
+    maplist(slot_of(T), [year, month, day, hour, minute], [Y, Mo, D, H, Mi]),
+    date_time_stamp(date(Y, Mo, D, H, Mi, 0, 0, -, -), S).
+
+slot_of(F, Slot, V) :-
+    frame_get(F, Slot, V).
+
+		 /*******************************
+		 *          THE EVENTS          *
+		 *******************************/
+
+%!  memory_event(?Event, ?Seconds, ?Iso, ?Critical, ?Kind) is nondet.
+%
+%   An event of the memory: its end time in seconds and as written, the
+%   class of the critical state that made it and whether it appeared or
+%   was resolved.
+
+memory_event(E, S, I, C, K) :-
+    event_(E, S, I, C, K).
+
+%!  event_intermediate(?Event, ?Actions) is nondet.
+%
+%   The intermediate actions of Event, oldest first, each
+%   action(Seconds, Preconditions, Effects) with literals as observed: the
+%   non-critical actions since the previous event and the non-critical
+%   part of the event's own snapshot.  [] when there are none.
+
+event_intermediate(E, As) :-
+    event_(E, _, _, _, _),
+    (   intermediate_(E, As0) -> As = As0 ; As = [] ).
+
+%!  event_objects(+Event, -Objects) is det.
+%
+%   The objects that are arguments of a literal of Event's action or of
+%   its intermediate actions, sorted.
+
+event_objects(E, Os) :-
+    findall(O, event_object(E, O), Os0),
+    sort(Os0, Os).
+
+event_object(E, O) :-
+    frame_get(E, action, A),
+    ( frame_get(A, preconditions, P) ; frame_get(A, effects, P) ),
+    frame_get(P, arguments, Args),
+    member(OF, Args),
+    frame_get(OF, name, O).
+event_object(E, O) :-
+    intermediate_(E, As),
+    member(action(_, Pre, Eff), As),
+    ( member(L, Pre) ; member(L, Eff) ),
+    ( L = not(P) -> true ; P = L ),
+    compound(P), P =.. [_|Args],
+    member(O, Args).
+
+%!  events_forget(+Event) is det.
+%
+%   Remove Event from the episodes: its event and intermediate-action
+%   facts and any open critical state it made.  Its frame stays (it may
+%   be a cornerstone case of a policy); see memory_forget/1.
+
+events_forget(E) :-
+    must_be(atom, E),
+    journal_transaction(
+        ( forall(event_(E, S, I, C, K), journal_retract(events:event_(E, S, I, C, K))),
+          forall(intermediate_(E, X), journal_retract(events:intermediate_(E, X))),
+          forall(open_state_(B, E), journal_retract(events:open_state_(B, E)))
+        )).

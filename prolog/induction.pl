@@ -1,0 +1,366 @@
+:- module(induction,
+          [ frame_intersection/2,       % +Generic, +Instance
+            induce_policy/2,            % +Generic, +Case
+            specialise/3,               % +Generic, +Case, +Path
+            exception_paths/3,          % +Generic, +Case, -Paths
+            try_rule/5,                 % +Policy, +Parent, +Conditions, +Conclusion, +Case
+            policy_violations/3,        % +Policy, +Parent, -Cases
+            case_signature/2,           % +Case, -Signature
+            unconditioned/1             % ?Slot
+          ]).
+:- use_module(library(error)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(ordsets)).
+:- use_module(library(pairs)).
+:- use_module(library(yall)).
+:- use_module(journal).
+:- use_module(frames).
+:- use_module(rdr).
+:- use_module(world).
+:- use_module(matching).
+
+/** <module> Learning recall policies: induction and exceptions (chapter 5)
+
+  - frame_intersection/2 (algorithms 40 to 43) keeps in a type's generic
+    frame what a new occurrence shares with it.  Predicate items are
+    paired by their name, sign and arguments (algorithm 42's pairing by
+    parent, over the whole item), so an unrelated change never replaces
+    the type's own; a class generalises to the least common ancestor
+    (apple and banana to fruit), where the thesis would drop it; an action
+    that would keep no effect keeps what it had.
+  - induce_policy/2 (algorithms 44 to 47, the rule built after the loop)
+    gives the type, and every nested generic frame, the rule `if match(S1),
+    ..., match(Sn) then match` over its remaining slots.  Calendar fields
+    (year, month, day, minute) and the start of an event (the tail of the
+    previous episode) never become conditions.
+  - specialise/3 corrects a type recalled for a case of another type: an
+    exception `if differs(Path) then no_match` under the rule that fired,
+    on a leaf path of the event where the case differs from the type (who
+    or what is involved, time, place, ...; exception_paths/3 orders them,
+    the most telling first).
+
+No rule is kept that changes the conclusion of a stored cornerstone case
+(try_rule/5).  A rule keeps one cornerstone per *distinct* case (equal
+case_signature/2), so a type seen a thousand times has no more cornerstones
+than distinct cases, and adding a rule re-checks only the cornerstones of
+the subtree it is added to.  A rule that exists already is not re-checked:
+the tree does not change.
+*/
+
+		 /*******************************
+		 *   INTERSECTION (ALG. 40-43)  *
+		 *******************************/
+
+%!  frame_intersection(+Generic, +Instance) is det.
+%
+%   frameIntersection (algorithm 40): keep in Generic (and its nested
+%   generic frames) only what Instance shares with it (see the module
+%   documentation).
+
+frame_intersection(G, I) :-
+    findall(S-Vs, frame_own_values(G, S, Vs), SVs),
+    forall(member(S-Vs, SVs), intersect_slot(G, I, S, Vs)).
+
+intersect_slot(G, I, S, GVs) :-
+    (   slot_values(I, S, IVs), IVs \== []
+    ->  (   slot_multivalued(G, S)
+        ->  include(item_kept(IVs), GVs, Kept),
+            frame_set(G, S, Kept)
+        ;   GVs = [GV], IVs = [IV],
+            (   intersect_value(S, GV, IV, NV)
+            ->  frame_set(G, S, [NV])
+            ;   frame_set(G, S, [])
+            )
+        )
+    ;   frame_set(G, S, [])
+    ).
+
+% listIntersection (algorithm 42) for a multivalued slot: a frame item is
+% kept (generalised) when it pairs with an item of the instance: the one
+% of the same kind, name and sign whose arguments are most alike; the
+% pair must leave something after intersection.
+item_kept(IVs, GV) :-
+    (   is_frame(GV)
+    ->  findall(Score-IV, ( member(IV, IVs), is_frame(IV), pair_score(GV, IV, Score) ),
+                Scored),
+        Scored \== [],
+        max_member(_-Best, Scored),
+        ensure_generic(GV),
+        had_arguments(GV, Had),
+        frame_intersection(GV, Best),
+        \+ empty_frame(GV),
+        (   Had == true -> slot_values(GV, arguments, [_]) ; true )
+    ;   memberchk(GV, IVs)
+    ).
+
+% pair_score(+GenericItem, +InstanceItem, -Score): the two can be paired,
+% with Score how alike they are.  Predicates pair only with the same name,
+% arity and sign, and arguments that are alike at every position.
+pair_score(G, I, Score) :-
+    same_kind(G, I),
+    same_name(G, I),
+    (   slot_values(G, arguments, [GAs])
+    ->  slot_values(I, arguments, [IAs]),
+        is_list(GAs), is_list(IAs),
+        length(GAs, N), length(IAs, N),
+        slot_values(G, negated, GN), slot_values(I, negated, GN),
+        foldl(argument_score, GAs, IAs, 0, ArgScore),
+        Score is ArgScore
+    ;   overlap(G, I, Score)
+    ).
+
+argument_score(GA, IA, S0, S) :-
+    (   GA == IA
+    ->  S is S0 + 3
+    ;   is_frame(GA), is_frame(IA), same_name(GA, IA), slot_values(GA, name, [_])
+    ->  S is S0 + 3
+    ;   is_frame(GA), is_frame(IA),
+        slot_values(GA, class, [GC]), slot_values(IA, class, [IC]),
+        world_lca(GC, IC, L), L \== thing
+    ->  (   world_isa(IC, GC) -> S is S0 + 2 ; S is S0 + 1 )
+    ;   fail                        % nothing in common at this position
+    ).
+
+% A predicate that loses its arguments in the intersection is not the same
+% fact any more (on(magazine_1, table) and on(glass_3, floor) share only
+% the name): it is dropped rather than kept as on/2 in general.
+had_arguments(F, Had) :-
+    (   slot_values(F, arguments, [_]) -> Had = true ; Had = false ).
+
+overlap(G, I, Score) :-
+    aggregate_all(count, ( frame_own_values(G, S, [V]), frame_values(I, S, [V]) ), Score).
+
+empty_frame(F) :-
+    \+ frame_own_values(F, _, _).
+
+% slotIntersection (algorithm 41) of single values
+intersect_value(class, A, B, C) :- !,
+    world_lca(A, B, C).
+intersect_value(_, GV, IV, GV) :-
+    is_frame(GV), is_frame(IV), !,
+    same_kind(GV, IV),
+    ensure_generic(GV),
+    (   kind_of(GV, action), \+ effects_pair(GV, IV)
+    ->  true                        % it would keep no effect: keep what it had
+    ;   frame_intersection(GV, IV),
+        \+ empty_frame(GV)
+    ).
+intersect_value(S, GV, IV, NV) :-
+    is_list(GV), is_list(IV), !,
+    length(GV, N), length(IV, N),
+    maplist(intersect_element(S), GV, IV, NV).
+intersect_value(_, V, V, V).
+
+kind_of(F, Kind) :-
+    frame_isa(F, Kind).
+
+effects_pair(GA, IA) :-
+    slot_values(GA, effects, GEs),
+    slot_values(IA, effects, IEs),
+    member(GE, GEs), is_frame(GE),
+    member(IE, IEs), is_frame(IE),
+    pair_score(GE, IE, _), !.
+
+% Element-wise for ordered lists (predicate arguments): an object that
+% differs becomes a generic object frame of their common class.
+intersect_element(_, X, X, X) :- !.
+intersect_element(_, GV, IV, NV) :-
+    is_frame(GV), is_frame(IV),
+    (   frame_kind(GV, generic)
+    ->  NV = GV
+    ;   frame_parents(GV, [P|_]),
+        atom_concat(GV, '_g', Base),
+        frame_define_unique(Base, P, NV),
+        forall(frame_own_values(GV, S, Vs), frame_set(NV, S, Vs))
+    ),
+    frame_intersection(NV, IV),
+    % objects with nothing in common (no name, no class but `thing`) are no
+    % common argument: the element, and so the list, has no intersection
+    \+ empty_frame(NV),
+    \+ slot_values(NV, class, [thing]).
+
+frame_define_unique(Base, Parent, Name) :-
+    (   \+ frame_exists(Base)
+    ->  Name = Base
+    ;   between(2, inf, K), atomic_list_concat([Base, K], '_', Name), \+ frame_exists(Name)
+    ->  true
+    ),
+    frame_define(Name, [Parent], []).
+
+% Intersecting changes generic frames only (a type's frames); an instance
+% here is a caller's error.  Instances inside argument lists are copied to
+% generic frames first (intersect_element/4).
+ensure_generic(F) :-
+    frame_kind(F, generic), !.
+ensure_generic(F) :-
+    domain_error(generic_frame, F).
+
+		 /*******************************
+		 *   INDUCTION (ALG. 44 - 47)   *
+		 *******************************/
+
+%!  induce_policy(+Generic, +Case) is det.
+%
+%   induceMatchPolicy (algorithm 44, with its rule built after the loop):
+%   give Generic and every nested generic frame the rule `if match(S) for
+%   every slot S that still has a value then match`, as the last
+%   alternative under the default, unless it has it already.  Case is the
+%   observation (an instance) that is its cornerstone, or `none`.
+
+induce_policy(G, Case) :-
+    findall(S, ( frame_own_values(G, S, Vs), \+ unconditioned(S), conditionable(Vs) ), Slots),
+    forall(( frame_own_values(G, S, Vs), member(V, Vs), is_frame(V),
+             frame_kind(V, generic), \+ unconditioned(S) ),
+           ( case_part(Case, S, V, Sub) -> induce_policy(V, Sub) ; induce_policy(V, none) )),
+    (   Slots == []
+    ->  true
+    ;   own_policy(G),
+        maplist([S, match(S)]>>true, Slots, Conds),
+        rdr_root(G, Root),
+        (   Case == none
+        ->  (   rdr_rule(G, _, Root, Conds, match) -> true
+            ;   rdr_add(G, Root, Conds, match, induced, _)
+            )
+        ;   ignore(try_rule(G, Root, Conds, match, Case))
+        )
+    ).
+
+% A value is worth a condition unless it is a frame with nothing left to
+% condition on (a time frame that kept only its calendar fields).
+conditionable(Vs) :-
+    \+ ( Vs = [V], is_frame(V), frame_kind(V, generic),
+         \+ ( frame_own_values(V, S, _), \+ unconditioned(S) ) ).
+
+case_part(Case, S, V, Sub) :-
+    Case \== none,
+    slot_values(Case, S, IVs),
+    member(Sub, IVs), is_frame(Sub), same_kind(V, Sub), !.
+
+%!  unconditioned(?Slot) is nondet.
+%
+%   Slots never made conditions by induction or exceptions: calendar
+%   identity, the start of the event (the tail of the previous episode),
+%   connected events and other information.
+
+unconditioned(S) :- calendar(S).
+unconditioned(start_time).
+unconditioned(start_location).
+unconditioned(connected_events).
+unconditioned(other_information).
+unconditioned(parameters).
+
+calendar(year).
+calendar(month).
+calendar(day).
+calendar(minute).
+
+		 /*******************************
+		 *          EXCEPTIONS          *
+		 *******************************/
+
+%!  specialise(+Generic, +Case, +Path) is det.
+%
+%   The type Generic was recalled for Case, of another type, by the rules
+%   Path: add an exception `if differs(P) then no_match` under the rule
+%   that fired, on the first path P of exception_paths/3 for which no
+%   cornerstone case changes its conclusion.  When no path will do,
+%   nothing is added (a trainer must tell them apart).
+
+specialise(G, E, Path) :-
+    last(Path, Last),
+    own_policy(G),
+    exception_paths(G, E, Paths),
+    (   member(DP, Paths),
+        try_rule(G, Last, [differs(DP)], no_match, E)
+    ->  true
+    ;   true
+    ).
+
+%!  exception_paths(+Generic, +Case, -Paths) is det.
+%
+%   The leaf paths of Generic where Case differs from it (path_differs/3),
+%   most telling first: who or what the effects involve (the names of
+%   their arguments), the day of the week and part of the day, the place,
+%   the classes involved, what held before (preconditions), the hour, the
+%   rest.  Unconditioned slots are left out.
+
+exception_paths(G, E, Paths) :-
+    findall(S, unconditioned(S), Exclude),
+    leaf_paths(G, Exclude, PVs),
+    pairs_keys(PVs, Ps0),
+    sort(Ps0, Ps1),
+    include(path_differs(G, E), Ps1, Ps2),
+    map_list_to_pairs(path_rank, Ps2, Keyed),
+    keysort(Keyed, Sorted),
+    pairs_values(Sorted, Paths).
+
+path_rank(P, R) :-
+    (   rank_of(P, R0) -> R = R0 ; R = 9 ).
+
+rank_of(action/effects/_/name, 1).
+rank_of(end_time/weekday, 2).
+rank_of(end_time/part_of_day, 3).
+rank_of(end_location/room_name, 4).
+rank_of(action/effects/_/class, 5).
+rank_of(action/preconditions/_/name, 6).
+rank_of(action/preconditions/_/class, 7).
+rank_of(end_time/hour, 8).
+
+		 /*******************************
+		 *     RULES AND CORNERSTONES   *
+		 *******************************/
+
+%!  try_rule(+Policy, +Parent, +Conditions, +Conclusion, +Case) is semidet.
+%
+%   Add `if Conditions then Conclusion` under rule Parent with Case as its
+%   cornerstone, unless it makes a cornerstone case of the subtree of
+%   Parent conclude other than its own rule (fails, leaving the policy as
+%   it was).  A rule that exists already gets Case as a cornerstone if no
+%   cornerstone of it is the same case (case_signature/2), and nothing is
+%   re-checked.
+
+try_rule(P, Parent, Conds, Concl, Case) :-
+    msort(Conds, Sorted),
+    case_signature(Case, Sig),
+    (   rdr_rule(P, Id, Parent, Sorted, Concl)
+    ->  rdr_add_cornerstone(P, Id, Case, Sig)
+    ;   policy_violations(P, Parent, Before),
+        rdr_add(P, Parent, Conds, Concl, Case, Sig, Id),
+        policy_violations(P, Parent, After),
+        (   ord_subset(After, Before)
+        ->  true
+        ;   rdr_remove(P, Id),
+            fail
+        )
+    ).
+
+%!  policy_violations(+Policy, +Parent, -Cases) is det.
+%
+%   The cornerstone cases of the rules in the subtree of rule Parent that
+%   Policy does not conclude as their rule does (sorted).  Only these cases
+%   reach Parent, so only they can change when a rule is added under it.
+
+policy_violations(P, Parent, Vs) :-
+    rdr_subtree(P, Parent, Ids),
+    findall(C, ( member(Id, Ids),
+                 rdr_cornerstone(P, Id, C), is_frame(C),
+                 \+ ( rdr_cornerstone(P, Id2, C), Id2 > Id ),
+                 rdr_rule(P, Id, _, _, Expected),
+                 frames_match(P, C, Got, _), Got \== Expected ), Vs0),
+    sort(Vs0, Vs).
+
+%!  case_signature(+Case, -Signature) is det.
+%
+%   What a policy can see of Case: its conditionable leaves (leaf_paths/3
+%   without the unconditioned slots), sorted.  Two occurrences with equal
+%   signatures are one case to a policy.  `none` and non-frames are their
+%   own signature.
+
+case_signature(Case, Sig) :-
+    (   is_frame(Case)
+    ->  findall(S, unconditioned(S), Exclude),
+        leaf_paths(Case, Exclude, PVs0),
+        sort(PVs0, Sig)
+    ;   Sig = Case
+    ).

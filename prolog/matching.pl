@@ -1,0 +1,314 @@
+:- module(matching,
+          [ matching_init/0,
+            policy_of/2,                % +Frame, -Policy
+            own_policy/1,               % +Frame
+            frames_match/4,             % +Generic, +Instance, -Conclusion, -Path
+            condition_holds/3,          % +Generic, +Instance, +Condition
+            is_frame/1,                 % @Term
+            same_kind/2,                % +Frame1, +Frame2
+            same_name/2,                % +Frame1, +Frame2
+            slot_values/3,              % +Frame, +Slot, -Values
+            path_values/3,              % +Frame, +Path, -Values
+            path_differs/3,             % +Generic, +Instance, +Path
+            leaf_paths/3,               % +Frame, +Exclude, -PathValues
+            leaf_same/3                 % +Leaf, +GenericValue, +InstanceValue
+          ]).
+:- use_module(library(error)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(journal).
+:- use_module(frames).
+:- use_module(rdr).
+:- use_module(world).
+
+/** <module> Frame matching (algorithms 29 to 36)
+
+A frame's recall policy is a Ripple-Down Rule (rdr.pl) whose conditions
+are tested on a generic frame G (the type) and an instance I (the case):
+
+  - match(Slot): the slot's values match (doSlotsMatch, algorithm 30),
+    recursing into frames with their own policies (doFramesMatch,
+    algorithm 29); the items of a multivalued slot are alternatives, and
+    match when some pair of the same kind matches; a list (the arguments
+    of a predicate) matches element-wise (algorithm 31); a class matches
+    its subclasses.
+  - mismatch(Slot): match(Slot) does not hold (algorithm 36's false).
+  - differs(Path): the case has none of the values the type has at Path
+    (see path_values/3); a class differs when the case's is not the type's
+    or below it.
+
+A frame without a policy of its own uses that of its nearest ancestor,
+down to the default policies of section 4.4.1 (matching_init/0).
+
+A *path* names leaves of a frame through nested frames, written with `/`:
+`end_time/weekday`, `end_location/room_name`, or, through the predicate
+items of a multivalued slot, `action/effects/at_house(1)/name`: the name
+of the first argument of every at_house effect (`not(on(1))` selects the
+negated on items).
+
+```
+?- frames_match(jack_visits, event_7, Conclusion, Path).
+Conclusion = match, Path = [1, 2].
+```
+*/
+
+		 /*******************************
+		 *       DEFAULT POLICIES       *
+		 *******************************/
+
+%!  matching_init is det.
+%
+%   Give the generic frames of the core ontology the default recall
+%   policies of section 4.4.1, if missing.  They are rebuilt at every
+%   start and never journaled.
+
+matching_init :-
+    journal_suspended(
+        forall(default_policy(F, Conds), ensure_default(F, Conds))).
+
+ensure_default(F, Conds) :-
+    (   rdr_exists(F)
+    ->  true
+    ;   rdr_new(F, no_match, default),
+        (   Conds == none
+        ->  true
+        ;   rdr_add(F, 1, Conds, match, 'the default policy (4.4.1)', _)
+        )
+    ).
+
+default_policy(event, [match(action)]).
+default_policy(action, [match(preconditions), match(effects)]).
+default_policy(predicate, [match(name), match(arity), match(arguments), match(negated)]).
+default_policy(object, [match(class)]).
+default_policy(time, none).                 % time never matches by default
+default_policy(location, [match(room_name)]).
+default_policy(temporal_relation, [match(relation)]).
+default_policy(connected_event, [match(event), match(temporal_relation)]).
+
+%!  policy_of(+Frame, -Policy) is det.
+%
+%   The policy used for Frame: its own, else that of its nearest ancestor
+%   that has one.
+%
+%   @error existence_error(policy, Frame) if none has one.
+
+policy_of(F, P) :-
+    (   rdr_exists(F)
+    ->  P = F
+    ;   frame_ancestors(F, As),
+        member(P, As), rdr_exists(P)
+    ->  true
+    ;   existence_error(policy, F)
+    ).
+
+%!  own_policy(+Frame) is det.
+%
+%   Give Frame a copy of the policy it inherits, unless it has its own.
+
+own_policy(F) :-
+    (   rdr_exists(F)
+    ->  true
+    ;   policy_of(F, P),
+        rdr_copy(P, F)
+    ).
+
+		 /*******************************
+		 *           MATCHING           *
+		 *******************************/
+
+%!  frames_match(+Generic, +Instance, -Conclusion, -Path) is det.
+%
+%   doFramesMatch (algorithm 29): Conclusion (`match` or `no_match`) of the
+%   policy of Generic for Instance; Path the rules reached, root first.
+
+frames_match(G, I, Concl, Path) :-
+    policy_of(G, P),
+    rdr_eval(P, condition_holds(G), I, Concl, Path).
+
+%!  condition_holds(+Generic, +Instance, +Condition) is semidet.
+%
+%   Condition of a rule of Generic's policy holds for Instance (see the
+%   module documentation for the conditions).
+
+condition_holds(G, I, match(S)) :- !, slot_match(G, I, S).
+condition_holds(G, I, differs(Path)) :- !, path_differs(G, I, Path).
+condition_holds(G, I, mismatch(S)) :- !, \+ slot_match(G, I, S).
+condition_holds(_, _, true).
+
+% doSlotsMatch (algorithm 30) over the values of a slot
+slot_match(G, I, S) :-
+    slot_values(G, S, GVs), GVs \== [],
+    slot_values(I, S, IVs), IVs \== [],
+    (   slot_multivalued(G, S)
+    ->  member(GV, GVs), member(IV, IVs),
+        item_match(S, GV, IV)
+    ->  true
+    ;   GVs = [GV], IVs = [IV],
+        item_match(S, GV, IV)
+    ).
+
+item_match(class, GV, IV) :- !, world_isa(IV, GV).
+item_match(_, GV, IV) :-
+    is_frame(GV), is_frame(IV), !,
+    same_kind(GV, IV),
+    frames_match(GV, IV, match, _).
+item_match(S, GV, IV) :-
+    is_list(GV), is_list(IV), !,
+    maplist(item_match(S), GV, IV).         % algorithm 31: element-wise
+item_match(_, V, V).
+
+%!  is_frame(@Term) is semidet.
+%
+%   Term is the name of a frame.
+
+is_frame(X) :- atom(X), frame_exists(X).
+
+%!  same_kind(+Frame1, +Frame2) is semidet.
+%
+%   pairInstances (algorithm 34): the two frames have the same parent, a
+%   generic frame made from an instance counting as that instance.
+
+same_kind(G, I) :-
+    kind_parent(G, P), kind_parent(I, P), !.
+
+kind_parent(F, P) :-
+    (   frame_kind(F, instance)
+    ->  frame_parents(F, [P|_])
+    ;   frame_origin(F, Orig)
+    ->  kind_parent(Orig, P)
+    ;   frame_parents(F, [P|_])
+    ).
+
+%!  same_name(+Frame1, +Frame2) is semidet.
+%
+%   The two frames have the same `name` (true if the first has none).
+
+same_name(G, I) :-
+    (   slot_values(G, name, [N]) -> slot_values(I, name, [N]) ; true ).
+
+%!  slot_values(+Frame, +Slot, -Values) is det.
+%
+%   The values of Slot in Frame (frame_values/3), [] for a slot the frame
+%   does not have.
+
+slot_values(F, S, Vs) :-
+    catch(frame_values(F, S, Vs), error(existence_error(slot, _), _), Vs = []).
+
+		 /*******************************
+		 *            PATHS             *
+		 *******************************/
+
+%!  path_values(+Frame, +Path, -Values) is det.
+%
+%   The leaf values of Frame at Path (see the module documentation),
+%   sorted; [] when Frame has nothing there.
+
+path_values(F, Path, Vs) :-
+    path_steps(Path, Steps),
+    findall(V, steps_value(Steps, F, V), Vs0),
+    sort(Vs0, Vs).
+
+path_steps(Path, Steps) :-
+    path_steps(Path, [], Steps).
+
+path_steps(P, Acc, Steps) :-
+    (   compound(P), P = A/B
+    ->  path_steps(A, [B|Acc], Steps)
+    ;   Steps = [P|Acc]
+    ).
+
+steps_value([S], F, V) :- !,
+    atom(S),
+    slot_values(F, S, Vs),
+    member(V, Vs), \+ is_frame(V).
+steps_value([S, Sel|Rest], F, V) :-
+    selector(Sel, Name, Neg, K), !,
+    slot_values(F, S, Items),
+    member(P, Items), is_frame(P),
+    slot_values(P, name, [Name]),
+    predicate_sign(P, Neg),
+    slot_values(P, arguments, [Args]), is_list(Args),
+    nth1(K, Args, A), is_frame(A),
+    steps_value(Rest, A, V).
+steps_value([S|Rest], F, V) :-
+    atom(S),
+    slot_values(F, S, Vs),
+    member(Sub, Vs), is_frame(Sub),
+    steps_value(Rest, Sub, V).
+
+selector(not(Sel), Name, true, K) :- !,
+    selector(Sel, Name, false, K).
+selector(Sel, Name, false, K) :-
+    compound(Sel),
+    compound_name_arguments(Sel, Name, [K]),
+    integer(K).
+
+predicate_sign(P, Neg) :-
+    (   slot_values(P, negated, [N0]) -> N0 = Neg ; Neg = false ).
+
+%!  path_differs(+Generic, +Instance, +Path) is semidet.
+%
+%   Generic has values at Path and Instance has none of them (for a
+%   `class` leaf: none at or below them).
+
+path_differs(G, I, Path) :-
+    path_values(G, Path, GVs), GVs \== [],
+    path_values(I, Path, IVs),
+    path_leaf(Path, Leaf),
+    \+ ( member(GV, GVs), member(IV, IVs), leaf_same(Leaf, GV, IV) ).
+
+path_leaf(Path, Leaf) :-
+    (   compound(Path), Path = _/Leaf -> true ; Leaf = Path ).
+
+%!  leaf_same(+Leaf, +GenericValue, +InstanceValue) is semidet.
+%
+%   The instance's value at a leaf slot is the generic's: equal, or for
+%   `class` the same class or one below it.
+
+leaf_same(class, GV, IV) :- !, world_isa(IV, GV).
+leaf_same(_, V, V).
+
+%!  leaf_paths(+Frame, +Exclude, -PathValues) is det.
+%
+%   PathValues lists Path-Value for every leaf of Frame reached through
+%   nested frames and, for multivalued slots of predicate frames, through
+%   the arguments of each item (selectors as in path_values/3).  A slot in
+%   the list Exclude is not entered at any depth.  Frames are visited once
+%   per path, so the walk ends on any frame graph.
+
+leaf_paths(F, Exclude, PVs) :-
+    findall(P-V, leaf_path(F, Exclude, [F], P, V), PVs0),
+    list_to_set(PVs0, PVs).
+
+leaf_path(F, Exclude, Seen, Path, V) :-
+    frame_own_or_inherited(F, S, Vs),
+    \+ memberchk(S, Exclude),
+    member(X, Vs),
+    (   is_frame(X)
+    ->  \+ memberchk(X, Seen),
+        (   slot_values(X, arguments, [Args]), is_list(Args),
+            slot_values(X, name, [Name])
+        ->  predicate_sign(X, Neg),
+            nth1(K, Args, A), is_frame(A), \+ memberchk(A, Seen),
+            Sel0 =.. [Name, K],
+            ( Neg == true -> Sel = not(Sel0) ; Sel = Sel0 ),
+            leaf_path(A, Exclude, [A, X|Seen], Sub, V),
+            join_path(S/Sel, Sub, Path)
+        ;   leaf_path(X, Exclude, [X|Seen], Sub, V),
+            join_path(S, Sub, Path)
+        )
+    ;   \+ is_list(X),
+        Path = S, V = X
+    ).
+
+frame_own_or_inherited(F, S, Vs) :-
+    frame_slot_names(F, Ss),
+    member(S, Ss),
+    slot_values(F, S, Vs), Vs \== [].
+
+% join_path(+Prefix, +Path, -Joined): Prefix/Path with `/` left-associative
+join_path(Prefix, Path, Joined) :-
+    (   compound(Path), Path = A/B
+    ->  join_path(Prefix, A, J0), Joined = J0/B
+    ;   Joined = Prefix/Path
+    ).
