@@ -223,7 +223,7 @@ memory_forget_type(T) :-
     ->  true
     ;   existence_error(event_type, T)
     ),
-    type_frames(G, Fs),
+    generic_frames(G, Fs),
     journal_transaction(
         ( event_type_remove(T),
           forall(trained_(E, T), journal_retract(episodic:trained_(E, T))),
@@ -231,22 +231,35 @@ memory_forget_type(T) :-
           forall(member(F, Fs), frame_delete(F))
         )).
 
-% The generic frames of a type: its own and those nested in it, parents
-% before their parts.
-type_frames(G, Fs) :-
-    reachable(G, [kind(generic)], Fs).
+% The generic frames of a type: its own and those nested in it (through
+% slot values and the lists in them), parents before their parts.
+generic_frames(G, Fs) :-
+    generic_frames([G], [G], Fs).
+
+generic_frames([], Acc, Acc).
+generic_frames([F|Queue], Acc0, Acc) :-
+    findall(X, ( frame_own_values(F, _, Vs), member(V, Vs),
+                 ( is_list(V) -> member(X, V) ; X = V ),
+                 is_frame(X), frame_kind(X, generic), \+ memberchk(X, Acc0) ), Xs0),
+    list_to_set(Xs0, Xs),
+    append(Acc0, Xs, Acc1),
+    append(Queue, Xs, Queue1),
+    generic_frames(Queue1, Acc1, Acc).
 
 %!  memory_forget_about(+Object, -Count) is det.
 %
 %   Forget the Count episodes that involve Object (an argument of a
-%   literal of their action or intermediate actions), and remove them as
-%   cornerstone cases: nothing of them stays.  The types keep their rules.
+%   literal of their action or intermediate actions), and remove them and
+%   their actions' literals about Object as cornerstone cases: nothing of
+%   the episodes stays.  The types keep their rules (forget a type that is
+%   about Object with memory_forget_type/1), and the world keeps the
+%   object.
 
 memory_forget_about(O, N) :-
     must_be(atom, O),
     findall(E, ( memory_event(E, _, _, _, _), event_objects(E, Os), memberchk(O, Os) ), Es),
     length(Es, N),
-    journal_transaction(forall(member(E, Es), forget_episode(E, purge))).
+    journal_transaction(forall(member(E, Es), forget_episode(E, O))).
 
 %!  memory_forget_before(+Iso, -Count) is det.
 %
@@ -266,43 +279,27 @@ memory_forget_before(Iso, N) :-
     length(Es, N),
     journal_transaction(forall(member(E, Es), forget_episode(E, keep_cases))).
 
-forget_episode(E, How) :-
-    events_forget(E),
+forget_episode(E, keep_cases) :- !,
     forall(trained_(E, L), journal_retract(episodic:trained_(E, L))),
-    reachable(E, [kind(instance), stop_at([object, event])], Fs),
-    (   How == purge
-    ->  forall(member(F, Fs), rdr_forget_case(F))
+    (   rdr_cornerstone(_, _, E)
+    ->  events_forget(E, keep_case)
+    ;   events_forget(E, purge)
+    ).
+forget_episode(E, About) :-
+    forall(trained_(E, L), journal_retract(episodic:trained_(E, L))),
+    rdr_forget_case(E),
+    (   frame_get(E, action, A)
+    ->  forall(( ( F = A ; frame_get(A, preconditions, F) ; frame_get(A, effects, F) ),
+                 mentions(F, About) ),
+               rdr_forget_case(F))
     ;   true
     ),
-    (   member(F, Fs), rdr_cornerstone(_, _, F)
-    ->  true                                % kept as a case
-    ;   catch(forall(member(F, Fs), frame_delete(F)),
-              error(permission_error(delete, frame, _), _),
-              true)                         % another event refers to it
-    ).
+    events_forget(E, purge).
 
-% reachable(+Frame, +Options, -Frames): Frame and the frames of a kind
-% (kind(K)) reachable through slot values (and lists in them), in the
-% order they are found (breadth first); with stop_at(Generics), frames
-% below those generics are not entered.
-reachable(F, Options, Fs) :-
-    reach([F], Options, [F], Fs).
-
-reach([], _, Acc, Acc).
-reach([F|Queue], Options, Acc0, Acc) :-
-    findall(X, ( frame_own_values(F, _, Vs), member(V, Vs),
-                 ( is_list(V) -> member(X, V) ; X = V ),
-                 is_frame(X), \+ memberchk(X, Acc0),
-                 reach_ok(X, Options) ), Xs0),
-    list_to_set(Xs0, Xs),
-    append(Acc0, Xs, Acc1),
-    append(Queue, Xs, Queue1),
-    reach(Queue1, Options, Acc1, Acc).
-
-reach_ok(X, Options) :-
-    memberchk(kind(K), Options),
-    frame_kind(X, K),
-    (   memberchk(stop_at(Gs), Options)
-    ->  \+ ( member(G, Gs), frame_isa(X, G) )
-    ;   true
+% A predicate frame with About as an argument, or an action with one.
+mentions(F, About) :-
+    (   frame_get(F, arguments, Args)
+    ->  member(OF, Args), frame_get(OF, name, About), !
+    ;   ( frame_get(F, preconditions, P) ; frame_get(F, effects, P) ),
+        mentions(P, About), !
     ).

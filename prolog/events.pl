@@ -4,7 +4,7 @@
             memory_event/5,             % ?Event, ?Seconds, ?Iso, ?Critical, ?Kind
             event_intermediate/2,       % ?Event, ?Actions
             event_objects/2,            % +Event, -Objects
-            events_forget/1,            % +Event
+            events_forget/2,            % +Event, +How
             object_frame/2              % +Object, -Frame
           ]).
 :- use_module(library(error)).
@@ -35,16 +35,29 @@ breaks) is, like the non-critical actions since the last event, an
 intermediate action of the event, kept as plain literals
 (event_intermediate/2) and never matched or generalised, so clutter can
 neither make nor hide a type.
+
+A robot keeps its episodes for months, so they are stored small: an event
+is one fact, and its frame is *computed* from it (frames:computed_frame/3),
+as are its time frames (one a minute: `time_2026_3_2_8_40`), its location
+frames (`location_kitchen`) and its connected events
+(`connected:event_3:meets`, whose relation is `relation:meets`).  Action
+and predicate frames are stored once and shared by every event with the
+same critical action or literal.  Frames an event refers to are never
+changed (a type's frames are generic copies), so sharing them changes no
+match.
 */
 
 :- dynamic
-    event_/5,                       % Event, Seconds, Iso, Critical, Kind
-    intermediate_/2,                % Event, [action(Seconds, Pre, Eff)]
-    pending_/5,                     % N, Seconds, Iso, Region, action(Pre, Eff)
+    event_/6,                       % Event, Seconds, Iso, Critical, Kind, Frame
+    case_/3,                        % Event, Seconds, Frame: kept as a case only
+    last_event_/1,                  % N of the last event_N
+    intermediate_/2,                % Event, [Seconds-Effects]
+    pending_/4,                     % N, Seconds, Region, Effects
     open_state_/2.                  % Binding, Event
 
-:- journal_persistent([ events:event_/5, events:intermediate_/2,
-                        events:pending_/5, events:open_state_/2 ]).
+:- journal_persistent([ events:event_/6, events:case_/3, events:last_event_/1,
+                        events:intermediate_/2,
+                        events:pending_/4, events:open_state_/2 ]).
 
 		 /*******************************
 		 *         BACKGROUND           *
@@ -106,54 +119,55 @@ check_observed(A) :-
 observe(Iso, Secs, Region, Atoms, Result) :-
     % a snapshot earlier than the intermediate actions held (a new replay
     % into an old memory) starts a new sequence of them
-    forall(( pending_(N, S, I, R, X), S > Secs ),
-           journal_retract(events:pending_(N, S, I, R, X))),
+    forall(( pending_(N, S, R, X), S > Secs ),
+           journal_retract(events:pending_(N, S, R, X))),
     world_observe(Atoms, Pre, Eff, Change),
     world_set_robot_region(Region),
     (   Pre == [], Eff == []
     ->  Result = none
     ;   world_critical(Change, critical, _)
     ->  make_event(Iso, Secs, Region, action(Pre, Eff), Change, Result)
-    ;   add_pending(Secs, Iso, Region, action(Pre, Eff)),
+    ;   add_pending(Secs, Region, Eff),
         Result = none
     ).
 
-add_pending(Secs, Iso, Region, Action) :-
-    (   aggregate_all(max(N), pending_(N, _, _, _, _), Max0)
+% An action is kept by its effects: its preconditions are their opposites.
+add_pending(Secs, Region, Eff) :-
+    (   aggregate_all(max(N), pending_(N, _, _, _), Max0)
     ->  N1 is Max0 + 1
     ;   N1 = 1
     ),
-    journal_assert(events:pending_(N1, Secs, Iso, Region, Action)).
+    journal_assert(events:pending_(N1, Secs, Region, Eff)).
+
+opposite(not(P), P) :- !.
+opposite(P, not(P)).
 
 % makeEvent (algorithm 20)
 make_event(Iso, Secs, Region, Action, change(B0, B1), event(E, Class, Kind)) :-
-    findall(N-p(S, I, R, X), pending_(N, S, I, R, X), Ps0),
+    findall(N-p(S, R, X), pending_(N, S, R, X), Ps0),
     keysort(Ps0, Ps),
-    (   Ps = [_-p(S0, _, R0, _)|_] -> true ; S0 = Secs, R0 = Region ),
+    (   Ps = [_-p(S0, R0, _)|_] -> true ; S0 = Secs, R0 = Region ),
     ord_subtract(B1, B0, New),
     ord_subtract(B0, B1, Gone),
     (   New \== [] -> Kind = appears, Changed = New ; Kind = resolves, Changed = Gone ),
     most_significant(Changed, Action, Class-_),
     ord_union(New, Gone, AllChanged),
     critical_part(AllChanged, Action, Critical, Rest),
-    time_frame(S0, T0),
-    time_frame(Secs, T1),
     action_frame(Critical, A),
     connected_events(Gone, S0, Secs, CEs),
-    frame_new(event, E, [ action=A, start_time=T0, end_time=T1,
-                          start_location=new(location, [room_name=R0]),
-                          end_location=new(location, [room_name=Region]),
-                          connected_events=CEs ]),
-    journal_assert(events:event_(E, Secs, Iso, Class, Kind)),
-    findall(action(S, Pre, Eff), member(_-p(S, _, _, action(Pre, Eff)), Ps), Before),
-    (   Rest = action([], [])
+    new_event_name(E),
+    time_frame(S0, T0), time_frame(Secs, T1),
+    location_frame(R0, L0), location_frame(Region, L1),
+    journal_assert(events:event_(E, Secs, Iso, Class, Kind, frame(A, T0, T1, L0, L1, CEs))),
+    findall(S-X, member(_-p(S, _, X), Ps), Before),
+    (   Rest = action(_, [])
     ->  Inter = Before
-    ;   Rest = action(RPre, REff),
-        append(Before, [action(Secs, RPre, REff)], Inter)
+    ;   Rest = action(_, REff),
+        append(Before, [Secs-REff], Inter)
     ),
     (   Inter == [] -> true ; journal_assert(events:intermediate_(E, Inter)) ),
     forall(member(B, New), journal_assert(events:open_state_(B, E))),
-    forall(pending_(N, S, I, R, X), journal_retract(events:pending_(N, S, I, R, X))).
+    forall(pending_(N, S, R, X), journal_retract(events:pending_(N, S, R, X))).
 
 % The most significant binding (4.4.3.3); equally significant ones first
 % come, first served: in the order their atoms appear in the effects.
@@ -210,13 +224,75 @@ place(Region, Place) :-
                     context(_, "the topological map has no room of that name")))
     ).
 
-time_frame(Secs, T) :-
-    stamp_date_time(Secs, date(Y, Mo, D, H, Mi, _, _, _, _), 'UTC'),
+new_event_name(E) :-
+    (   last_event_(N0)
+    ->  journal_retract(events:last_event_(N0))
+    ;   N0 = 0
+    ),
+    next_event(N0, N, E),
+    journal_assert(events:last_event_(N)).
+
+next_event(N0, N, E) :-
+    N1 is N0 + 1,
+    atom_concat(event_, N1, E1),
+    (   frame_exists(E1)
+    ->  next_event(N1, N, E)
+    ;   N = N1, E = E1
+    ).
+
+		 /*******************************
+		 *        COMPUTED FRAMES       *
+		 *******************************/
+
+:- multifile frames:computed_frame/3.
+
+frames:computed_frame(F, Generic, SlotValues) :-
+    computed(F, Generic, SlotValues).
+
+computed(E, event, [ action=A, start_time=T0, end_time=T1,
+                     start_location=L0, end_location=L1 | CEs ]) :-
+    (   event_(E, _, _, _, _, frame(A, T0, T1, L0, L1, CEs0))
+    ->  true
+    ;   case_(E, _, frame(A, T0, T1, L0, L1, CEs0))
+    ),
+    connected_values(CEs0, CEs).
+computed(T, time, [ year=Y, month=Mo, day=D, weekday=Day, hour=H,
+                    minute=Mi, part_of_day=Part ]) :-
+    sub_atom(T, 0, _, _, time_),
+    atomic_list_concat([time|Parts], '_', T),
+    length(Parts, 5),
+    catch(maplist(atom_number, Parts, [Y, Mo, D, H, Mi]), _, fail),
+    maplist(integer, [Y, Mo, D, H, Mi]),
+    between(1, 12, Mo), between(1, 31, D), between(0, 23, H), between(0, 59, Mi),
     day_of_the_week(date(Y, Mo, D), WD),
     nth1(WD, [monday, tuesday, wednesday, thursday, friday, saturday, sunday], Day),
-    part_of_day(H, Part),
-    frame_new(time, T, [year=Y, month=Mo, day=D, weekday=Day, hour=H, minute=Mi,
-                        part_of_day=Part]).
+    part_of_day(H, Part).
+computed(L, location, [room_name=Room]) :-
+    atom_concat(location_, Room, L),
+    Room \== ''.
+computed(C, connected_event, [event=E, temporal_relation=R]) :-
+    sub_atom(C, 0, _, _, 'connected:'),
+    atomic_list_concat([connected, E, Rel], ':', C),
+    ( event_(E, _, _, _, _, _) -> true ; case_(E, _, _) ),
+    atom_concat('relation:', Rel, R).
+computed(R, temporal_relation, [relation=Rel]) :-
+    atom_concat('relation:', Rel, R),
+    allen(Rel).
+
+connected_values([], []).
+connected_values([CE|CEs], [connected_events=CE|Vs]) :-
+    connected_values(CEs, Vs).
+
+allen(R) :-
+    memberchk(R, [ precedes, meets, overlaps, finished_by, contains, starts, equals,
+                   started_by, during, finishes, overlapped_by, met_by, preceded_by ]).
+
+time_frame(Secs, T) :-
+    stamp_date_time(Secs, date(Y, Mo, D, H, Mi, _, _, _, _), 'UTC'),
+    format(atom(T), 'time_~d_~d_~d_~d_~d', [Y, Mo, D, H, Mi]).
+
+location_frame(Room, L) :-
+    atom_concat(location_, Room, L).
 
 % The thesis names the parts of the day but not their bounds.
 part_of_day(H, morning)   :- H >= 5, H < 12, !.
@@ -225,32 +301,43 @@ part_of_day(H, evening)   :- H >= 17, H < 21, !.
 part_of_day(_, night).
 
 action_frame(action(Pre, Eff), A) :-
-    maplist(predicate_spec, Pre, PreSpecs),
-    maplist(predicate_spec, Eff, EffSpecs),
-    frame_new(action, A, [preconditions=PreSpecs, effects=EffSpecs]).
+    variant_sha1(action(Pre, Eff), Hash),
+    sub_atom(Hash, 0, 16, _, Short),
+    atom_concat(action_, Short, A),
+    (   frame_exists(A)
+    ->  true
+    ;   maplist(predicate_frame, Pre, Ps),
+        maplist(predicate_frame, Eff, Es),
+        frame_new(action, A, [preconditions=Ps, effects=Es])
+    ).
 
-predicate_spec(L, new(predicate, [name=N, arity=Ar, arguments=Objs, negated=Neg])) :-
-    (   L = not(P) -> Neg = true ; P = L, Neg = false ),
-    P =.. [N|Args],
-    length(Args, Ar),
-    maplist(object_frame, Args, Objs).
+predicate_frame(L, F) :-
+    format(atom(F), 'predicate:~q', [L]),
+    (   frame_exists(F)
+    ->  true
+    ;   (   L = not(P) -> Neg = true ; P = L, Neg = false ),
+        P =.. [N|Args],
+        length(Args, Ar),
+        maplist(object_frame, Args, Objs),
+        frame_new(predicate, F, [name=N, arity=Ar, arguments=Objs, negated=Neg])
+    ).
 
 % The sequence of a critical state: the event that made it appear is a
 % connected event of the one that resolves it, with their Allen relation.
 connected_events(Gone, Start, End, CEs) :-
     findall(E0, ( member(B, Gone), open_state_(B, E0) ), E0s0),
     sort(E0s0, E0s),
-    findall(new(connected_event, [event=E0, temporal_relation=new(temporal_relation, [relation=R])]),
-            ( member(E0, E0s),
-              event_interval(E0, S0, End0),
-              allen_relation(interval(S0, End0), interval(Start, End), R) ),
+    findall(CE, ( member(E0, E0s),
+                  event_interval(E0, S0, End0),
+                  allen_relation(interval(S0, End0), interval(Start, End), R),
+                  atomic_list_concat([connected, E0, R], ':', CE) ),
             CEs),
     forall(( member(B, Gone), open_state_(B, E0) ),
            journal_retract(events:open_state_(B, E0))).
 
 event_interval(E, S, End) :-
-    frame_get(E, start_time, T0), time_seconds(T0, S),
-    frame_get(E, end_time, T1), time_seconds(T1, End).
+    event_(E, End, _, _, _, frame(_, T0, _, _, _, _)),
+    time_seconds(T0, S).
 
 time_seconds(T, S) :-
     maplist(slot_of(T), [year, month, day, hour, minute], [Y, Mo, D, H, Mi]),
@@ -270,7 +357,7 @@ slot_of(F, Slot, V) :-
 %   was resolved.
 
 memory_event(E, S, I, C, K) :-
-    event_(E, S, I, C, K).
+    event_(E, S, I, C, K, _).
 
 %!  event_intermediate(?Event, ?Actions) is nondet.
 %
@@ -280,8 +367,11 @@ memory_event(E, S, I, C, K) :-
 %   part of the event's own snapshot.  [] when there are none.
 
 event_intermediate(E, As) :-
-    event_(E, _, _, _, _),
-    (   intermediate_(E, As0) -> As = As0 ; As = [] ).
+    event_(E, _, _, _, _, _),
+    (   intermediate_(E, Xs) -> true ; Xs = [] ),
+    findall(action(S, Pre, Eff),
+            ( member(S-Eff, Xs), maplist(opposite, Eff, Pre0), sort(Pre0, Pre) ),
+            As).
 
 %!  event_objects(+Event, -Objects) is det.
 %
@@ -299,23 +389,34 @@ event_object(E, O) :-
     member(OF, Args),
     frame_get(OF, name, O).
 event_object(E, O) :-
-    intermediate_(E, As),
-    member(action(_, Pre, Eff), As),
-    ( member(L, Pre) ; member(L, Eff) ),
+    intermediate_(E, Xs),
+    member(_-Eff, Xs),
+    member(L, Eff),
     ( L = not(P) -> true ; P = L ),
     compound(P), P =.. [_|Args],
     member(O, Args).
 
-%!  events_forget(+Event) is det.
+%!  events_forget(+Event, +How) is det.
 %
 %   Remove Event from the episodes: its event and intermediate-action
-%   facts and any open critical state it made.  Its frame stays (it may
-%   be a cornerstone case of a policy); see memory_forget/1.
+%   facts and any open critical state it made.  How is `keep_case` to keep
+%   its frame as a case (for a cornerstone of a policy: memory_forget_before/2)
+%   or `purge` to keep nothing.
 
-events_forget(E) :-
+events_forget(E, How) :-
     must_be(atom, E),
+    must_be(oneof([keep_case, purge]), How),
     journal_transaction(
-        ( forall(event_(E, S, I, C, K), journal_retract(events:event_(E, S, I, C, K))),
+        ( forall(event_(E, S, I, C, K, F),
+                 ( journal_retract(events:event_(E, S, I, C, K, F)),
+                   (   How == keep_case
+                   ->  journal_assert(events:case_(E, S, F))
+                   ;   true
+                   ) )),
+          (   How == purge
+          ->  forall(case_(E, S, F), journal_retract(events:case_(E, S, F)))
+          ;   true
+          ),
           forall(intermediate_(E, X), journal_retract(events:intermediate_(E, X))),
           forall(open_state_(B, E), journal_retract(events:open_state_(B, E)))
         )).

@@ -23,7 +23,8 @@
             frame_subclass/3,           % +Instance, ?Name, -Generic
             frame_origin/2,             % ?Generic, ?Instance
             values_match/3,             % +Multivalued, +Values1, +Values2
-            frames_reset/0
+            frames_reset/0,
+            frames_cache_reset/0
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
@@ -63,6 +64,13 @@ slot's `if_needed` procedure; its `default`.
 Frame data are persistent facts (see journal.pl).  Mutating predicates run
 as one journal transaction each.
 
+A *computed* frame is an instance whose parent and slot values follow from
+its name, given by the multifile hook computed_frame/3 (events.pl makes
+its time frames so: `time_2026_3_2_8_40` is 08:40 on 2 March 2026).  It
+is stored nowhere, cannot be changed, and is not enumerated by
+frame_exists/1 or frame_instances/2; everything else treats it as any
+other instance.
+
 ```
 ?- frame_define(person, [], [name, year_of_birth-[type(integer)],
                              age-[if_needed(frames_test:age)]]),
@@ -75,6 +83,42 @@ N = 'Jane Doe'.
 :- meta_predicate
     frame_define(+, +, :).
 
+:- multifile
+    computed_frame/3.               % +Frame, -Generic, -SlotValues
+
+%!  computed_frame(+Frame, -Generic, -SlotValues) is semidet.
+%
+%   Hook: Frame is a computed instance of Generic with SlotValues, a list
+%   of Slot=Value (several for the items of a multivalued slot).  Called
+%   with Frame an atom that names no stored frame.
+
+% The frame's kind, parents and values, stored or computed (deterministic
+% for a known frame; enumerating only stored frames).
+fkind(F, K) :-
+    (   var(F) -> frame_(F, K)
+    ;   frame_(F, K0) -> K = K0
+    ;   atom(F), computed_frame(F, _, _) -> K = instance
+    ).
+
+fisa(F, P) :-
+    (   var(F) -> isa_(F, P)
+    ;   frame_(F, _) -> isa_(F, P)
+    ;   atom(F), computed_frame(F, G, _) -> P = G
+    ).
+
+fvalue(F, S, V) :-
+    (   frame_(F, _) -> value_(F, S, V)
+    ;   atom(F), computed_frame(F, _, SVs) -> member(S=V, SVs)
+    ).
+
+must_be_stored(F) :-
+    (   frame_(F, _)
+    ->  true
+    ;   fkind(F, _)
+    ->  permission_error(modify, computed_frame, F)
+    ;   existence_error(frame, F)
+    ).
+
 :- dynamic
     frame_/2,                       % Frame, Kind
     isa_/2,                         % Frame, Parent
@@ -82,6 +126,10 @@ N = 'Jane Doe'.
     value_/3,                       % Frame, Slot, Value
     origin_/2,                      % Generic, Instance (createFrameSubclass)
     name_counter_/2.                % Generic, last N of Generic_N
+
+% Not journaled: the ancestors of stored frames, as frame_ancestors/2
+% computes them, filled on demand and dropped when an isa link changes.
+:- dynamic ancestors_cache_/2.      % Frame, Ancestors
 
 :- journal_persistent([ frames:frame_/2, frames:isa_/2, frames:slot_def_/3,
                         frames:value_/3, frames:origin_/2, frames:name_counter_/2 ]).
@@ -91,7 +139,17 @@ N = 'Jane Doe'.
 %   Remove every frame (and close any open journal).
 
 frames_reset :-
-    journal_reset.
+    journal_reset,
+    frames_cache_reset.
+
+%!  frames_cache_reset is det.
+%
+%   Forget what is cached about the frames (their ancestors).  Needed only
+%   after isa links were changed behind the frame API's back, as when a
+%   journal is replayed.
+
+frames_cache_reset :-
+    retractall(ancestors_cache_(_, _)).
 
 		 /*******************************
 		 *           CREATING           *
@@ -126,7 +184,7 @@ frame_define(Name, Parents, M:SlotSpecs) :-
         )).
 
 not_existing(Name) :-
-    (   frame_(Name, _)
+    (   fkind(Name, _)
     ->  permission_error(create, frame, Name)
     ;   true
     ).
@@ -174,21 +232,21 @@ facet(doc(D)) :- must_be(text, D).
 
 must_be_frame(F) :-
     must_be(atom, F),
-    (   frame_(F, _)
+    (   fkind(F, _)
     ->  true
     ;   existence_error(frame, F)
     ).
 
 must_be_generic(F) :-
     must_be_frame(F),
-    (   frame_(F, generic)
+    (   fkind(F, generic)
     ->  true
     ;   type_error(generic_frame, F)
     ).
 
 must_be_instance(F) :-
     must_be_frame(F),
-    (   frame_(F, instance)
+    (   fkind(F, instance)
     ->  true
     ;   type_error(instance_frame, F)
     ).
@@ -275,7 +333,7 @@ instance_name(Generic, Name) :-
 next_free(Generic, N0, N, Name) :-
     N1 is N0 + 1,
     atomic_list_concat([Generic, N1], '_', Name1),
-    (   frame_(Name1, _)
+    (   fkind(Name1, _)
     ->  next_free(Generic, N1, N, Name)
     ;   N = N1, Name = Name1
     ).
@@ -285,11 +343,11 @@ next_free(Generic, N0, N, Name) :-
 %   Name is Base if no frame has that name, else the first free Base_N.
 
 fresh_name(Base, Name) :-
-    (   \+ frame_(Base, _)
+    (   \+ fkind(Base, _)
     ->  Name = Base
     ;   between(2, inf, N),
         atomic_list_concat([Base, N], '_', Name),
-        \+ frame_(Name, _)
+        \+ fkind(Name, _)
     ->  true
     ).
 
@@ -301,13 +359,14 @@ fresh_name(Base, Name) :-
 %   one of its descendants.
 
 frame_add_parent(Frame, Parent) :-
-    must_be_frame(Frame),
+    must_be_stored(Frame),
     must_be_generic(Parent),
     (   ( Parent == Frame ; frame_isa(Parent, Frame) )
     ->  error_in(domain_error(acyclic_isa, Frame-Parent), "~w isa ~w would make a cycle", [Frame, Parent])
     ;   isa_(Frame, Parent)
     ->  true
-    ;   journal_transaction(journal_assert(frames:isa_(Frame, Parent)))
+    ;   journal_transaction(journal_assert(frames:isa_(Frame, Parent))),
+        frames_cache_reset
     ).
 
 %!  frame_delete(+Frame) is det.
@@ -318,12 +377,13 @@ frame_add_parent(Frame, Parent) :-
 %   as a parent or refers to it in a slot.
 
 frame_delete(Frame) :-
-    must_be_frame(Frame),
+    must_be_stored(Frame),
     (   ( isa_(_, Frame) ; value_(_, _, Frame) )
     ->  permission_error(delete, frame, Frame)
     ;   journal_transaction(
             ( frame_kind(Frame, Kind),
               journal_retract(frames:frame_(Frame, Kind)),
+              retractall(ancestors_cache_(Frame, _)),
               forall(isa_(Frame, P), journal_retract(frames:isa_(Frame, P))),
               forall(slot_def_(Frame, S, F), journal_retract(frames:slot_def_(Frame, S, F))),
               forall(value_(Frame, S, V), journal_retract(frames:value_(Frame, S, V))),
@@ -340,14 +400,14 @@ frame_delete(Frame) :-
 %   True when Frame is a frame.
 
 frame_exists(Frame) :-
-    frame_(Frame, _).
+    (   atom(Frame) -> fkind(Frame, _), ! ; frame_(Frame, _) ).
 
 %!  frame_kind(?Frame, ?Kind) is nondet.
 %
 %   Kind is `generic` or `instance`.
 
 frame_kind(Frame, Kind) :-
-    frame_(Frame, Kind).
+    (   atom(Frame) -> fkind(Frame, Kind0), !, Kind = Kind0 ; frame_(Frame, Kind) ).
 
 %!  frame_parents(+Frame, -Parents) is det.
 %
@@ -355,7 +415,7 @@ frame_kind(Frame, Kind) :-
 
 frame_parents(Frame, Parents) :-
     must_be_frame(Frame),
-    findall(P, isa_(Frame, P), Parents).
+    findall(P, fisa(Frame, P), Parents).
 
 %!  frame_ancestors(+Frame, -Ancestors) is det.
 %
@@ -364,12 +424,26 @@ frame_parents(Frame, Parents) :-
 
 frame_ancestors(Frame, Ancestors) :-
     must_be_frame(Frame),
-    ancestors([Frame], [Frame], Rev),
-    reverse(Rev, [Frame|Ancestors]).
+    cached_ancestors(Frame, Ancestors).
+
+% A computed frame's ancestors are its generic's and the generic: computed
+% frames are not cached (there may be millions).
+cached_ancestors(F, As) :-
+    (   ancestors_cache_(F, As0)
+    ->  As = As0
+    ;   frame_(F, _)
+    ->  ancestors([F], [F], Rev),
+        reverse(Rev, [F|As]),
+        assertz(ancestors_cache_(F, As))
+    ;   fisa(F, G)
+    ->  cached_ancestors(G, GAs),
+        As = [G|GAs]
+    ;   As = []
+    ).
 
 ancestors([], Seen, Seen).
 ancestors([F|Fs], Seen0, Seen) :-
-    findall(P, ( isa_(F, P), \+ memberchk(P, Seen0) ), Ps0),
+    findall(P, ( fisa(F, P), \+ memberchk(P, Seen0) ), Ps0),
     list_to_set(Ps0, Ps),
     foldl(visit, Ps, Seen0, Seen1),
     ancestors(Fs, Seen1, Seen).
@@ -387,7 +461,7 @@ visit(P, Seen0, Seen) :-
 frame_isa(Frame, Frame) :-
     !.
 frame_isa(Frame, Ancestor) :-
-    isa_(Frame, P),
+    fisa(Frame, P),
     frame_isa(P, Ancestor),
     !.
 
@@ -469,6 +543,7 @@ slot_multivalued(Frame, Slot) :-
 frame_put(Frame, Slot, Value) :-
     must_be(atom, Slot),
     slot_facets(Frame, Slot, Facets),
+    must_be_stored(Frame),
     journal_transaction(put_value(Frame, Slot, Facets, Value)).
 
 put_value(Frame, Slot, Facets, Value) :-
@@ -495,6 +570,7 @@ frame_set(Frame, Slot, Values) :-
     must_be(atom, Slot),
     must_be(list, Values),
     slot_facets(Frame, Slot, Facets),
+    must_be_stored(Frame),
     (   \+ memberchk(multivalued, Facets), Values = [_,_|_]
     ->  type_error(single_value_list, Values)
     ;   true
@@ -513,6 +589,7 @@ frame_set(Frame, Slot, Values) :-
 frame_remove(Frame, Slot, Value) :-
     must_be(atom, Slot),
     slot_facets(Frame, Slot, _),
+    must_be_stored(Frame),
     (   value_(Frame, Slot, Value)
     ->  journal_transaction(journal_retract(frames:value_(Frame, Slot, Value)))
     ;   true
@@ -533,7 +610,7 @@ check_type(frame, _, _, V) :-
     !,
     must_be_frame(V).
 check_type(T, Frame, Slot, V) :-
-    frame_(T, _),
+    fkind(T, _),
     !,
     must_be_frame(V),
     (   frame_isa(V, T)
@@ -587,7 +664,7 @@ resolve(Frame, Slot, Facets, Values, Source) :-
     ).
 
 own_values(Frame, Slot, Values) :-
-    findall(V, value_(Frame, Slot, V), Values).
+    findall(V, fvalue(Frame, Slot, V), Values).
 
 %!  frame_own_values(+Frame, ?Slot, -Values) is nondet.
 %
@@ -597,7 +674,7 @@ frame_own_values(Frame, Slot, Values) :-
     must_be_frame(Frame),
     (   atom(Slot)
     ->  own_values(Frame, Slot, Values), Values \== []
-    ;   findall(S, value_(Frame, S, _), Ss0),
+    ;   findall(S, fvalue(Frame, S, _), Ss0),
         list_to_set(Ss0, Ss),
         member(Slot, Ss),
         own_values(Frame, Slot, Values)
@@ -612,7 +689,7 @@ frame_own_values(Frame, Slot, Values) :-
 
 frame_describe(Frame, frame(Frame, Kind, Parents, Slots)) :-
     must_be_frame(Frame),
-    frame_(Frame, Kind),
+    fkind(Frame, Kind),
     frame_parents(Frame, Parents),
     frame_slot_names(Frame, Names),
     maplist(describe_slot(Frame), Names, Slots).
@@ -674,38 +751,41 @@ frame_subclass(Instance, Name, Generic) :-
     ;   must_be(atom, Name),
         Base = Name
     ),
-    journal_transaction(subclass(Instance, Base, Generic, [], _)).
+    journal_transaction(subclass(Instance, Base, Generic, [])).
 
-subclass(I, Base, G, Memo0, Memo) :-
-    (   memberchk(I-G0, Memo0)
-    ->  G = G0, Memo = Memo0
+% Path: the Instance-Generic pairs above this frame.  A frame met again on
+% its own path (a cycle) is its generic copy; a frame referred to from two
+% slots (one time frame as start and end) gets a copy in each, so that
+% generalising one leaves the other alone.
+subclass(I, Base, G, Path) :-
+    (   memberchk(I-G0, Path)
+    ->  G = G0
     ;   fresh_name(Base, G),
         journal_assert(frames:frame_(G, generic)),
-        forall(isa_(I, P), journal_assert(frames:isa_(G, P))),
+        forall(fisa(I, P), journal_assert(frames:isa_(G, P))),
         journal_assert(frames:origin_(G, I)),
         findall(S-Vs, frame_own_values(I, S, Vs), SVs),
-        foldl(subclass_slot(I, G), SVs, [I-G|Memo0], Memo)
+        forall(member(SV, SVs), subclass_slot(I, G, [I-G|Path], SV))
     ).
 
-subclass_slot(I, G, S-Vs, Memo0, Memo) :-
+subclass_slot(I, G, Path, S-Vs) :-
     slot_facets(I, S, Facets),
     (   memberchk(multivalued, Facets)
-    ->  foldl(subclass_item(G, S, Facets, multi), Vs, 1-Memo0, _-Memo)
+    ->  foldl(subclass_item(G, S, Facets, multi, Path), Vs, 1, _)
     ;   Vs = [V],
-        subclass_item(G, S, Facets, single, V, 1-Memo0, _-Memo)
+        subclass_item(G, S, Facets, single, Path, V, 1, _)
     ).
 
-subclass_item(G, S, Facets, Arity, V, K-Memo0, K1-Memo) :-
+subclass_item(G, S, Facets, Arity, Path, V, K, K1) :-
     K1 is K + 1,
-    (   atom(V), frame_(V, instance), frame_typed(Facets)
+    (   atom(V), fkind(V, instance), frame_typed(Facets)
     ->  (   Arity == multi
         ->  atomic_list_concat([G, S, K], '_', Base)
         ;   atomic_list_concat([G, S], '_', Base)
         ),
-        subclass(V, Base, GV, Memo0, Memo),
+        subclass(V, Base, GV, Path),
         put_checked(G, S, Facets, GV)
-    ;   put_checked(G, S, Facets, V),
-        Memo = Memo0
+    ;   put_checked(G, S, Facets, V)
     ).
 
 frame_typed(Facets) :-

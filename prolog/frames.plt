@@ -160,13 +160,37 @@ test(subclass_instances_inherit_values, [setup(nested_event(e)), cleanup(kb_clos
     frame_get(later, start_time, T),
     frame_get(T, weekday, W).
 
-test(subclass_shares_subclass_of_shared_instance, [setup(fresh), cleanup(kb_close)]) :-
+% One instance in two slots gets a generic copy in each, so that
+% generalising the one leaves the other alone.
+test(subclass_copies_shared_instance_per_slot, [setup(fresh), cleanup(kb_close)]) :-
     frame_new(time, t, [hour=9]),
     frame_new(event, e, [start_time=t, end_time=t]),
     frame_subclass(e, ev, G),
     frame_get(G, start_time, T1),
     frame_get(G, end_time, T2),
-    T1 == T2.
+    T1 \== T2,
+    frame_origin(T1, t), frame_origin(T2, t).
+
+% A computed frame (frames:computed_frame/3) reads as any instance and
+% cannot be changed.
+:- multifile frames:computed_frame/3.
+frames:computed_frame(F, time, [hour=H]) :-
+    atom_concat(hour_, A, F), atom_number(A, H), integer(H).
+
+test(computed_frame_reads_as_instance, [setup(fresh), cleanup(kb_close)]) :-
+    frame_exists(hour_9),
+    frame_kind(hour_9, instance),
+    frame_parents(hour_9, [time]),
+    frame_get(hour_9, hour, 9),
+    frame_new(event, e, [start_time=hour_9]),
+    frame_subclass(e, ev, G),
+    frame_get(G, start_time, T),
+    frame_kind(T, generic),
+    frame_get(T, hour, 9).
+
+test(computed_frame_cannot_change, [setup(fresh), cleanup(kb_close),
+                                    error(permission_error(modify, computed_frame, hour_9))]) :-
+    frame_put(hour_9, hour, 10).
 
 test(subclass_fresh_name_when_taken, [setup(nested_event(e)), cleanup(kb_close)]) :-
     frame_subclass(e, jack_visits, G1),

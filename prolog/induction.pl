@@ -66,15 +66,20 @@ intersect_slot(G, I, S, GVs) :-
     (   slot_values(I, S, IVs), IVs \== []
     ->  (   slot_multivalued(G, S)
         ->  include(item_kept(IVs), GVs, Kept),
-            frame_set(G, S, Kept)
+            set_changed(G, S, GVs, Kept)
         ;   GVs = [GV], IVs = [IV],
             (   intersect_value(S, GV, IV, NV)
-            ->  frame_set(G, S, [NV])
+            ->  set_changed(G, S, GVs, [NV])
             ;   frame_set(G, S, [])
             )
         )
     ;   frame_set(G, S, [])
     ).
+
+% Only what changes is written: a type's frames are intersected at every
+% label, and mostly keep what they had.
+set_changed(G, S, Old, New) :-
+    (   Old == New -> true ; frame_set(G, S, New) ).
 
 % listIntersection (algorithm 42) for a multivalued slot: a frame item is
 % kept (generalised) when it pairs with an item of the instance: the one

@@ -193,7 +193,7 @@ journal_reset :-
 
 journal_assert(Fact) :-
     checked_fact(Fact, M:T),
-    in_transaction(( assertz(M:T), record(assert(M:T)) )).
+    in_transaction(( assertz(M:T), record(+(M:T)) )).
 
 %!  journal_retract(+Fact) is semidet.
 %
@@ -203,7 +203,7 @@ journal_assert(Fact) :-
 journal_retract(Fact) :-
     strip_fact(Fact, M:T),
     persistent_check(M:T),
-    in_transaction(( retract(M:T), record(retract(M:T)) )).
+    in_transaction(( retract(M:T), record(-(M:T)) )).
 
 in_transaction(Goal) :-
     (   nb_current(journal_depth, D), D > 0
@@ -284,8 +284,7 @@ journal_suspended(Goal) :-
 
 write_line(Out, Term) :-
     with_output_to(string(S),
-                   write_term(Term, [ quoted(true), ignore_ops(true),
-                                      fullstop(true), nl(true) ])),
+                   write_term(Term, [ quoted(true), fullstop(true), nl(true) ])),
     write(Out, S).
 
 sync_stream(Out, Sync) :-
@@ -420,8 +419,11 @@ replay(In, File, Covers, Id0, Id, N, Tear) :-
                     file(File, Line, -1, _)))
     ).
 
-apply_op(assert(M:H)) :- persistent_check(M:H), assertz(M:H).
-apply_op(retract(M:H)) :- persistent_check(M:H), ( retract(M:H) -> true ; true ).
+apply_op(+(M:H)) :- !, persistent_check(M:H), assertz(M:H).
+apply_op(-(M:H)) :- !, persistent_check(M:H), ( retract(M:H) -> true ; true ).
+apply_op(assert(M:H)) :- !, persistent_check(M:H), assertz(M:H).      % before 2026-12
+apply_op(retract(M:H)) :- !, persistent_check(M:H), ( retract(M:H) -> true ; true ).
+apply_op(Op) :- domain_error(journal_operation, Op).
 
 %   A syntax error is a torn tail when no line ends after it: every line of
 %   the journal is one complete term, so a write cut short is always the

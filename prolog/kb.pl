@@ -40,7 +40,8 @@ knowledge base is open in a Prolog process at a time.
 kb_open(Dir, Options) :-
     must_be(atom, Dir),
     load_ontologies(Options),
-    catch(journal_open(Dir, Options), E, ( frames_reset, throw(E) )).
+    catch(journal_open(Dir, Options), E, ( frames_reset, throw(E) )),
+    frames_cache_reset.
 
 %!  kb_open_memory(+Options) is det.
 %

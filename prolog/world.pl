@@ -107,9 +107,12 @@ world_robot_region(R) :-
 
 world_set_robot_region(R) :-
     must_be(atom, R),
-    journal_transaction(
+    (   robot_region_(R), \+ ( robot_region_(R1), R1 \== R )
+    ->  true
+    ;   journal_transaction(
         ( forall(robot_region_(R0), journal_retract(world:robot_region_(R0))),
-          journal_assert(world:robot_region_(R)) )).
+          journal_assert(world:robot_region_(R)) ))
+    ).
 
 %!  world_primary_argument(+Name/Arity, -Index) is det.
 %
