@@ -167,8 +167,10 @@ memory_type(T, G, N) :-
 
 %!  memory_rules(+Type, -Lines) is det.
 %
-%   The recall policy of Type and those of the frames nested in it, as
-%   Prolog clauses (rdr_clauses/3): Lines of text.
+%   The recall policy of Type and those of the frames nested in it, as the
+%   Prolog clauses the engine runs (rdr_clauses/2, policies.pl), each
+%   policy once, after a comment line naming the frames that use it:
+%   Lines of text that load into a plain swipl with policy_support.pl.
 %
 %   @error existence_error(event_type, Type)
 
@@ -179,19 +181,19 @@ memory_rules(Type, Lines) :-
     ),
     nested_generics(G, Gs),
     format(atom(H), '%% Recall policy of ~q (~d labelled occurrences), root first', [Type, N]),
-    findall(L, ( member(F, [G|Gs]),
-                 policy_of(F, P),
-                 policy_lines(F, P, L0),
+    findall(P-F, ( member(F, [G|Gs]), policy_of(F, P) ), PFs),
+    findall(P, member(P-_, PFs), Ps0),
+    list_to_set(Ps0, Ps),
+    findall(L, ( member(P, Ps),
+                 findall(F, member(P-F, PFs), Fs),
+                 policy_lines(P, Fs, L0),
                  member(L, L0) ), Body),
-    Lines = [H|Body].
+    Lines = [H, ':- use_module(library(policy_support)).'|Body].
 
-policy_lines(F, P, Lines) :-
-    (   P == F
-    ->  format(atom(C), '%  policy of ~q', [F])
-    ;   format(atom(C), '%  policy of ~q: inherited from ~q', [F, P])
-    ),
-    rdr_clauses(P, F, Cl),
-    append([''], [C|Cl], Lines).
+policy_lines(P, Fs, ['', C|Cl]) :-
+    atomic_list_concat(Fs, ', ', FText),
+    format(atom(C), '%  policy ~q, used by ~w', [P, FText]),
+    rdr_clauses(P, Cl).
 
 % The nested generic frames whose policies the conditions of G's policy
 % reach (through match(Slot) conditions), depth first.

@@ -4,7 +4,8 @@
             specialise/3,               % +Generic, +Case, +Path
             exception_paths/3,          % +Generic, +Case, -Paths
             try_rule/5,                 % +Policy, +Parent, +Conditions, +Conclusion, +Case
-            policy_violations/3,        % +Policy, +Parent, -Cases
+            affected_cases/3,           % +Policy, +Conditions, -Cases
+            policy_violations/3,        % +Policy, +Cases, -Violations
             case_signature/2,           % +Case, -Signature
             unconditioned/1             % ?Slot
           ]).
@@ -43,9 +44,9 @@
 No rule is kept that changes the conclusion of a stored cornerstone case
 (try_rule/5).  A rule keeps one cornerstone per *distinct* case (equal
 case_signature/2), so a type seen a thousand times has no more cornerstones
-than distinct cases, and adding a rule re-checks only the cornerstones of
-the subtree it is added to.  A rule that exists already is not re-checked:
-the tree does not change.
+than distinct cases; adding a rule evaluates only the cases its conditions
+hold for, and a rule that exists already is not re-checked: the tree does
+not change.
 */
 
 		 /*******************************
@@ -319,20 +320,22 @@ rank_of(end_time/hour, 8).
 %!  try_rule(+Policy, +Parent, +Conditions, +Conclusion, +Case) is semidet.
 %
 %   Add `if Conditions then Conclusion` under rule Parent with Case as its
-%   cornerstone, unless it makes a cornerstone case of the subtree of
-%   Parent conclude other than its own rule (fails, leaving the policy as
-%   it was).  A rule that exists already gets Case as a cornerstone if no
-%   cornerstone of it is the same case (case_signature/2), and nothing is
-%   re-checked.
+%   cornerstone, unless it makes a stored cornerstone case conclude other
+%   than its own rule (fails, leaving the policy as it was).  Only the
+%   cases that satisfy Conditions can change (affected_cases/3), so only
+%   they are evaluated.  A rule that exists already gets Case as a
+%   cornerstone if no cornerstone of it is the same case
+%   (case_signature/2), and nothing is re-checked: the tree is unchanged.
 
 try_rule(P, Parent, Conds, Concl, Case) :-
     msort(Conds, Sorted),
     case_signature(Case, Sig),
     (   rdr_rule(P, Id, Parent, Sorted, Concl)
     ->  rdr_add_cornerstone(P, Id, Case, Sig)
-    ;   policy_violations(P, Parent, Before),
+    ;   affected_cases(P, Conds, Cases),
+        policy_violations(P, Cases, Before),
         rdr_add(P, Parent, Conds, Concl, Case, Sig, Id),
-        policy_violations(P, Parent, After),
+        policy_violations(P, Cases, After),
         (   ord_subset(After, Before)
         ->  true
         ;   rdr_remove(P, Id),
@@ -340,20 +343,40 @@ try_rule(P, Parent, Conds, Concl, Case) :-
         )
     ).
 
-%!  policy_violations(+Policy, +Parent, -Cases) is det.
+%!  affected_cases(+Policy, +Conditions, -Cases) is det.
 %
-%   The cornerstone cases of the rules in the subtree of rule Parent that
-%   Policy does not conclude as their rule does (sorted).  Only these cases
-%   reach Parent, so only they can change when a rule is added under it.
+%   The cornerstone cases of Policy (a frame's own policy) for which every
+%   condition holds: a new rule with these conditions can change the
+%   conclusion of these cases and no other.  The cheap conditions
+%   (differs/1) are tested first.
 
-policy_violations(P, Parent, Vs) :-
-    rdr_subtree(P, Parent, Ids),
-    findall(C, ( member(Id, Ids),
-                 rdr_cornerstone(P, Id, C), is_frame(C),
-                 \+ ( rdr_cornerstone(P, Id2, C), Id2 > Id ),
+affected_cases(P, Conds, Cases) :-
+    partition(cheap_condition, Conds, Cheap, Dear),
+    append(Cheap, Dear, Ordered),
+    findall(C, ( rdr_cornerstone(P, _, C), is_frame(C) ), Cs0),
+    sort(Cs0, Cs),
+    include(all_hold(P, Ordered), Cs, Cases).
+
+cheap_condition(differs(_)).
+
+all_hold(P, Conds, C) :-
+    forall(member(Cond, Conds), condition_holds(P, C, Cond)).
+
+%!  policy_violations(+Policy, +Cases, -Violations) is det.
+%
+%   The cornerstone cases among Cases that Policy does not conclude as the
+%   rule they are the latest cornerstone of (sorted).
+
+policy_violations(P, Cases, Vs) :-
+    findall(C, ( member(C, Cases),
+                 latest_rule(P, C, Id),
                  rdr_rule(P, Id, _, _, Expected),
                  frames_match(P, C, Got, _), Got \== Expected ), Vs0),
     sort(Vs0, Vs).
+
+latest_rule(P, C, Id) :-
+    aggregate_all(max(I), rdr_cornerstone(P, I, C), Id),
+    integer(Id).
 
 %!  case_signature(+Case, -Signature) is det.
 %

@@ -8,7 +8,8 @@
             journal_transaction/1,      % :Goal
             journal_suspended/1,        % :Goal
             journal_compact/0,
-            journal_reset/0
+            journal_reset/0,
+            journal_generation/1        % -Generation
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
@@ -181,6 +182,7 @@ journal_directory(Dir) :-
 %   Files on disk are not touched.
 
 journal_reset :-
+    changed,
     journal_close,
     forall(persistent_(M, Name/Arity),
            ( functor(Head, Name, Arity), retractall(M:Head) )).
@@ -193,7 +195,8 @@ journal_reset :-
 
 journal_assert(Fact) :-
     checked_fact(Fact, M:T),
-    in_transaction(( assertz(M:T), record(+(M:T)) )).
+    in_transaction(( assertz(M:T), record(+(M:T)) )),
+    changed.
 
 %!  journal_retract(+Fact) is semidet.
 %
@@ -203,7 +206,22 @@ journal_assert(Fact) :-
 journal_retract(Fact) :-
     strip_fact(Fact, M:T),
     persistent_check(M:T),
-    in_transaction(( retract(M:T), record(-(M:T)) )).
+    in_transaction(( retract(M:T), record(-(M:T)) )),
+    changed.
+
+%!  journal_generation(-Generation) is det.
+%
+%   A number that changes whenever a persistent fact changes (in this
+%   process): what is computed from the facts can be cached while it stays
+%   the same.
+
+journal_generation(G) :-
+    (   nb_current(journal_generation, G0) -> G = G0 ; G = 0 ).
+
+changed :-
+    journal_generation(G0),
+    G is G0 + 1,
+    nb_setval(journal_generation, G).
 
 in_transaction(Goal) :-
     (   nb_current(journal_depth, D), D > 0
@@ -419,11 +437,15 @@ replay(In, File, Covers, Id0, Id, N, Tear) :-
                     file(File, Line, -1, _)))
     ).
 
-apply_op(+(M:H)) :- !, persistent_check(M:H), assertz(M:H).
-apply_op(-(M:H)) :- !, persistent_check(M:H), ( retract(M:H) -> true ; true ).
-apply_op(assert(M:H)) :- !, persistent_check(M:H), assertz(M:H).      % before 2026-12
-apply_op(retract(M:H)) :- !, persistent_check(M:H), ( retract(M:H) -> true ; true ).
-apply_op(Op) :- domain_error(journal_operation, Op).
+apply_op(Op) :-
+    changed,
+    apply_op_(Op).
+
+apply_op_(+(M:H)) :- !, persistent_check(M:H), assertz(M:H).
+apply_op_(-(M:H)) :- !, persistent_check(M:H), ( retract(M:H) -> true ; true ).
+apply_op_(assert(M:H)) :- !, persistent_check(M:H), assertz(M:H).      % before 2026-12
+apply_op_(retract(M:H)) :- !, persistent_check(M:H), ( retract(M:H) -> true ; true ).
+apply_op_(Op) :- domain_error(journal_operation, Op).
 
 %   A syntax error is a torn tail when no line ends after it: every line of
 %   the journal is one complete term, so a write cut short is always the

@@ -12,6 +12,7 @@
 :- use_module(frames).
 :- use_module(ontology).
 :- use_module(episodic).
+:- use_module(policies, [policies_reset/0]).
 
 /** <module> Opening and closing a knowledge base
 
@@ -41,7 +42,8 @@ kb_open(Dir, Options) :-
     must_be(atom, Dir),
     load_ontologies(Options),
     catch(journal_open(Dir, Options), E, ( frames_reset, throw(E) )),
-    frames_cache_reset.
+    frames_cache_reset,
+    policies_reset.
 
 %!  kb_open_memory(+Options) is det.
 %
@@ -58,6 +60,7 @@ load_ontologies(Options) :-
     ;   Files = []
     ),
     frames_reset,
+    policies_reset,
     ontology_core_file(Core),
     catch(maplist(ontology_load, [Core|Files]), E, ( frames_reset, throw(E) )),
     memory_init.
@@ -68,7 +71,8 @@ load_ontologies(Options) :-
 %   facts.
 
 kb_close :-
-    frames_reset.
+    frames_reset,
+    policies_reset.
 
 %!  kb_directory(-Directory) is semidet.
 %

@@ -20,6 +20,7 @@
 :- use_module(frames).
 :- use_module(rdr).
 :- use_module(world).
+:- use_module(policies).
 
 /** <module> Frame matching (algorithms 29 to 36)
 
@@ -119,11 +120,31 @@ own_policy(F) :-
 %!  frames_match(+Generic, +Instance, -Conclusion, -Path) is det.
 %
 %   doFramesMatch (algorithm 29): Conclusion (`match` or `no_match`) of the
-%   policy of Generic for Instance; Path the rules reached, root first.
+%   policy of Generic for Instance, run as its compiled clauses
+%   (policies.pl); Path the rules reached, root first.
 
 frames_match(G, I, Concl, Path) :-
-    policy_of(G, P),
-    rdr_eval(P, condition_holds(G), I, Concl, Path).
+    journal_generation(Gen),
+    (   memo_generation_(Gen)
+    ->  true
+    ;   retractall(memo_(_, _, _, _)),
+        retractall(memo_generation_(_)),
+        assertz(memo_generation_(Gen))
+    ),
+    (   memo_(G, I, Concl0, Path0)
+    ->  Concl = Concl0, Path = Path0
+    ;   policy_of(G, P),
+        policy_call(P, G, I, Concl, Rule),
+        rdr_path(P, Rule, Path),
+        assertz(memo_(G, I, Concl, Path))
+    ).
+
+% Matching is a function of the stored facts: its results are kept while
+% no persistent fact changes (journal_generation/1), so that the clauses of
+% a policy, which test a condition again in each clause that needs it, and
+% the candidates of one recall, which share nested frames, do not match
+% the same pair twice.
+:- dynamic memo_/4, memo_generation_/1.
 
 %!  condition_holds(+Generic, +Instance, +Condition) is semidet.
 %

@@ -4,7 +4,6 @@
             rdr_add/6,                  % +Policy, +Parent, +Conditions, +Conclusion, +Cornerstone, -Id
             rdr_add/7,                  % +Policy, +Parent, +Conditions, +Conclusion, +Cornerstone, +Key, -Id
             rdr_add_cornerstone/4,      % +Policy, +Id, +Cornerstone, +Key
-            rdr_subtree/3,              % +Policy, +Id, -Ids
             rdr_forget_case/1,          % +Case
             rdr_rule/5,                 % ?Policy, ?Id, ?Parent, ?Conditions, ?Conclusion
             rdr_children/3,             % +Policy, +Id, -Children
@@ -14,7 +13,10 @@
             rdr_copy/2,                 % +From, +To
             rdr_delete/1,               % +Policy
             rdr_remove/2,               % +Policy, +Id
-            rdr_clauses/3,              % +Policy, +Head, -Lines
+            rdr_program/2,              % +Policy, -Clauses
+            rdr_clauses/2,              % +Policy, -Lines
+            rdr_generation/2,           % +Policy, -Generation
+            rdr_path/3,                 % +Policy, +Rule, -Path
             rdr_policies/1              % -Policies
           ]).
 :- use_module(library(error)).
@@ -53,6 +55,8 @@ Conditions are terms interpreted by the caller: rdr_eval/5 takes a closure
     case_key_/4,                    % Digest, Policy, Id, Case: a cornerstone's key
     comment_/3.                     % Policy, Id, Comment
 
+:- dynamic generation_/2.           % Policy, N: not kept on disk
+
 :- journal_persistent([rdr:rule_/5, rdr:cornerstone_/3, rdr:case_key_/4, rdr:comment_/3]).
 
 %!  rdr_new(+Policy, +Conclusion, +Comment) is det.
@@ -69,7 +73,8 @@ rdr_new(Policy, Conclusion, Comment) :-
     ;   journal_transaction(
             ( journal_assert(rdr:rule_(Policy, 1, none, [], Conclusion)),
               journal_assert(rdr:comment_(Policy, 1, Comment))
-            ))
+            )),
+        changed(Policy)
     ).
 
 %!  rdr_exists(?Policy) is nondet.
@@ -145,7 +150,8 @@ rdr_add(P, Parent, Conds, Concl, Case, Key, Id) :-
         journal_transaction(
             ( journal_assert(rdr:rule_(P, Id, Parent, Sorted, Concl)),
               add_case(P, Id, Case, Key)
-            ))
+            )),
+        changed(P)
     ).
 
 %!  rdr_add_cornerstone(+Policy, +Id, +Cornerstone, +Key) is det.
@@ -168,15 +174,6 @@ add_case(P, Id, Case, Key) :-
     variant_sha1(Key, Digest),
     journal_assert(rdr:cornerstone_(P, Id, Case)),
     journal_assert(rdr:case_key_(Digest, P, Id, Case)).
-
-%!  rdr_subtree(+Policy, +Id, -Ids) is det.
-%
-%   Ids are rule Id and all its exceptions, at any depth.
-
-rdr_subtree(P, Id, [Id|Ids]) :-
-    rdr_children(P, Id, Children),
-    maplist(rdr_subtree(P), Children, Subs),
-    append(Subs, Ids).
 
 %!  rdr_forget_case(+Case) is det.
 %
@@ -209,7 +206,8 @@ rdr_copy(From, To) :-
           forall(cornerstone_(From, I, Case), journal_assert(rdr:cornerstone_(To, I, Case))),
           forall(case_key_(D, From, I, Case), journal_assert(rdr:case_key_(D, To, I, Case))),
           forall(comment_(From, I, M), journal_assert(rdr:comment_(To, I, M)))
-        )).
+        )),
+    changed(To).
 
 %!  rdr_delete(+Policy) is det.
 %
@@ -221,7 +219,8 @@ rdr_delete(P) :-
           forall(cornerstone_(P, I, Case), journal_retract(rdr:cornerstone_(P, I, Case))),
           forall(case_key_(D, P, I, Case), journal_retract(rdr:case_key_(D, P, I, Case))),
           forall(comment_(P, I, M), journal_retract(rdr:comment_(P, I, M)))
-        )).
+        )),
+    changed(P).
 
 %!  rdr_remove(+Policy, +Id) is det.
 %
@@ -237,8 +236,25 @@ rdr_remove(P, Id) :-
               forall(cornerstone_(P, Id, C), journal_retract(rdr:cornerstone_(P, Id, C))),
               forall(case_key_(D, P, Id, C), journal_retract(rdr:case_key_(D, P, Id, C))),
               forall(comment_(P, Id, M), journal_retract(rdr:comment_(P, Id, M)))
-            ))
+            )),
+        changed(P)
     ;   permission_error(remove, rule, P:Id)
+    ).
+
+%!  rdr_path(+Policy, +Rule, -Path) is det.
+%
+%   Path lists the rules from the root down to Rule.
+
+rdr_path(P, Id, Path) :-
+    rdr_path_(P, Id, [], Path).
+
+rdr_path_(P, Id, Acc, Path) :-
+    (   rule_(P, Id, Parent, _, _)
+    ->  (   Parent == none
+        ->  Path = [Id|Acc]
+        ;   rdr_path_(P, Parent, [Id|Acc], Path)
+        )
+    ;   existence_error(rule, P:Id)
     ).
 
 %!  rdr_eval(+Policy, :Holds, +Case, -Conclusion, -Path) is det.
@@ -261,71 +277,132 @@ descend(P, Id, Holds, Case, [Id|Path]) :-
     ;   Path = []
     ).
 
-%!  rdr_clauses(+Policy, +Head, -Lines) is det.
+%!  rdr_program(+Policy, -Clauses) is det.
 %
-%   Lines are Policy written as Prolog clauses, root first, each exception
-%   indented under its rule with a comment saying what it is an exception
-%   to and its cornerstone cases.  A rule `if C1, C2 then K` becomes
-%   `Head(Case, K) :- C1, C2.` with every condition given the case as its
-%   first argument.
+%   Policy compiled into Prolog clauses, one for each rule, root first,
+%   each with its rule's comment (clause(Id, Comment, Clause)).  Rule Id
+%   `if C1, ..., Cn then K` becomes
+%
+%       Policy(Subject, Case, K, Id) :- Reached, G1, ..., Gn, \+ E1, ..., \+ Em.
+%
+%   where Gi is condition Ci called with the subject and the case as its
+%   first arguments (match(S) becomes match(Subject, Case, S), Slot=Value
+%   becomes has(Subject, Case, Slot, Value)), Reached
+%   says that the case reached the rule's parent and no earlier
+%   alternative under it, and Ej are the conditions of each exception of
+%   the rule: the exception chain made explicit, so that for any case
+%   exactly one clause holds, the one of the rule rdr_eval/5 ends at.
 
-rdr_clauses(P, Head, Lines) :-
+rdr_program(P, Clauses) :-
     rdr_root(P, Root),
-    phrase(show(P, Head, Root, 0, none), Lines).
+    findall(clause(Id, Comment, Clause),
+            ( rule_path(P, Root, [], Id, Guards),
+              rule_clause(P, Id, Guards, Clause),
+              rule_comment(P, Id, Comment) ),
+            Clauses).
 
-show(P, Head, Id, Depth, Kind) -->
-    { rule_(P, Id, _, Conds, Concl),
-      findall(C, cornerstone_(P, Id, C), Cs),
-      indent(Depth, Ind),
-      kind_text(Kind, Id, Cs, Comment),
-      clause_text(Head, Conds, Concl, Ind, Clause) },
-    { indent(Depth, Ind2), atom_concat(Ind2, Comment, CommentLine) },
-    [ CommentLine ], Clause,
-    { rdr_children(P, Id, Children) },
-    show_children(Children, P, Head, Id, Depth).
+% rule_path(+P, +Id, +Guards0, -Rule, -Guards): Rule is Id or below it,
+% depth first in the order of evaluation; Guards the goals that say a case
+% reaches Rule (as Subject-Case-Goal closures over fresh variables).
+rule_path(_, Id, Guards, Id, Guards).
+rule_path(P, Id, Guards0, Rule, Guards) :-
+    rdr_children(P, Id, Children),
+    append(Before, [C|_], Children),
+    rule_(P, C, _, Conds, _),
+    findall(not(Cs), ( member(B, Before), rule_(P, B, _, Cs, _) ), Nots),
+    append(Guards0, Nots, G1),
+    append(G1, [all(Conds)], G2),
+    rule_path(P, C, G2, Rule, Guards).
 
-show_children([], _, _, _, _) --> [].
-show_children([C|Cs], P, Head, Parent, Depth) -->
-    { D1 is Depth + 1 },
-    show(P, Head, C, D1, exception(Parent)),
-    show_children(Cs, P, Head, Parent, Depth).
+rule_clause(P, Id, Guards, (Head :- Body)) :-
+    rule_(P, Id, _, _, Concl),
+    Head =.. [P, Subject, Case, Concl, Id],
+    rdr_children(P, Id, Children),
+    findall(not(Cs), ( member(C, Children), rule_(P, C, _, Cs, _) ), ExcNots),
+    append(Guards, ExcNots, All),
+    foldl(guard_goals(Subject, Case), All, Goals, []),
+    list_conj(Goals, Body).
 
-indent(D, Ind) :-
-    N is D * 4,
-    length(Cs, N), maplist(=(0' ), Cs), atom_codes(Ind, Cs).
+guard_goals(S, C, all(Conds)) -->
+    { maplist(cond_goal(S, C), Conds, Gs0), exclude(==(true), Gs0, Gs) },
+    Gs.
+guard_goals(S, C, not(Conds)) -->
+    { maplist(cond_goal(S, C), Conds, Gs0), exclude(==(true), Gs0, Gs) },
+    (   { Gs == [] } -> [fail]
+    ;   { list_conj(Gs, G) }, [\+ G]
+    ).
 
-kind_text(none, Id, _, Text) :-
-    format(atom(Text), '% r~w: the default rule', [Id]).
-kind_text(exception(Parent), Id, Cs, Text) :-
-    (   Cs == []
-    ->  CsText = ''
+cond_goal(_, _, true, true) :- !.
+cond_goal(S, C, Slot=Value, has(S, C, Slot, Value)) :- !.
+cond_goal(S, C, Cond, Goal) :-
+    (   compound(Cond)
+    ->  compound_name_arguments(Cond, N, Args),
+        Goal =.. [N, S, C|Args]
+    ;   Goal =.. [Cond, S, C]
+    ).
+
+list_conj([], true).
+list_conj([G], G) :- !.
+list_conj([G|Gs], (G, Rest)) :-
+    list_conj(Gs, Rest).
+
+rule_comment(P, Id, Text) :-
+    rule_(P, Id, Parent, _, _),
+    findall(C, cornerstone_(P, Id, C), Cs),
+    (   Parent == none
+    ->  format(atom(Text), 'r~w: the default rule', [Id])
+    ;   Cs == []
+    ->  format(atom(Text), 'r~w: exception to r~w', [Id, Parent])
     ;   length(Cs, N), Cs = [C1|_],
-        (   N =:= 1 -> format(atom(CsText), '; cornerstone ~q', [C1])
-        ;   format(atom(CsText), '; cornerstones ~q and ~d more', [C1, N - 1])
+        (   N =:= 1
+        ->  format(atom(Text), 'r~w: exception to r~w; cornerstone ~q', [Id, Parent, C1])
+        ;   N1 is N - 1,
+            format(atom(Text), 'r~w: exception to r~w; cornerstones ~q and ~d more',
+                   [Id, Parent, C1, N1])
         )
-    ),
-    format(atom(Text), '% r~w: exception to r~w~w', [Id, Parent, CsText]).
-
-clause_text(Head, Conds, Concl, Ind, Lines) :-
-    format(atom(H), '~q(Case, ~q)', [Head, Concl]),
-    (   Conds == []
-    ->  format(atom(L), '~w~w.', [Ind, H]),
-        Lines = [L]
-    ;   format(atom(L1), '~w~w :-', [Ind, H]),
-        maplist(cond_text, Conds, Texts),
-        atomic_list_concat(Texts, ', ', Body),
-        format(atom(L2), '~w    ~w.', [Ind, Body]),
-        Lines = [L1, L2]
     ).
 
-cond_text(S=V, T) :-
-    !,
-    cond_text(has(S, V), T).
-cond_text(C, T) :-
-    (   compound(C)
-    ->  compound_name_arguments(C, N, Args),
-        maplist([A, X]>>format(atom(X), '~q', [A]), Args, Xs),
-        atomic_list_concat(['Case'|Xs], ', ', ArgText),
-        format(atom(T), '~q(~w)', [N, ArgText])
-    ;   format(atom(T), '~q(Case)', [C])
-    ).
+%!  rdr_clauses(+Policy, -Lines) is det.
+%
+%   Lines are the clauses of rdr_program/2 as Prolog text, each after a
+%   comment line with its rule, indented by its depth in the tree: text
+%   that, consulted with the condition predicates defined, runs the
+%   policy.
+
+rdr_clauses(P, Lines) :-
+    rdr_program(P, Clauses),
+    findall(L, ( member(clause(Id, Comment, Clause), Clauses),
+                 rule_depth(P, Id, D),
+                 clause_lines(D, Comment, Clause, Ls),
+                 member(L, Ls) ), Lines).
+
+rule_depth(P, Id, D) :-
+    rule_(P, Id, Parent, _, _),
+    (   Parent == none -> D = 0 ; rule_depth(P, Parent, D0), D is D0 + 1 ).
+
+clause_lines(D, Comment, Clause, [CommentLine|Lines]) :-
+    N is D * 4,
+    length(Cs, N), maplist(=(0' ), Cs), atom_codes(Ind, Cs),
+    format(atom(CommentLine), '~w% ~w', [Ind, Comment]),
+    Clause = (Head :- _),
+    arg(1, Head, Subject), arg(2, Head, Case),
+    with_output_to(string(S),
+                   portray_clause(current_output, Clause,
+                                  [variable_names(['Frame'=Subject, 'Case'=Case])])),
+    split_string(S, "\n", "", Parts0),
+    exclude(==(""), Parts0, Parts),
+    maplist(atom_concat(Ind), Parts, Lines).
+
+%!  rdr_generation(+Policy, -Generation) is det.
+%
+%   A number that changes whenever Policy's rules change (not its
+%   cornerstones): compiled copies of a policy are valid while it stays
+%   the same.  Not kept on disk.
+
+rdr_generation(P, G) :-
+    (   generation_(P, G0) -> G = G0 ; G = 0 ).
+
+changed(P) :-
+    (   retract(generation_(P, G0)) -> true ; G0 = 0 ),
+    G is G0 + 1,
+    assertz(generation_(P, G)).

@@ -8,7 +8,7 @@
 :- use_module(frames).
 :- use_module(rdr).
 :- use_module(matching).
-:- use_module(induction, [policy_violations/3]).
+:- use_module(induction, [affected_cases/3, policy_violations/3]).
 :- use_module(journal).
 
 /** <module> Training a recall policy with a person (algorithms 37 to 39)
@@ -89,9 +89,10 @@ train(C, O, K, Ask) :-
 add_confirmed(_, _, [], _, _, _) :- !.
 add_confirmed(C, Parent, Conds, Concl, O, Ask) :-
     own_policy(C),
-    policy_violations(C, Parent, Before),
+    affected_cases(C, Conds, Cases),
+    policy_violations(C, Cases, Before),
     rdr_add(C, Parent, Conds, Concl, O, Id),
-    policy_violations(C, Parent, After),
+    policy_violations(C, Cases, After),
     ord_subtract(After, Before, Changed),
     (   Changed == []
     ->  true

@@ -73,12 +73,12 @@ def test_rules_of_visits_use_the_time_and_glass_uses_neither_time_nor_place() ->
     with Memory() as memory:
         list(memory.replay(SCENARIOS / "friend_visits.pl"))
         monday = memory.rules("jack_visits_monday_morning")
-    assert "match(Case, weekday)" in monday and "match(Case, part_of_day)" in monday
-    assert "match(Case, end_time)" in monday
+    assert "match(Frame, Case, weekday)" in monday and "match(Frame, Case, part_of_day)" in monday
+    assert "match(Frame, Case, end_time)" in monday
     with Memory() as memory:
         list(memory.replay(SCENARIOS / "falling_glass.pl"))
         glass = memory.rules("glass_breaks")
-    assert "match(Case, action)" in glass
+    assert "match(Frame, Case, action)" in glass
     for word in ("time", "location", "weekday", "part_of_day", "room_name"):
         assert word not in glass
 
@@ -90,7 +90,7 @@ def test_fruit_generalises_to_its_class() -> None:
         rules = memory.rules("fruit_falls")
     # apple, banana and orange are all recalled once the type has seen two
     assert all(r["recalled"] == r["label"] for r in records[6:])
-    assert "match(Case, class)" in rules
+    assert "match(Frame, Case, class)" in rules
 
 
 @needs_scenarios
@@ -130,7 +130,7 @@ def test_observe_label_recall_explain_from_python(tmp_path: Path) -> None:
         assert any("action" in line for line in memory.explain(e2))
         memory.label(e2, "glass_falls")
         assert memory.types() == {"glass_falls": 2}
-        assert "glass_falls(Case, match)" in memory.rules("glass_falls")
+        assert "glass_falls(Frame, Case, match, " in memory.rules("glass_falls")
 
 
 def test_bad_time_is_refused() -> None:
@@ -314,7 +314,7 @@ def test_cli_train_with_scripted_answers(tmp_path: Path) -> None:
                "--answers", str(answers))
     assert proc.returncode == 0, proc.stderr
     assert "trained the policy of jack_visits_monday_morning" in proc.stdout
-    assert "jack_visits_monday_morning(Case, no_match)" in proc.stdout
+    assert "jack_visits_monday_morning(Frame, Case, no_match, " in proc.stdout
     bad = tmp_path / "bad.txt"
     bad.write_text("maybe\n")
     proc = run("train", friday["event"], "serve_tea", "--memory", str(memory), "--answers", str(bad))
