@@ -300,8 +300,8 @@ forget_episode(E, About) :-
 
 % A predicate frame with About as an argument, or an action with one.
 mentions(F, About) :-
-    (   frame_get(F, arguments, Args)
-    ->  member(OF, Args), frame_get(OF, name, About), !
-    ;   ( frame_get(F, preconditions, P) ; frame_get(F, effects, P) ),
-        mentions(P, About), !
+    (   slot_values(F, arguments, [Args])
+    ->  member(OF, Args), slot_values(OF, name, [About]), !
+    ;   ( slot_values(F, preconditions, Ps) ; slot_values(F, effects, Ps) ),
+        member(P, Ps), mentions(P, About), !
     ).

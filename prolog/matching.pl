@@ -186,19 +186,13 @@ is_frame(X) :- atom(X), frame_exists(X).
 
 %!  same_kind(+Frame1, +Frame2) is semidet.
 %
-%   pairInstances (algorithm 34): the two frames have the same parent, a
-%   generic frame made from an instance counting as that instance.
+%   pairInstances (algorithm 34): the two frames have the same (first)
+%   parent.  A generic frame made from an instance (createFrameSubclass)
+%   has the instance's parents, so it pairs with what the instance pairs
+%   with.
 
 same_kind(G, I) :-
-    kind_parent(G, P), kind_parent(I, P), !.
-
-kind_parent(F, P) :-
-    (   frame_kind(F, instance)
-    ->  frame_parents(F, [P|_])
-    ;   frame_origin(F, Orig)
-    ->  kind_parent(Orig, P)
-    ;   frame_parents(F, [P|_])
-    ).
+    frame_parents(G, [P|_]), frame_parents(I, [P|_]), !.
 
 %!  same_name(+Frame1, +Frame2) is semidet.
 %

@@ -14,7 +14,7 @@ clauses load into a plain `swipl` and conclude what the engine concludes.
 ```
 $ swipl prolog/policy_support.pl
 ?- use_module(library(kb)), kb_open('memory/', []),
-   load_files('rules.pl', [module(rules)]),
+   rules:consult('rules.pl'),
    rules:jack_visits(jack_visits, event_7, Conclusion, Rule).
 ```
 

@@ -5,6 +5,7 @@
     episodic run SCENARIO [--memory DIR] [--json]
     episodic rules show TYPE [--memory DIR]
     episodic train EVENT TYPE --memory DIR [--answers FILE]
+    episodic memory forget (--type T | --about OBJECT | --before TIME) --memory DIR
 """
 from __future__ import annotations
 
@@ -100,6 +101,25 @@ def _cmd_train(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_memory_forget(args: argparse.Namespace) -> int:
+    from .cli import existing_memory
+    from .memory import Memory
+
+    existing_memory(args)
+    with Memory(args.memory, ontology=args.ontology) as memory:
+        if args.type is not None:
+            memory.forget(type=args.type)
+            print(f"forgot the event type {args.type}")
+        elif args.about is not None:
+            n = memory.forget(about=args.about)
+            print(f"forgot {n} episodes about {args.about}")
+        else:
+            n = memory.forget(before=args.before)
+            print(f"forgot {n} episodes before {args.before}")
+        print(f"{memory.episode_count()} episodes and {len(memory.types())} types remain")
+    return 0
+
+
 def register(sub: Any) -> None:
     """Add ``run`` and ``rules`` to the ``episodic`` parser."""
     from .cli import _add_memory_options, _Parser
@@ -126,3 +146,17 @@ def register(sub: Any) -> None:
     train.add_argument("--answers", type=Path, metavar="FILE",
                        help="scripted answers, y or n one a line, instead of asking at the terminal")
     train.set_defaults(func=_cmd_train)
+
+    mem = sub.add_parser("memory", help="manage a stored memory")
+    msub = mem.add_subparsers(dest="memory_command", required=True, parser_class=_Parser)
+    forget = msub.add_parser("forget", help="forget an event type, the episodes about "
+                                            "someone, or the episodes before a date")
+    what = forget.add_mutually_exclusive_group(required=True)
+    what.add_argument("--type", help="forget this event type (its episodes stay, unlabelled)")
+    what.add_argument("--about", metavar="OBJECT",
+                      help="forget every episode involving this object or person")
+    what.add_argument("--before", metavar="TIME",
+                      help="forget the episodes that ended before this local ISO 8601 time; "
+                           "the types keep what they learned")
+    _add_memory_options(forget)
+    forget.set_defaults(func=_cmd_memory_forget)

@@ -142,6 +142,10 @@ _Q_OPEN = "pyterm:py_decode(F0, _F), replay:replay_open(_F, N)"
 _Q_TRAIN = ("pyterm:py_decode(G0, _G), pyterm:py_decode(O0, _O), "
             "trainer:train_manual(_G, _O, pyterm:py_ask, _Qs), pyterm:py_encode(_Qs, Qs)")
 _Q_GENERIC = "pyterm:py_decode(T0, _T), episodic:memory_type(_T, G, _)"
+_Q_FORGET_TYPE = "pyterm:py_decode(T0, _T), episodic:memory_forget_type(_T)"
+_Q_FORGET_ABOUT = "pyterm:py_decode(O0, _O), episodic:memory_forget_about(_O, N)"
+_Q_FORGET_BEFORE = "pyterm:py_decode(T0, _T), episodic:memory_forget_before(_T, N)"
+_Q_EVENTS = "aggregate_all(count, episodic:memory_event(_, _, _, _, _), N)"
 
 # The callables of the trainings under way (Memory.train); pyterm:py_ask/2
 # calls _ask with each question.
@@ -309,6 +313,52 @@ class Memory:
         answer = query_once(_Q_TYPES)
         assert answer is not None
         return {str(p.args[0]): int(p.args[1]) for p in from_prolog(answer["Ts"])}
+
+    def episode_count(self) -> int:
+        """How many episodes (events) the memory holds."""
+        answer = query_once(_Q_EVENTS)
+        assert answer is not None
+        return int(answer["N"])
+
+    # -- forgetting ------------------------------------------------------
+
+    def forget(self, *, type: str | None = None, about: str | None = None,
+               before: str | None = None) -> int:
+        """Forget, as one transaction, exactly one of:
+
+        ``type``
+            an event type: its generic frames and policies; its episodes
+            stay, unlabelled.  Returns 1.
+        ``about``
+            every episode that involves this object or person (an argument
+            of its action or intermediate actions), kept nowhere, not even
+            as a policy's cornerstone case; the types keep their rules.
+        ``before``
+            every episode that ended before this local ISO 8601 time; what
+            the types learned from them stays (an episode that is a
+            cornerstone case is kept as that case).
+
+        Returns how many episodes (or types) were forgotten.
+
+        Examples
+        --------
+        >>> memory.forget(about="mia")                    # doctest: +SKIP
+        4
+        """
+        given = [(k, v) for k, v in (("type", type), ("about", about), ("before", before))
+                 if v is not None]
+        if len(given) != 1:
+            raise EngineError("forget takes exactly one of type, about or before", "usage")
+        kind, value = given[0]
+        if kind == "type":
+            query_once(_Q_FORGET_TYPE, T0=value)
+            return 1
+        if kind == "about":
+            answer = query_once(_Q_FORGET_ABOUT, O0=value)
+        else:
+            answer = query_once(_Q_FORGET_BEFORE, T0=value)
+        assert answer is not None
+        return int(answer["N"])
 
     # -- scenarios -------------------------------------------------------
 
