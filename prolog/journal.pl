@@ -56,6 +56,9 @@ transaction is synced before it returns.
 :- dynamic
     persistent_/2,                  % Module, Name/Arity
     state_/4,                       % Directory, Stream, Sync, JournalId
+    size_/3,                        % Transactions, JournalBytes0, SnapshotBytes
+    base_/2,                        % Hash, Module:Fact loaded at open, never written
+    gone_/1,                        % Module:Fact loaded at open, since retracted
     lock_/2.                        % Directory, FileDescriptor
 
 :- thread_local
@@ -110,9 +113,13 @@ open_locked(Dir, Sync) :-
     directory_file_path(Dir, 'snapshot.pl', Snapshot),
     directory_file_path(Dir, 'journal.pl', Journal),
     load_snapshot(Snapshot, Covers),
-    replay_journal(Journal, Covers, Id),
+    replay_journal(Journal, Covers, Id, Count),
+    file_bytes(Journal, JBytes),
+    file_bytes(Snapshot, SBytes),
     open(Journal, append, Out, [encoding(utf8)]),
     assertz(state_(Dir, Out, Sync, Id)),
+    retractall(size_(_, _, _)),
+    assertz(size_(Count, JBytes, SBytes)),
     (   Id == new
     ->  new_journal_id(NewId),
         retract(state_(Dir, Out, Sync, _)),
@@ -184,6 +191,8 @@ journal_directory(Dir) :-
 journal_reset :-
     changed,
     journal_close,
+    retractall(base_(_, _)),
+    retractall(gone_(_)),
     forall(persistent_(M, Name/Arity),
            ( functor(Head, Name, Arity), retractall(M:Head) )).
 
@@ -196,6 +205,7 @@ journal_reset :-
 journal_assert(Fact) :-
     checked_fact(Fact, M:T),
     in_transaction(( assertz(M:T), record(+(M:T)) )),
+    (   suspended_ -> term_hash(M:T, H), assertz(base_(H, M:T)) ; true ),
     changed.
 
 %!  journal_retract(+Fact) is semidet.
@@ -207,7 +217,17 @@ journal_retract(Fact) :-
     strip_fact(Fact, M:T),
     persistent_check(M:T),
     in_transaction(( retract(M:T), record(-(M:T)) )),
+    note_retracted(M:T),
     changed.
+
+% A fact loaded at open that a transaction retracts must stay retracted
+% when the memory opens again from a snapshot: it is remembered as gone.
+note_retracted(M:T) :-
+    (   term_hash(M:T, H), base_(H, F), F =@= M:T
+    ->  retract(base_(H, F)),
+        (   suspended_ -> true ; assertz(gone_(M:T)) )
+    ;   true
+    ).
 
 %!  journal_generation(-Generation) is det.
 %
@@ -270,7 +290,8 @@ journal_transaction(Goal) :-
         ;   retractall(pending_(_)),
             transaction(( once(Goal), commit_pending ))
         ),
-        nb_setval(journal_depth, D0)).
+        nb_setval(journal_depth, D0)),
+    (   D0 =:= 0 -> maybe_compact ; true ).
 
 b_setval_depth(D) :-
     nb_setval(journal_depth, D).
@@ -280,7 +301,10 @@ commit_pending :-
     ->  reverse(Rev, Ops),
         (   state_(_, Out, Sync, _)
         ->  write_line(Out, tx(Ops)),
-            sync_stream(Out, Sync)
+            sync_stream(Out, Sync),
+            retract(size_(N0, J, S)),
+            N is N0 + 1,
+            assertz(size_(N, J, S))
         ;   true
         )
     ;   true
@@ -339,14 +363,16 @@ journal_compact :-
     ),
     directory_file_path(Dir, 'snapshot.pl', Snapshot),
     directory_file_path(Dir, 'journal.pl', Journal),
-    journal_count(Journal, Count),
+    size_(Count, _, _),
     atom_concat(Snapshot, '.tmp', Tmp),
     setup_call_cleanup(
         open(Tmp, write, S, [encoding(utf8)]),
         ( write_line(S, covers(Id, Count)),
+          forall(gone_(F), write_line(S, gone(F))),
           forall(( persistent_(M, Name/Arity),
                    functor(H, Name, Arity),
-                   M:H ),
+                   M:H,
+                   \+ loaded_at_open(M:H) ),
                  write_line(S, fact(M:H))),
           sync_stream(S, fsync)
         ),
@@ -361,20 +387,34 @@ journal_compact :-
     rename_file(JTmp, Journal),
     open(Journal, append, Out2, [encoding(utf8)]),
     retract(state_(Dir, Out, Sync, Id)),
-    assertz(state_(Dir, Out2, Sync, NewId)).
+    assertz(state_(Dir, Out2, Sync, NewId)),
+    file_bytes(Journal, JBytes),
+    file_bytes(Snapshot, SBytes),
+    retractall(size_(_, _, _)),
+    assertz(size_(0, JBytes, SBytes)).
 
-journal_count(File, Count) :-
-    setup_call_cleanup(open(File, read, In, [encoding(utf8)]),
-                       count_tx(In, 0, Count),
-                       close(In)).
+file_bytes(File, Bytes) :-
+    (   exists_file(File) -> size_file(File, Bytes) ; Bytes = 0 ).
 
-count_tx(In, C0, C) :-
-    read_term(In, T, []),
-    (   T == end_of_file
-    ->  C = C0
-    ;   T = tx(_)
-    ->  C1 is C0 + 1, count_tx(In, C1, C)
-    ;   count_tx(In, C0, C)
+% What was loaded at open without the journal (journal_suspended/1: the
+% ontology, the default policies) is made again at every open, so it is
+% never written into a snapshot.
+loaded_at_open(M:H) :-
+    term_hash(M:H, Hash),
+    base_(Hash, F), F =@= M:H, !.
+
+% A journal is compacted when it holds more than the snapshot (and at
+% least 4 MB): the memory on disk stays within about twice what it holds,
+% and the work of compacting within about twice that of journaling.
+maybe_compact :-
+    (   state_(_, Out, _, _),
+        size_(_, J0, S),
+        stream_property(Out, position(Pos)),
+        stream_position_data(byte_count, Pos, Written),
+        J is J0 + Written,
+        J > max(4 000 000, S)
+    ->  journal_compact
+    ;   true
     ).
 
 %   Loading
@@ -397,41 +437,48 @@ load_snapshot_terms(In, File, C0, C) :-
     ->  persistent_check(M:H),
         assertz(M:H),
         load_snapshot_terms(In, File, C0, C)
+    ;   T = gone(M:H)                   % loaded at open, retracted since
+    ->  persistent_check(M:H),
+        (   retract(M:H) -> true ; true ),
+        term_hash(M:H, Hash),
+        (   base_(Hash, F), F =@= M:H -> retract(base_(Hash, F)) ; true ),
+        assertz(gone_(M:H)),
+        load_snapshot_terms(In, File, C0, C)
     ;   domain_error(snapshot_term, T)
     ).
 
 %   replay_journal(+File, +Covers, -Id)
 %   Id is `new` when there is no journal (or only a torn header).
 
-replay_journal(File, Covers, Id) :-
+replay_journal(File, Covers, Id, Count) :-
     (   exists_file(File)
     ->  setup_call_cleanup(open(File, read, In, [encoding(utf8)]),
-                           replay(In, File, Covers, new, Id, 0, Tear),
+                           replay(In, File, Covers, new, Id, 0, Count, Tear),
                            close(In)),
         (   Tear == none
         ->  true
         ;   cut_tail(File, Tear)
         )
-    ;   Id = new
+    ;   Id = new, Count = 0
     ).
 
-replay(In, File, Covers, Id0, Id, N, Tear) :-
+replay(In, File, Covers, Id0, Id, N, Count, Tear) :-
     stream_property(In, position(Pos)),
     catch(read_term(In, T, []), E, true),
     (   nonvar(E)
     ->  torn_or_corrupt(In, File, Pos, E, Tear),
-        Id = Id0
+        Id = Id0, Count = N
     ;   T == end_of_file
-    ->  Id = Id0, Tear = none
+    ->  Id = Id0, Count = N, Tear = none
     ;   T = journal(Id1)
-    ->  replay(In, File, Covers, Id1, Id, N, Tear)
+    ->  replay(In, File, Covers, Id1, Id, N, Count, Tear)
     ;   T = tx(Ops)
     ->  N1 is N + 1,
         (   Covers = covers(Id0, Covered), N1 =< Covered
         ->  true                        % already in the snapshot
         ;   maplist(apply_op, Ops)
         ),
-        replay(In, File, Covers, Id0, Id, N1, Tear)
+        replay(In, File, Covers, Id0, Id, N1, Count, Tear)
     ;   stream_position_data(line_count, Pos, Line),
         throw(error(domain_error(journal_term, T),
                     file(File, Line, -1, _)))
@@ -442,9 +489,9 @@ apply_op(Op) :-
     apply_op_(Op).
 
 apply_op_(+(M:H)) :- !, persistent_check(M:H), assertz(M:H).
-apply_op_(-(M:H)) :- !, persistent_check(M:H), ( retract(M:H) -> true ; true ).
+apply_op_(-(M:H)) :- !, persistent_check(M:H), ( retract(M:H) -> note_retracted(M:H) ; true ).
 apply_op_(assert(M:H)) :- !, persistent_check(M:H), assertz(M:H).      % before 2026-12
-apply_op_(retract(M:H)) :- !, persistent_check(M:H), ( retract(M:H) -> true ; true ).
+apply_op_(retract(M:H)) :- !, persistent_check(M:H), ( retract(M:H) -> note_retracted(M:H) ; true ).
 apply_op_(Op) :- domain_error(journal_operation, Op).
 
 %   A syntax error is a torn tail when no line ends after it: every line of

@@ -105,6 +105,50 @@ test(compact_keeps_facts, [setup(journal_reset), Fs == [a-1, c-3]]) :-
     reopen(D),
     facts(Fs).
 
+% What is loaded at open without the journal (journal_suspended/1, as the
+% ontology is) is never written into a snapshot: compacting again and
+% again changes nothing, and reopening does not double it.
+load_base :-
+    journal_suspended(( journal_assert(user:jt_fact(base, 1)),
+                        journal_assert(user:jt_fact(base, 2)) )).
+
+reopen_with_base(Dir) :-
+    journal_reset,
+    load_base,
+    journal_open(Dir, [sync(flush)]).
+
+snapshot_lines(Dir, N) :-
+    directory_file_path(Dir, 'snapshot.pl', F),
+    read_file_to_string(F, S, []),
+    split_string(S, "\n", "", Ls),
+    length(Ls, N).
+
+test(compaction_writes_nothing_loaded_at_open,
+     [setup(journal_reset), Fs == [base-1, base-2, a-1]]) :-
+    new_dir(D),
+    load_base,
+    journal_open(D, []),
+    journal_assert(user:jt_fact(a, 1)),
+    journal_compact, snapshot_lines(D, N1),
+    reopen_with_base(D), journal_compact, snapshot_lines(D, N2),
+    reopen_with_base(D), journal_compact, snapshot_lines(D, N3),
+    N1 == N2, N2 == N3,
+    reopen_with_base(D),
+    facts(Fs).
+
+% A fact loaded at open that a transaction retracts stays retracted after
+% compaction and reopening.
+test(retracted_base_fact_stays_retracted, [setup(journal_reset), Fs == [base-2]]) :-
+    new_dir(D),
+    load_base,
+    journal_open(D, []),
+    journal_retract(user:jt_fact(base, 1)),
+    reopen_with_base(D),
+    facts(Fs0), Fs0 == [base-2],
+    journal_compact,
+    reopen_with_base(D),
+    facts(Fs).
+
 % A crash after the snapshot was renamed into place but before the new
 % journal replaced the old one: the old journal is replayed on top of a
 % snapshot that holds it already.  Nothing may be applied twice.

@@ -107,7 +107,11 @@ rdr_root(Policy, 1) :-
 %   A rule of a policy.
 
 rdr_rule(P, Id, Parent, Conds, Concl) :-
-    rule_(P, Id, Parent, Conds, Concl).
+    (   ground(P), integer(Id)              % a rule's id is unique in its policy
+    ->  rule_(P, Id, Parent0, Conds0, Concl0), !,
+        Parent = Parent0, Conds = Conds0, Concl = Concl0
+    ;   rule_(P, Id, Parent, Conds, Concl)
+    ).
 
 %!  rdr_children(+Policy, +Id, -Children) is det.
 %
@@ -266,7 +270,7 @@ rdr_eval(P, Holds, Case, Concl, Path) :-
     rdr_root(P, Root),
     descend(P, Root, Holds, Case, Path),
     last(Path, Last),
-    rule_(P, Last, _, _, Concl).
+    once(rule_(P, Last, _, _, Concl)).
 
 descend(P, Id, Holds, Case, [Id|Path]) :-
     rdr_children(P, Id, Children),

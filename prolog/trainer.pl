@@ -51,9 +51,9 @@ train_manual(C, O, Ask, Questions) :-
     call(Ask, same(C, O), A),
     answer(A, Same),
     (   Same == yes -> K = match ; K = no_match ),
-    nb_setval(trainer_questions, []),
-    journal_transaction(train(C, O, K, Ask)),
-    nb_getval(trainer_questions, Qs0),
+    Session = asker(Ask, log([])),
+    journal_transaction(train(C, O, K, Session)),
+    Session = asker(_, log(Qs0)),
     reverse(Qs0, Questions).
 
 answer(A, A) :- memberchk(A, [yes, no]), !.
@@ -127,9 +127,11 @@ tested(Tested, S-_) :-
 condition(S-true, match(S)).
 condition(S-false, mismatch(S)).
 
-ask(Ask, Q, A) :-
-    nb_getval(trainer_questions, Qs),
-    nb_setval(trainer_questions, [Q|Qs]),
+% The questions asked are logged in the session term itself (a
+% non-backtrackable argument), so they belong to this training only.
+ask(asker(Ask, Log), Q, A) :-
+    arg(1, Log, Qs),
+    nb_setarg(1, Log, [Q|Qs]),
     call(Ask, Q, A0),
     answer(A0, A).
 
