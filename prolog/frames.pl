@@ -5,6 +5,7 @@
             frame_delete/1,             % +Frame
             frame_exists/1,             % ?Frame
             frame_kind/2,               % ?Frame, ?Kind
+            frame_computed/1,           % +Frame
             frame_parents/2,            % +Frame, -Parents
             frame_ancestors/2,          % +Frame, -Ancestors
             frame_isa/2,                % +Frame, +Ancestor
@@ -408,6 +409,15 @@ frame_exists(Frame) :-
 
 frame_kind(Frame, Kind) :-
     (   atom(Frame) -> fkind(Frame, Kind0), !, Kind = Kind0 ; frame_(Frame, Kind) ).
+
+%!  frame_computed(+Frame) is semidet.
+%
+%   Frame is a computed frame (computed_frame/3): stored nowhere.
+
+frame_computed(Frame) :-
+    atom(Frame),
+    \+ frame_(Frame, _),
+    computed_frame(Frame, _, _).
 
 %!  frame_parents(+Frame, -Parents) is det.
 %

@@ -380,15 +380,24 @@ latest_rule(P, C, Id) :-
 
 %!  case_signature(+Case, -Signature) is det.
 %
-%   What a policy can see of Case: its conditionable leaves (leaf_paths/3
-%   without the unconditioned slots), sorted.  Two occurrences with equal
-%   signatures are one case to a policy.  `none` and non-frames are their
-%   own signature.
+%   What a policy can see of Case: the values of its conditionable slots,
+%   sorted, where a computed frame (a time, a place, an event) stands for
+%   its own signature and a stored frame for itself (action and predicate
+%   frames are shared by equal content, so equal names are equal cases).
+%   Two occurrences with equal signatures are one case to a policy: the
+%   same glass falling on Mondays at ten is one case whatever the date.
+%   `none` and non-frames are their own signature.
 
 case_signature(Case, Sig) :-
     (   is_frame(Case)
-    ->  findall(S, unconditioned(S), Exclude),
-        leaf_paths(Case, Exclude, PVs0),
-        sort(PVs0, Sig)
+    ->  findall(S=K, ( frame_own_values(Case, S, Vs), \+ unconditioned(S),
+                       member(V, Vs), value_key(V, K) ), Keys),
+        msort(Keys, Sig)
     ;   Sig = Case
+    ).
+
+value_key(V, K) :-
+    (   atom(V), frame_computed(V)
+    ->  case_signature(V, K)
+    ;   K = V
     ).

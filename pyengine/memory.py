@@ -71,6 +71,8 @@ class Event:
     critical: str
     kind: str
     recall: Recall
+    _term: Any = field(default=None, repr=False, compare=False)
+    """The recall as Prolog gave it, to train with what was recalled."""
 
 
 def _recall(term: Any, lines: Any) -> Recall:
@@ -136,6 +138,8 @@ _Q_BACKGROUND = ("pyterm:py_decode(F0, _F), scenario:scenario_read(_F, _S), "
 _Q_OBSERVE = ("pyterm:py_decode(T0, _T), pyterm:py_decode(R0, _R), pyterm:py_decode(A0, _A), "
               "episodic:memory_observe_recall(_T, _R, _A, _Out), pyterm:py_encode(_Out, Out)")
 _Q_LABEL = "pyterm:py_decode(E0, _E), pyterm:py_decode(L0, _L), episodic:memory_train(_E, _L)"
+_Q_LABEL_RECALLED = ("pyterm:py_decode(E0, _E), pyterm:py_decode(L0, _L), pyterm:py_decode(R0, _R), "
+                     "episodic:memory_train(_E, _L, _R)")
 _Q_RULES = ("pyterm:py_decode(T0, _T), episodic:memory_rules(_T, Lines)")
 _Q_TYPES = "episodic:memory_types(_Ts), pyterm:py_encode(_Ts, Ts)"
 _Q_OPEN = "pyterm:py_decode(F0, _F), replay:replay_open(_F, N)"
@@ -256,11 +260,19 @@ class Memory:
         if out == "none":
             return None
         e, critical, kind, rec, lines = out.args
-        return Event(str(e), time, str(critical), str(kind), _recall(rec, lines))
+        return Event(str(e), time, str(critical), str(kind), _recall(rec, lines),
+                     answer["Out"]["args"][3])
 
     def label(self, event: Event | str, type: str) -> None:
-        """The trainer's label for an event: train the memory with it."""
-        query_once(_Q_LABEL, E0=event.id if isinstance(event, Event) else event, L0=type)
+        """The trainer's label for an event: train the memory with it.
+
+        Given the :class:`Event` that :meth:`observe` returned, the types
+        that were recalled for it wrongly are corrected; given an event's
+        id, those that match it now."""
+        if isinstance(event, Event) and event._term is not None:
+            query_once(_Q_LABEL_RECALLED, E0=event.id, L0=type, R0=event._term)
+        else:
+            query_once(_Q_LABEL, E0=event.id if isinstance(event, Event) else event, L0=type)
 
     def recall(self, event: Event) -> Recall:
         """What was recalled for ``event`` before its label."""
@@ -382,6 +394,7 @@ class Memory:
 
     def _replay_steps(self, scenario: str | os.PathLike[str], steps: int) -> Iterator[dict[str, Any]]:
         pending: dict[str, Any] | None = None
+        pending_term: Any = None              # its recall, as Prolog gave it
         for i in range(1, steps + 1):
             step = query_once(_Q_STEP, I=i)
             assert step is not None
@@ -391,6 +404,7 @@ class Memory:
                     yield pending
                 e, critical, _kind, rec, lines = r.args[2].args
                 recall = _recall(rec, lines)
+                pending_term = step["R"]["args"][2]["args"][3]
                 pending = {"time": str(r.args[0]), "event": str(e), "recalled": recall.type,
                            "candidates": recall.candidates, "label": None,
                            "critical": str(critical), "explanation": recall.explanation}
@@ -402,7 +416,7 @@ class Memory:
                     self.unmatched_labels.append({"line": int(r.args[1]), "time": time,
                                                   "label": label})
                     continue
-                self.label(pending["event"], label)
+                query_once(_Q_LABEL_RECALLED, E0=pending["event"], L0=label, R0=pending_term)
                 pending["label"] = label
                 yield pending
                 pending = None
