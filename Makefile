@@ -66,6 +66,7 @@ test: $(INSTALLED)
 	exit $$rc
 
 bench: $(INSTALLED)
+	$(BIN)/pip install -q -e '.[bench]'
 	@for b in bench/*.py; do echo "# $$b" >&2; $(BIN)/python "$$b"; done
 
 clean:

@@ -231,7 +231,8 @@ memory_forget_type(T) :-
           forall(trained_(E, T), journal_retract(episodic:trained_(E, T))),
           forall(( member(F, Fs), rdr_exists(F) ), rdr_delete(F)),
           forall(member(F, Fs), frame_delete(F))
-        )).
+        )),
+    induction_forget(Fs).
 
 % The generic frames of a type: its own and those nested in it (through
 % slot values and the lists in them), parents before their parts.

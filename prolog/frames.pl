@@ -232,10 +232,10 @@ facet(if_needed(C)) :- must_be(callable, C).
 facet(doc(D)) :- must_be(text, D).
 
 must_be_frame(F) :-
-    must_be(atom, F),
-    (   fkind(F, _)
+    (   atom(F), fkind(F, _)
     ->  true
-    ;   existence_error(frame, F)
+    ;   must_be(atom, F),
+        existence_error(frame, F)
     ).
 
 must_be_generic(F) :-
@@ -648,7 +648,7 @@ frame_get(Frame, Slot, Value) :-
 %   single-valued slot in a list, or [] when it has none.
 
 frame_values(Frame, Slot, Values) :-
-    must_be(atom, Slot),
+    (   atom(Slot) -> true ; must_be(atom, Slot) ),
     slot_facets(Frame, Slot, Facets),
     resolve(Frame, Slot, Facets, Values, _).
 

@@ -7,6 +7,8 @@
             affected_cases/3,           % +Policy, +Conditions, -Cases
             policy_violations/3,        % +Policy, +Cases, -Violations
             case_signature/2,           % +Case, -Signature
+            induction_forget/1,         % +Generics
+            induction_reset/0,
             unconditioned/1             % ?Slot
           ]).
 :- use_module(library(error)).
@@ -60,8 +62,45 @@ not change.
 %   documentation).
 
 frame_intersection(G, I) :-
-    findall(S-Vs, frame_own_values(G, S, Vs), SVs),
-    forall(member(S-Vs, SVs), intersect_slot(G, I, S, Vs)).
+    (   already_intersected(G, I)
+    ->  true
+    ;   findall(S-Vs, frame_own_values(G, S, Vs), SVs),
+        forall(member(S-Vs, SVs), intersect_slot(G, I, S, Vs)),
+        note_intersected(G, I)
+    ).
+
+% Intersection is idempotent and a type's frames change by intersection
+% only, so a generic frame that was made from an instance, or intersected
+% with it, keeps what it has when intersected with it again: the shared
+% action and predicate frames of a type's usual occurrences are skipped.
+% Kept while the process runs (induction_forget/1 drops the entries of
+% deleted frames).
+:- dynamic intersected_/2.                  % Generic, Instance
+
+already_intersected(G, I) :-
+    (   frame_origin(G, I) -> true ; intersected_(G, I) ).
+
+note_intersected(G, I) :-
+    (   frame_computed(I) -> true           % events, times: seldom met again
+    ;   intersected_(G, I) -> true
+    ;   assertz(intersected_(G, I))
+    ).
+
+%!  induction_reset is det.
+%
+%   Forget what is remembered about intersections (when the knowledge
+%   base is closed or opened).
+
+induction_reset :-
+    retractall(intersected_(_, _)).
+
+%!  induction_forget(+Generics) is det.
+%
+%   Forget what is remembered about the generic frames Generics (which
+%   are being deleted).
+
+induction_forget(Gs) :-
+    forall(member(G, Gs), retractall(intersected_(G, _))).
 
 intersect_slot(G, I, S, GVs) :-
     (   slot_values(I, S, IVs), IVs \== []

@@ -13,6 +13,7 @@
 :- use_module(ontology).
 :- use_module(episodic).
 :- use_module(policies, [policies_reset/0]).
+:- use_module(induction, [induction_reset/0]).
 
 /** <module> Opening and closing a knowledge base
 
@@ -43,7 +44,8 @@ kb_open(Dir, Options) :-
     load_ontologies(Options),
     catch(journal_open(Dir, Options), E, ( frames_reset, throw(E) )),
     frames_cache_reset,
-    policies_reset.
+    policies_reset,
+    induction_reset.
 
 %!  kb_open_memory(+Options) is det.
 %
@@ -61,6 +63,7 @@ load_ontologies(Options) :-
     ),
     frames_reset,
     policies_reset,
+    induction_reset,
     ontology_core_file(Core),
     catch(maplist(ontology_load, [Core|Files]), E, ( frames_reset, throw(E) )),
     memory_init.
@@ -72,7 +75,8 @@ load_ontologies(Options) :-
 
 kb_close :-
     frames_reset,
-    policies_reset.
+    policies_reset,
+    induction_reset.
 
 %!  kb_directory(-Directory) is semidet.
 %

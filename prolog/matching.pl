@@ -124,13 +124,7 @@ own_policy(F) :-
 %   (policies.pl); Path the rules reached, root first.
 
 frames_match(G, I, Concl, Path) :-
-    journal_generation(Gen),
-    (   memo_generation_(Gen)
-    ->  true
-    ;   retractall(memo_(_, _, _, _)),
-        retractall(memo_generation_(_)),
-        assertz(memo_generation_(Gen))
-    ),
+    memo_valid,
     (   memo_(G, I, Concl0, Path0)
     ->  Concl = Concl0, Path = Path0
     ;   policy_of(G, P),
@@ -139,12 +133,22 @@ frames_match(G, I, Concl, Path) :-
         assertz(memo_(G, I, Concl, Path))
     ).
 
+memo_valid :-
+    journal_generation(Gen),
+    (   memo_generation_(Gen)
+    ->  true
+    ;   retractall(memo_(_, _, _, _)),
+        retractall(memo_slot_(_, _, _, _)),
+        retractall(memo_generation_(_)),
+        assertz(memo_generation_(Gen))
+    ).
+
 % Matching is a function of the stored facts: its results are kept while
 % no persistent fact changes (journal_generation/1), so that the clauses of
 % a policy, which test a condition again in each clause that needs it, and
 % the candidates of one recall, which share nested frames, do not match
 % the same pair twice.
-:- dynamic memo_/4, memo_generation_/1.
+:- dynamic memo_/4, memo_slot_/4, memo_generation_/1.
 
 %!  condition_holds(+Generic, +Instance, +Condition) is semidet.
 %
@@ -156,8 +160,20 @@ condition_holds(G, I, differs(Path)) :- !, path_differs(G, I, Path).
 condition_holds(G, I, mismatch(S)) :- !, \+ slot_match(G, I, S).
 condition_holds(_, _, true).
 
-% doSlotsMatch (algorithm 30) over the values of a slot
+% doSlotsMatch (algorithm 30) over the values of a slot, memoised as
+% frames_match/4 is (a slot is tested in each clause of a policy that
+% needs it)
 slot_match(G, I, S) :-
+    memo_valid,
+    (   memo_slot_(G, I, S, R)
+    ->  R == true
+    ;   slot_match_(G, I, S)
+    ->  assertz(memo_slot_(G, I, S, true))
+    ;   assertz(memo_slot_(G, I, S, false)),
+        fail
+    ).
+
+slot_match_(G, I, S) :-
     slot_values(G, S, GVs), GVs \== [],
     slot_values(I, S, IVs), IVs \== [],
     (   slot_multivalued(G, S)

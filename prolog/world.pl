@@ -134,29 +134,43 @@ world_primary_argument(Name/Arity, I) :-
 
 world_observe(Atoms, Pre, Eff, change(B0, B1)) :-
     must_be(list, Atoms),
-    findall(A, holds_(A), W0l), sort(W0l, W0),
-    bindings(W0, B0),
-    foldl(apply_obs, Atoms, W0, W1),
-    bindings(W1, B1),
-    ord_subtract(W1, W0, Started),
-    ord_subtract(W0, W1, Stopped),
+    world_bindings(B0),
+    foldl(observe_atom, Atoms, []-[], Added-Removed),
+    sort(Added, Started),
+    sort(Removed, Stopped),
     maplist([P, not(P)]>>true, Started, NotStarted),
     maplist([P, not(P)]>>true, Stopped, NotStopped),
     append(NotStarted, Stopped, Pre0), sort(Pre0, Pre),
     append(Started, NotStopped, Eff0), sort(Eff0, Eff),
     journal_transaction(
         ( forall(member(P, Stopped), journal_retract(world:holds_(P))),
-          forall(member(P, Started), journal_assert(world:holds_(P)))
+          forall(member(P, Started), journal_assert(world:holds_(P))),
+          world_bindings(B1)
         )).
 
-apply_obs(not(A), W0, W) :-
+% observe_atom(+Atom, +Added0-Removed0, -Added-Removed): the change to
+% the world so far (atoms that start and stop holding), after observing
+% Atom: the snapshot is applied in order, an atom replacing the held one
+% with its key, and only the atoms of those keys are looked up.
+observe_atom(not(A), Added0-Removed0, Added-Removed) :-
     !,
-    ord_del_element(W0, A, W).
-apply_obs(A, W0, W) :-
+    (   selectchk(A, Added0, Added)
+    ->  Removed = Removed0
+    ;   holds_(A), \+ memberchk(A, Removed0)
+    ->  Added = Added0, Removed = [A|Removed0]
+    ;   Added = Added0, Removed = Removed0
+    ).
+observe_atom(A, Added0-Removed0, Added-Removed) :-
     must_be(ground, A),
     key(A, K),
-    exclude(has_key(K), W0, W1),
-    ord_add_element(W1, A, W).
+    exclude(has_key(K), Added0, Added1),
+    key_pattern(K, X),
+    findall(X, ( holds_(X), \+ memberchk(X, Removed0) ), Held),
+    append(Held, Removed0, Removed1),
+    (   selectchk(A, Removed1, Removed)      % held already: it stays
+    ->  Added = Added1
+    ;   Removed = Removed1, Added = [A|Added1]
+    ).
 
 has_key(K, A) :-
     key(A, K).
@@ -166,27 +180,30 @@ key(A, Name/Arity-Primary) :-
     world_primary_argument(Name/Arity, I),
     (   I =:= 0 -> Primary = none ; arg(I, A, Primary) ).
 
+% The most general atom with key K.
+key_pattern(Name/Arity-Primary, X) :-
+    functor(X, Name, Arity),
+    world_primary_argument(Name/Arity, I),
+    (   I =:= 0 -> true ; arg(I, X, Primary) ).
+
 %!  world_bindings(-Bindings) is det.
 %
-%   The critical bindings (Class-Atom, sorted) of the current world.
+%   The critical bindings (Class-Atom, sorted) of the current world: for
+%   each critical state, the held atoms of its pattern whose conditions
+%   hold (looked up by their functor, not by a scan of the world).
 
 world_bindings(Bs) :-
-    findall(A, holds_(A), Wl), sort(Wl, W),
-    bindings(W, Bs).
-
-bindings(World, Bs) :-
     findall(C-P,
             ( critical_state_(C, P0, Conds0),
               copy_term(P0-Conds0, P-Conds),
-              member(P, World),
-              forall(member(Cond, Conds), condition(Cond, World))
+              holds_(P),
+              forall(member(Cond, Conds), condition(Cond))
             ), Bs0),
     sort(Bs0, Bs).
 
-condition(isa(V, C), _) :- !, world_isa(V, C).
-condition(\+ A, W) :- !, \+ member(A, W).
-condition(A, W) :- memberchk(A, W), !.
-condition(A, W) :- member(A, W).
+condition(isa(V, C)) :- !, world_isa(V, C).
+condition(\+ A) :- !, \+ holds_(A).
+condition(A) :- holds_(A), !.
 
 %!  world_class(+Object, -Class) is semidet.
 %
