@@ -406,20 +406,25 @@ class Soar:
         self.kernel.Shutdown()
 
 
-def run_soar(records: Sequence[EventRecord], sample: Sequence[int], timeout: float) -> dict[str, Any]:
-    """Soar on the events: query each before storing it, then query the sample."""
+def run_soar(records: Sequence[EventRecord], sample: Sequence[int], timeout: float,
+             queries: int) -> dict[str, Any]:
+    """Soar on the events: store every one, querying (before storing it, as
+    our recall comes before the label) every k-th, so that about
+    ``queries`` online queries are made; then query the sample."""
     soar = Soar()
+    every = max(1, len(records) // max(1, queries))
     try:
         store, query, hits, hits3 = [], [], [], []
         seen: Counter[str] = Counter()
         start = time.perf_counter()
         done = 0
-        for e in records:
-            label, q = soar.query(e)
-            query.append(q)
-            hits.append(label == e.label)
-            if seen[e.label] >= 3:
-                hits3.append(label == e.label)
+        for n, e in enumerate(records):
+            if n % every == 0:
+                label, q = soar.query(e)
+                query.append(q)
+                hits.append(label == e.label)
+                if seen[e.label] >= 3:
+                    hits3.append(label == e.label)
             seen[e.label] += 1
             store.append(soar.store(e))
             done += 1
@@ -436,7 +441,8 @@ def run_soar(records: Sequence[EventRecord], sample: Sequence[int], timeout: flo
                 end_internal.append(soar.query_seconds() - before)
         episodes = next((int(line.split()[-1]) for line in soar.stats().splitlines()
                          if line.startswith("Time:")), None)
-        return {"version": soar.version, "settings": list(_SOAR_SETUP), "events_done": done, "complete": done == len(records),
+        return {"version": soar.version, "settings": list(_SOAR_SETUP), "events_done": done,
+                "complete": done == len(records), "online_query_every": every,
                 "seconds": round(time.perf_counter() - start, 2),
                 "episodes": None if episodes is None else episodes - 1,
                 "store_ms": summary(store), "query_ms_online": summary(query),
@@ -453,7 +459,7 @@ def run_soar(records: Sequence[EventRecord], sample: Sequence[int], timeout: flo
 # ---------------------------------------------------------------------------
 
 def bench_size(size: int, seed: int, timeout_build: float, timeout_soar: float,
-               sample_n: int, sync: str, soar: bool) -> dict[str, Any]:
+               sample_n: int, sync: str, soar: bool, soar_queries: int = 2000) -> dict[str, Any]:
     """Every figure for one size."""
     with tempfile.TemporaryDirectory(prefix="lifetime-") as tmp:
         mem_dir = Path(tmp) / "memory"
@@ -484,7 +490,7 @@ def bench_size(size: int, seed: int, timeout_build: float, timeout_soar: float,
             row.update(measure_memory(b, mem_dir, sample))
     if soar:
         try:
-            s = run_soar(b.records, sample, timeout_soar)
+            s = run_soar(b.records, sample, timeout_soar, soar_queries)
         except Exception as err:                      # reported, not faked
             log.exception("soar failed")
             s = {"error": f"{type(err).__name__}: {err}"}
@@ -535,6 +541,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument("--sync", default="fsync", choices=["fsync", "flush", "none"],
                     help="how the memory writes each change (the user path's default: fsync)")
     ap.add_argument("--no-soar", action="store_true")
+    ap.add_argument("--soar-queries", type=int, default=2000, metavar="N",
+                    help="online Soar queries per size (every k-th event; Soar stores all)")
     args = ap.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format="%(name)s: %(message)s", stream=sys.stderr)
     sizes = [300] if args.quick else [int(x) for x in args.sizes.split(",") if x]
@@ -544,7 +552,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     rows = []
     for n in sizes:
         rows.append(bench_size(n, args.seed, args.timeout_build, args.timeout_soar, sample,
-                               args.sync, use_soar))
+                               args.sync, use_soar, args.soar_queries))
         log.info("%s", json.dumps(rows[-1]))
     json.dump({"bench": "lifetime", "generator": "pyengine.gen.household_life",
                "seed": args.seed, "sync": args.sync, "soar": status, "sizes": rows},

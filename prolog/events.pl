@@ -182,12 +182,18 @@ binding_rank(Eff, C-A, K-Pos) :-
 % critical_part(+Bindings, +Action, -Critical, -Rest): the literals of
 % Action about the objects of the changed critical bindings (the primary
 % argument of each binding's atom; an atom without arguments stands for
-% itself), and the others.
-critical_part(Bindings, action(Pre, Eff), action(CPre, CEff), action(RPre, REff)) :-
+% itself), and the others.  A state changed only by literals about other
+% objects (a door left open is resolved when its owner comes home) keeps
+% the whole change as its action.
+critical_part(Bindings, action(Pre, Eff), Critical, Rest) :-
     findall(O, ( member(_-A, Bindings), binding_object(A, O) ), Os0),
     sort(Os0, Os),
     partition(critical_literal(Os), Pre, CPre, RPre),
-    partition(critical_literal(Os), Eff, CEff, REff).
+    partition(critical_literal(Os), Eff, CEff, REff),
+    (   CEff == []
+    ->  Critical = action(Pre, Eff), Rest = action([], [])
+    ;   Critical = action(CPre, CEff), Rest = action(RPre, REff)
+    ).
 
 binding_object(A, O) :-
     functor(A, N, Ar),

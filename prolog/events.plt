@@ -20,12 +20,14 @@ background_clauses([
     region(kitchen), region(hallway),
     object(glass_1, glass), object(glass_2, glass), object(remote_1, remote),
     object(shelf, shelf), object(table, table), object(floor, floor),
-    object(jack, friend),
+    object(jack, friend), object(door_1, door), object(owner, person),
     subclass(friend, person),
     critical_class(hazard, 1, none),
     critical_class(hospitality, 2, none),
     critical_state(hazard, on(G, floor), [isa(G, glass), broken(G)]),
-    critical_state(hospitality, at_house(P), [isa(P, friend), \+ holding(P, _)])
+    critical_state(hospitality, at_house(P), [isa(P, friend), \+ holding(P, _)]),
+    critical_class(security, 3, none),
+    critical_state(security, open(D), [isa(D, door), \+ home(owner)])
 ]).
 
 background :-
@@ -329,5 +331,13 @@ test(object_frames_are_made_for_the_background_objects, [setup(fresh), cleanup(k
     frame_get(o_remote_1, name, remote_1),
     frame_get(o_remote_1, class, remote),
     frame_get(o_jack, class, friend).
+
+% A state resolved only by a literal about another object (the door stays
+% open, its owner comes home) keeps the whole change as its action.
+test(state_changed_about_another_object_keeps_the_whole_change,
+     [setup(fresh), cleanup(kb_close), Os == [owner]]) :-
+    ev('2026-03-02T08:00:00', hallway, [open(door_1)], _),
+    ev('2026-03-02T09:00:00', hallway, [home(owner)], E),
+    action_objects(E, Os).
 
 :- end_tests(events).

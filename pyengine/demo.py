@@ -189,22 +189,30 @@ def demo_map_and_memory(workdir: Path) -> None:
               f"{s.after_three_correct} of {s.after_three}")
 
         _section("4. What was learned")
-        monday = memory.rules("jack_visits_monday_morning").splitlines()
-        keep = [i for i, line in enumerate(monday)
-                if line.startswith("%  policy of jack_visits_monday_morning") and
-                line.split()[3] in ("jack_visits_monday_morning", "jack_visits_monday_morning_end_time")]
-        for i in keep:
-            block = monday[i:]
-            end = next((j for j, line in enumerate(block[1:], 1) if line.startswith("%  policy")), len(block))
-            print("\n".join(block[:end]).rstrip())
-        print("\nthe policy of glass_breaks (in this house a glass always breaks in the kitchen):")
-        glass = memory.rules("glass_breaks").splitlines()
-        end = next((j for j, line in enumerate(glass[3:], 3) if line.startswith("%  policy")), len(glass))
-        print("\n".join(glass[2:end]).rstrip())
+        monday = _policies(memory.rules("jack_visits_monday_morning"))
+        for name in ("jack_visits_monday_morning", "jack_visits_monday_morning_end_time"):
+            if name in monday:
+                print(monday[name])
+        print("\nthe policy of glass_breaks:")
+        print(_policies(memory.rules("glass_breaks"))["glass_breaks"])
         last_friday = next(r for r in reversed(records) if r["label"] == "jack_visits_friday_evening")
         print(f"\nwhy the event at {last_friday['time']} was recalled as {last_friday['recalled']}:")
         for line in last_friday["explanation"]:
             print("  " + line)
+
+
+def _policies(rules: str) -> dict[str, str]:
+    """The blocks of ``rules show`` text, one a policy, by policy name."""
+    blocks: dict[str, str] = {}
+    name, lines = None, []
+    for line in rules.splitlines() + ["%  policy end,"]:
+        if line.startswith("%  policy "):
+            if name is not None:
+                blocks[name] = "\n".join(lines).rstrip()
+            name, lines = line.split()[2].rstrip(","), [line]
+        elif name is not None:
+            lines.append(line)
+    return blocks
 
 
 def main() -> int:

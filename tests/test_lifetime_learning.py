@@ -71,6 +71,16 @@ def test_clutter_moves_change_nothing_that_is_recalled(tmp_path: Path, name: str
         assert score.after_three_correct == score.after_three
 
 
+@pytest.mark.parametrize("seed", [3, 4])
+def test_clutter_moves_change_nothing_on_a_generated_timeline(tmp_path: Path, seed: int) -> None:
+    clean = tmp_path / "two_friends.pl"
+    clean.write_text(gen.two_friends(seed, weeks=8))
+    expected = [(r["time"], r["recalled"], r["label"]) for r in replay(clean)]
+    noisy = tmp_path / "noisy.pl"
+    noisy.write_text(gen.add_clutter(clean.read_text(), seed, 3))
+    assert [(r["time"], r["recalled"], r["label"]) for r in replay(noisy)] == expected
+
+
 def test_clutter_in_the_same_snapshot_is_an_intermediate_action() -> None:
     world = ('scenario(w, "fruit").\nobject(apple_1, apple).\nobject(apple_2, apple).\n'
              "object(remote_1, remote).\nobject(floor, floor).\nobject(shelf, shelf).\n"
