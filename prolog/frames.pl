@@ -98,18 +98,41 @@ N = 'Jane Doe'.
 fkind(F, K) :-
     (   var(F) -> frame_(F, K)
     ;   frame_(F, K0) -> K = K0
-    ;   atom(F), computed_frame(F, _, _) -> K = instance
+    ;   atom(F), computed(F, _, _) -> K = instance
     ).
 
 fisa(F, P) :-
     (   var(F) -> isa_(F, P)
     ;   frame_(F, _) -> isa_(F, P)
-    ;   atom(F), computed_frame(F, G, _) -> P = G
+    ;   atom(F), computed(F, G, _) -> P = G
     ).
 
 fvalue(F, S, V) :-
     (   frame_(F, _) -> value_(F, S, V)
-    ;   atom(F), computed_frame(F, _, SVs) -> member(S=V, SVs)
+    ;   atom(F), computed(F, _, SVs) -> member(S=V, SVs)
+    ).
+
+% The hook's answers are kept while no persistent fact changes
+% (journal_generation/1): one recall reads its event's frame many times.
+% Names that are no computed frame are kept too (most atoms looked at are
+% values, not frames).
+:- dynamic computed_cache_/4, computed_generation_/1.  % Frame, Known, Generic, SlotValues
+
+computed(F, G, SVs) :-
+    journal_generation(Gen),
+    (   computed_generation_(Gen)
+    ->  true
+    ;   retractall(computed_cache_(_, _, _, _)),
+        retractall(computed_generation_(_)),
+        assertz(computed_generation_(Gen))
+    ),
+    (   computed_cache_(F, Known, G0, SVs0)
+    ->  Known == true, G = G0, SVs = SVs0
+    ;   computed_frame(F, G0, SVs0)
+    ->  assertz(computed_cache_(F, true, G0, SVs0)),
+        G = G0, SVs = SVs0
+    ;   assertz(computed_cache_(F, false, -, [])),
+        fail
     ).
 
 must_be_stored(F) :-
@@ -417,7 +440,7 @@ frame_kind(Frame, Kind) :-
 frame_computed(Frame) :-
     atom(Frame),
     \+ frame_(Frame, _),
-    computed_frame(Frame, _, _).
+    computed(Frame, _, _).
 
 %!  frame_parents(+Frame, -Parents) is det.
 %

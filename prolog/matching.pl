@@ -155,25 +155,28 @@ memo_valid :-
 %   Condition of a rule of Generic's policy holds for Instance (see the
 %   module documentation for the conditions).
 
-condition_holds(G, I, match(S)) :- !, slot_match(G, I, S).
-condition_holds(G, I, differs(Path)) :- !, path_differs(G, I, Path).
-condition_holds(G, I, mismatch(S)) :- !, \+ slot_match(G, I, S).
+condition_holds(G, I, match(S)) :- !, memo_condition(G, I, match(S)).
+condition_holds(G, I, differs(Path)) :- !, memo_condition(G, I, differs(Path)).
+condition_holds(G, I, mismatch(S)) :- !, \+ memo_condition(G, I, match(S)).
 condition_holds(_, _, true).
 
-% doSlotsMatch (algorithm 30) over the values of a slot, memoised as
-% frames_match/4 is (a slot is tested in each clause of a policy that
-% needs it)
-slot_match(G, I, S) :-
+% Conditions are memoised as frames_match/4 is: each clause of a policy
+% tests its ancestors' conditions again.
+memo_condition(G, I, C) :-
     memo_valid,
-    (   memo_slot_(G, I, S, R)
+    (   memo_slot_(G, I, C, R)
     ->  R == true
-    ;   slot_match_(G, I, S)
-    ->  assertz(memo_slot_(G, I, S, true))
-    ;   assertz(memo_slot_(G, I, S, false)),
+    ;   condition(C, G, I)
+    ->  assertz(memo_slot_(G, I, C, true))
+    ;   assertz(memo_slot_(G, I, C, false)),
         fail
     ).
 
-slot_match_(G, I, S) :-
+condition(match(S), G, I) :- slot_match(G, I, S).
+condition(differs(Path), G, I) :- path_differs(G, I, Path).
+
+% doSlotsMatch (algorithm 30) over the values of a slot
+slot_match(G, I, S) :-
     slot_values(G, S, GVs), GVs \== [],
     slot_values(I, S, IVs), IVs \== [],
     (   slot_multivalued(G, S)
