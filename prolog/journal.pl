@@ -28,8 +28,11 @@ made it returns, so a process killed after that keeps it.
 
 A directory holds two files:
 
-  - `snapshot.pl`: the facts as of the last journal_compact/0, written to a
-    temporary file, synced and renamed into place;
+  - `snapshot.bin`: the facts as of the last journal_compact/0, in
+    SWI-Prolog's fast binary term format (fast_write/2, read back about
+    twice as fast as text), ending in the term `end`; written to a
+    temporary file, synced and renamed into place (a `snapshot.pl` of
+    earlier versions, the same terms as text, is still read);
   - `journal.pl`: a header term `journal(Id)` and one term
     `tx(Operations)` per committed transaction.
 
@@ -110,9 +113,9 @@ journal_open(Dir0, Options) :-
     catch(open_locked(Dir, Sync), E, ( unlock_directory(Dir), throw(E) )).
 
 open_locked(Dir, Sync) :-
-    directory_file_path(Dir, 'snapshot.pl', Snapshot),
+    directory_file_path(Dir, 'snapshot.bin', Snapshot),
     directory_file_path(Dir, 'journal.pl', Journal),
-    load_snapshot(Snapshot, Covers),
+    load_snapshot(Dir, Covers),
     replay_journal(Journal, Covers, Id, Count),
     file_bytes(Journal, JBytes),
     file_bytes(Snapshot, SBytes),
@@ -149,6 +152,10 @@ new_journal_id(Id) :-
 %   Close the open journal, if any.  The facts stay in memory.
 
 journal_close :-
+    (   journal_bytes(J, _), J > 1 000 000
+    ->  catch(journal_compact, E, print_message(warning, E))   % the next open is faster
+    ;   true
+    ),
     (   retract(state_(Dir, Out, Sync, _))
     ->  sync_stream(Out, Sync),
         close(Out),
@@ -361,23 +368,26 @@ journal_compact :-
     ->  true
     ;   existence_error(journal, open)
     ),
-    directory_file_path(Dir, 'snapshot.pl', Snapshot),
+    directory_file_path(Dir, 'snapshot.bin', Snapshot),
     directory_file_path(Dir, 'journal.pl', Journal),
     size_(Count, _, _),
     atom_concat(Snapshot, '.tmp', Tmp),
     setup_call_cleanup(
-        open(Tmp, write, S, [encoding(utf8)]),
-        ( write_line(S, covers(Id, Count)),
-          forall(gone_(F), write_line(S, gone(F))),
+        open(Tmp, write, S, [type(binary)]),
+        ( fast_write(S, covers(Id, Count)),
+          forall(gone_(F), fast_write(S, gone(F))),
           forall(( persistent_(M, Name/Arity),
                    functor(H, Name, Arity),
                    M:H,
                    \+ loaded_at_open(M:H) ),
-                 write_line(S, fact(M:H))),
+                 fast_write(S, fact(M:H))),
+          fast_write(S, end),
           sync_stream(S, fsync)
         ),
         close(S)),
     rename_file(Tmp, Snapshot),
+    directory_file_path(Dir, 'snapshot.pl', Old),
+    (   exists_file(Old) -> delete_file(Old) ; true ),
     close(Out),
     new_journal_id(NewId),
     atom_concat(Journal, '.tmp', JTmp),
@@ -403,47 +413,68 @@ loaded_at_open(M:H) :-
     term_hash(M:H, Hash),
     base_(Hash, F), F =@= M:H, !.
 
-% A journal is compacted when it holds more than the snapshot (and at
-% least 4 MB): the memory on disk stays within about twice what it holds,
-% and the work of compacting within about twice that of journaling.
+% A journal is compacted when it holds more than half the snapshot (and
+% at least 4 MB), and when it is closed holding more than 1 MB: the memory
+% on disk stays within about one and a half times what it holds, opening
+% reads little text, and compacting costs a few times what journaling does.
 maybe_compact :-
-    (   state_(_, Out, _, _),
-        size_(_, J0, S),
-        stream_property(Out, position(Pos)),
-        stream_position_data(byte_count, Pos, Written),
-        J is J0 + Written,
-        J > max(4 000 000, S)
+    (   journal_bytes(J, S),
+        J > max(4 000 000, S / 2)
     ->  journal_compact
     ;   true
     ).
 
+journal_bytes(J, S) :-
+    state_(_, Out, _, _),
+    size_(_, J0, S),
+    stream_property(Out, position(Pos)),
+    stream_position_data(byte_count, Pos, Written),
+    J is J0 + Written.
+
 %   Loading
 
-load_snapshot(File, Covers) :-
-    (   exists_file(File)
-    ->  setup_call_cleanup(open(File, read, In, [encoding(utf8)]),
-                           load_snapshot_terms(In, File, none, Covers),
+load_snapshot(Dir, Covers) :-
+    directory_file_path(Dir, 'snapshot.bin', Bin),
+    directory_file_path(Dir, 'snapshot.pl', Text),
+    (   exists_file(Bin)
+    ->  setup_call_cleanup(open(Bin, read, In, [type(binary)]),
+                           load_snapshot_terms(In, Bin, fast_read, none, Covers),
+                           close(In))
+    ;   exists_file(Text)
+    ->  setup_call_cleanup(open(Text, read, In, [encoding(utf8)]),
+                           load_snapshot_terms(In, Text, read, none, Covers),
                            close(In))
     ;   Covers = none
     ).
 
-load_snapshot_terms(In, File, C0, C) :-
-    read_term(In, T, []),
-    (   T == end_of_file
+snapshot_term(fast_read, In, T) :-
+    catch(fast_read(In, T), error(syntax_error(_), _), T = end_of_file).
+snapshot_term(read, In, T) :-
+    read_term(In, T, []).
+
+load_snapshot_terms(In, File, How, C0, C) :-
+    snapshot_term(How, In, T),
+    (   T == end
     ->  C = C0
+    ;   T == end_of_file
+    ->  (   How == read
+        ->  C = C0
+        ;   throw(error(domain_error(complete_snapshot, File),
+                        context(_, "the snapshot is cut short or damaged: restore the memory from a copy")))
+        )
     ;   T = covers(Id, N)
-    ->  load_snapshot_terms(In, File, covers(Id, N), C)
+    ->  load_snapshot_terms(In, File, How, covers(Id, N), C)
     ;   T = fact(M:H)
     ->  persistent_check(M:H),
         assertz(M:H),
-        load_snapshot_terms(In, File, C0, C)
+        load_snapshot_terms(In, File, How, C0, C)
     ;   T = gone(M:H)                   % loaded at open, retracted since
     ->  persistent_check(M:H),
         (   retract(M:H) -> true ; true ),
         term_hash(M:H, Hash),
         (   base_(Hash, F), F =@= M:H -> retract(base_(Hash, F)) ; true ),
         assertz(gone_(M:H)),
-        load_snapshot_terms(In, File, C0, C)
+        load_snapshot_terms(In, File, How, C0, C)
     ;   domain_error(snapshot_term, T)
     ).
 

@@ -117,11 +117,16 @@ reopen_with_base(Dir) :-
     load_base,
     journal_open(Dir, [sync(flush)]).
 
+% the number of terms in the snapshot
 snapshot_lines(Dir, N) :-
-    directory_file_path(Dir, 'snapshot.pl', F),
-    read_file_to_string(F, S, []),
-    split_string(S, "\n", "", Ls),
-    length(Ls, N).
+    directory_file_path(Dir, 'snapshot.bin', F),
+    setup_call_cleanup(open(F, read, In, [type(binary)]),
+                       count_terms(In, 0, N),
+                       close(In)).
+
+count_terms(In, N0, N) :-
+    fast_read(In, T),
+    (   T == end -> N = N0 ; N1 is N0 + 1, count_terms(In, N1, N) ).
 
 test(compaction_writes_nothing_loaded_at_open,
      [setup(journal_reset), Fs == [base-1, base-2, a-1]]) :-
@@ -148,6 +153,21 @@ test(retracted_base_fact_stays_retracted, [setup(journal_reset), Fs == [base-2]]
     journal_compact,
     reopen_with_base(D),
     facts(Fs).
+
+% A snapshot cut short is refused, never opened as part of the memory.
+test(truncated_snapshot_refused, [setup(journal_reset), error(domain_error(complete_snapshot, _))]) :-
+    new_dir(D),
+    journal_open(D, []),
+    forall(between(1, 50, I), journal_assert(user:jt_fact(I, I))),
+    journal_compact,
+    journal_close,
+    directory_file_path(D, 'snapshot.bin', F),
+    size_file(F, Size),
+    Half is Size // 2,
+    setup_call_cleanup(open(F, update, S, [type(binary)]),
+                       ( seek(S, Half, bof, _), set_end_of_stream(S) ),
+                       close(S)),
+    reopen(D).
 
 % A crash after the snapshot was renamed into place but before the new
 % journal replaced the old one: the old journal is replayed on top of a
