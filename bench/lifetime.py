@@ -472,6 +472,10 @@ def bench_size(size: int, seed: int, timeout_build: float, timeout_soar: float,
             "events": size, "built": b.built, "events_done": b.events_done,
             "build_s": round(b.seconds, 2),
             "build_ms_per_event": round(1000 * b.seconds / b.events_done, 3) if b.events_done else None,
+            # the part of the build spent in Memory.observe and Memory.label (the
+            # rest is the generator and the description of the events for Soar)
+            "build_in_memory_s": round(sum(b.observe_event) + sum(b.observe_other)
+                                       + sum(sum(ts) for ts in b.label_times.values()), 2),
             "observe_with_recall_ms": summary(b.observe_event),
             "observe_no_event_ms": summary(b.observe_other),
             "candidates": ({"median": statistics.median(b.candidates),
