@@ -152,7 +152,7 @@ new_journal_id(Id) :-
 %   Close the open journal, if any.  The facts stay in memory.
 
 journal_close :-
-    (   journal_bytes(J, _), J > 1 000 000
+    (   journal_bytes(J, _), J > 1 000 000, written_here
     ->  catch(journal_compact, E, print_message(warning, E))   % the next open is faster
     ;   true
     ),
@@ -423,6 +423,13 @@ maybe_compact :-
     ->  journal_compact
     ;   true
     ).
+
+% This process committed a transaction: a reader never writes the memory.
+written_here :-
+    state_(_, Out, _, _),
+    stream_property(Out, position(Pos)),
+    stream_position_data(byte_count, Pos, Written),
+    Written > 0.
 
 journal_bytes(J, S) :-
     state_(_, Out, _, _),
