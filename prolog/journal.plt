@@ -6,9 +6,18 @@
 :- dynamic jt_fact/2.
 :- journal_persistent([user:jt_fact/2]).
 
+% Every directory a test makes is removed when the suite ends.
+:- dynamic made_dir/1.
+
 new_dir(Dir) :-
     tmp_file(journal_test, Dir),
-    make_directory(Dir).
+    make_directory(Dir),
+    assertz(made_dir(Dir)).
+
+remove_dirs :-
+    journal_reset,
+    forall(retract(made_dir(D)),
+           catch(delete_directory_and_contents(D), _, true)).
 
 reopen(Dir) :-
     journal_reset,
@@ -23,7 +32,7 @@ journal_file(Dir, File) :-
 append_text(File, Text) :-
     setup_call_cleanup(open(File, append, S), write(S, Text), close(S)).
 
-:- begin_tests(journal, [cleanup(journal_reset)]).
+:- begin_tests(journal, [cleanup(remove_dirs)]).
 
 test(survives_reopen, [setup(journal_reset), Fs == [a-1, 'it''s'-'a:-b', 'X'-"str"]]) :-
     new_dir(D),
