@@ -186,7 +186,7 @@ intersect_value(_, GV, IV, GV) :-
     is_frame(GV), is_frame(IV), !,
     same_kind(GV, IV),
     ensure_generic(GV),
-    (   kind_of(GV, action), \+ effects_pair(GV, IV)
+    (   frame_isa(GV, action), \+ effects_pair(GV, IV)
     ->  true                        % it would keep no effect: keep what it had
     ;   frame_intersection(GV, IV),
         \+ empty_frame(GV)
@@ -196,9 +196,6 @@ intersect_value(S, GV, IV, NV) :-
     length(GV, N), length(IV, N),
     maplist(intersect_element(S), GV, IV, NV).
 intersect_value(_, V, V, V).
-
-kind_of(F, Kind) :-
-    frame_isa(F, Kind).
 
 effects_pair(GA, IA) :-
     slot_values(GA, effects, GEs),

@@ -152,7 +152,7 @@ new_journal_id(Id) :-
 %   Close the open journal, if any.  The facts stay in memory.
 
 journal_close :-
-    (   journal_bytes(J, _), J > 1 000 000, written_here
+    (   journal_bytes(J, _, Written), J > 1 000 000, Written > 0   % a reader never writes
     ->  catch(journal_compact, E, print_message(warning, E))   % the next open is faster
     ;   true
     ),
@@ -418,20 +418,15 @@ loaded_at_open(M:H) :-
 % on disk stays within about one and a half times what it holds, opening
 % reads little text, and compacting costs a few times what journaling does.
 maybe_compact :-
-    (   journal_bytes(J, S),
+    (   journal_bytes(J, S, _),
         J > max(4 000 000, S / 2)
     ->  journal_compact
     ;   true
     ).
 
-% This process committed a transaction: a reader never writes the memory.
-written_here :-
-    state_(_, Out, _, _),
-    stream_property(Out, position(Pos)),
-    stream_position_data(byte_count, Pos, Written),
-    Written > 0.
-
-journal_bytes(J, S) :-
+% journal_bytes(-Journal, -Snapshot, -Written): the bytes of the journal
+% and the snapshot, and those this process wrote to the journal.
+journal_bytes(J, S, Written) :-
     state_(_, Out, _, _),
     size_(_, J0, S),
     stream_property(Out, position(Pos)),

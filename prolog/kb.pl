@@ -43,9 +43,7 @@ kb_open(Dir, Options) :-
     must_be(atom, Dir),
     load_ontologies(Options),
     catch(journal_open(Dir, Options), E, ( frames_reset, throw(E) )),
-    frames_cache_reset,
-    policies_reset,
-    induction_reset.
+    derived_reset.          % the journal changed facts behind their backs
 
 %!  kb_open_memory(+Options) is det.
 %
@@ -62,8 +60,7 @@ load_ontologies(Options) :-
     ;   Files = []
     ),
     frames_reset,
-    policies_reset,
-    induction_reset,
+    derived_reset,
     ontology_core_file(Core),
     catch(maplist(ontology_load, [Core|Files]), E, ( frames_reset, throw(E) )),
     memory_init.
@@ -75,6 +72,12 @@ load_ontologies(Options) :-
 
 kb_close :-
     frames_reset,
+    derived_reset.
+
+% Forget what is computed from the facts and kept beside them: frame
+% ancestors, compiled policies, intersections made.
+derived_reset :-
+    frames_cache_reset,
     policies_reset,
     induction_reset.
 

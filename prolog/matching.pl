@@ -10,6 +10,7 @@
             slot_values/3,              % +Frame, +Slot, -Values
             path_values/3,              % +Frame, +Path, -Values
             path_differs/3,             % +Generic, +Instance, +Path
+            path_leaf/2,                % +Path, -Leaf
             leaf_paths/3,               % +Frame, +Exclude, -PathValues
             leaf_same/3                 % +Leaf, +GenericValue, +InstanceValue
           ]).
@@ -290,6 +291,10 @@ path_differs(G, I, Path) :-
     path_values(I, Path, IVs),
     path_leaf(Path, Leaf),
     \+ ( member(GV, GVs), member(IV, IVs), leaf_same(Leaf, GV, IV) ).
+
+%!  path_leaf(+Path, -Leaf) is det.
+%
+%   Leaf is the last slot of Path.
 
 path_leaf(Path, Leaf) :-
     (   compound(Path), Path = _/Leaf -> true ; Leaf = Path ).

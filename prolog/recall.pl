@@ -173,12 +173,9 @@ type_likeness(T, E, Shared) :-
     aggregate_all(count,
                   ( member(P-V, PVs),
                     path_values(E, P, IVs),
-                    path_last(P, Leaf),
+                    path_leaf(P, Leaf),
                     member(IV, IVs), leaf_same(Leaf, V, IV) ),
                   Shared).
-
-path_last(P, L) :-
-    (   compound(P), P = _/L -> true ; L = P ).
 
 % The shallow query's keys: the effects of the action, by name, arity,
 % sign and the class of their first argument.  A type is indexed under its
