@@ -159,6 +159,7 @@ make_event(Iso, Secs, Region, Action, change(B0, B1), event(E, Class, Kind)) :-
     time_frame(S0, T0), time_frame(Secs, T1),
     location_frame(R0, L0), location_frame(Region, L1),
     journal_assert(events:event_(E, Secs, Iso, Class, Kind, frame(A, T0, T1, L0, L1, CEs))),
+    frames_computed_new(E),
     findall(S-X, member(_-p(S, _, X), Ps), Before),
     (   Rest = action(_, [])
     ->  Inter = Before
@@ -407,7 +408,8 @@ event_object(E, O) :-
 %   Remove Event from the episodes: its event and intermediate-action
 %   facts and any open critical state it made.  How is `keep_case` to keep
 %   its frame as a case (for a cornerstone of a policy: memory_forget_before/2)
-%   or `purge` to keep nothing.
+%   or `purge` to keep nothing (what frames.pl cached about its frame is
+%   dropped).
 
 events_forget(E, How) :-
     must_be(atom, E),
@@ -425,4 +427,8 @@ events_forget(E, How) :-
           ),
           forall(intermediate_(E, X), journal_retract(events:intermediate_(E, X))),
           forall(open_state_(B, E), journal_retract(events:open_state_(B, E)))
-        )).
+        )),
+    (   How == purge
+    ->  frames_cache_reset          % its computed frame is gone
+    ;   true
+    ).

@@ -25,13 +25,16 @@
             frame_origin/2,             % ?Generic, ?Instance
             values_match/3,             % +Multivalued, +Values1, +Values2
             frames_reset/0,
-            frames_cache_reset/0
+            frames_cache_reset/0,
+            frames_generation/1,        % -Generation
+            frames_computed_new/1       % +Frame
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(yall)).
 :- use_module(journal).
+:- use_module(cache).
 
 /** <module> Frames: generic and instance frames with slots
 
@@ -112,28 +115,76 @@ fvalue(F, S, V) :-
     ;   atom(F), computed(F, _, SVs) -> member(S=V, SVs)
     ).
 
-% The hook's answers are kept while no persistent fact changes
-% (journal_generation/1): one recall reads its event's frame many times.
-% Names that are no computed frame are kept too (most atoms looked at are
-% values, not frames).
-:- dynamic computed_cache_/4, computed_generation_/1.  % Frame, Known, Generic, SlotValues
+% What is read from frames is cached while frames_generation/1 stays the
+% same: the values of a slot (frame_values/3, but not those an if_needed
+% procedure computes) and the computed frames the hook gives (their values
+% are a function of facts the hook's module never changes without
+% frames_cache_reset/0).  One recall reads its event's frame many times,
+% and the shared frames of many.  Names that are no computed frame are
+% kept too (most atoms looked at are values, not frames) until the hook's
+% module says one is (frames_computed_new/1).  At most 300,000 entries are
+% kept; then the cache starts again.
+:- dynamic
+    computed_cache_/4,              % Frame, Known, Generic, SlotValues
+    values_cache_/3.                % Frame, Slot, Values
 
 computed(F, G, SVs) :-
-    journal_generation(Gen),
-    (   computed_generation_(Gen)
-    ->  true
-    ;   retractall(computed_cache_(_, _, _, _)),
-        retractall(computed_generation_(_)),
-        assertz(computed_generation_(Gen))
-    ),
+    cache_valid,
     (   computed_cache_(F, Known, G0, SVs0)
     ->  Known == true, G = G0, SVs = SVs0
     ;   computed_frame(F, G0, SVs0)
-    ->  assertz(computed_cache_(F, true, G0, SVs0)),
+    ->  cache_add(computed_cache_(F, true, G0, SVs0)),
         G = G0, SVs = SVs0
-    ;   assertz(computed_cache_(F, false, -, [])),
+    ;   cache_add(computed_cache_(F, false, -, [])),
         fail
     ).
+
+cache_valid :-
+    frames_generation(G),
+    cache_valid(frames_cache, G, cache_clear).
+
+cache_clear :-
+    retractall(computed_cache_(_, _, _, _)),
+    retractall(values_cache_(_, _, _)).
+
+cache_add(Fact) :-
+    cache_add(frames_cache, 300000, cache_clear, Fact).
+
+% a frame being made: nothing read from it while it was incomplete stays
+forget_cached(F) :-
+    retractall(values_cache_(F, _, _)).
+
+%!  frames_computed_new(+Frame) is det.
+%
+%   The hook's module made Frame a computed frame (computed_frame/3 now
+%   answers for it): what was cached about the name is dropped.
+
+frames_computed_new(F) :-
+    must_be(atom, F),
+    retractall(computed_cache_(F, _, _, _)),
+    retractall(values_cache_(F, _, _)).
+
+%!  frames_generation(-Generation) is det.
+%
+%   A number that changes whenever a stored frame that existed changes (a
+%   value put, set or removed, a parent added, a frame deleted or a
+%   generic defined) or the caches are reset (frames_cache_reset/0).
+%   or every persistent fact may have changed (a journal reset or
+%   replayed).  Making a new instance frame does not change it: no
+%   frame's values, parents or matches change with it.  What is computed from existing
+%   frames (matching.pl's memo) can be kept while it stays the same.
+
+frames_generation(G) :-
+    (   nb_current(frames_generation, G0) -> true ; G0 = 0 ),
+    journal_watch_generation(frames, G1),   % all facts reset or replayed
+    G is G0 + G1.
+
+:- initialization(journal_watch(frames, [])).
+
+frames_changed :-
+    (   nb_current(frames_generation, G0) -> true ; G0 = 0 ),
+    G is G0 + 1,
+    nb_setval(frames_generation, G).
 
 must_be_stored(F) :-
     (   frame_(F, _)
@@ -168,12 +219,15 @@ frames_reset :-
 
 %!  frames_cache_reset is det.
 %
-%   Forget what is cached about the frames (their ancestors).  Needed only
-%   after isa links were changed behind the frame API's back, as when a
-%   journal is replayed.
+%   Forget what is cached about the frames (their ancestors, computed
+%   frames) and change frames_generation/1.  Needed only after frames
+%   were changed behind the frame API's back: a journal replayed, the
+%   facts of a computed frame removed.
 
 frames_cache_reset :-
-    retractall(ancestors_cache_(_, _)).
+    retractall(ancestors_cache_(_, _)),
+    cache_clear,
+    frames_changed.
 
 		 /*******************************
 		 *           CREATING           *
@@ -200,6 +254,7 @@ frame_define(Name, Parents, M:SlotSpecs) :-
     maplist(must_be_generic, Parents),
     maplist(slot_spec(M), SlotSpecs, Slots),
     duplicate_slots(Slots, Name),
+    frames_changed,                 % a name that was a value is now a frame
     journal_transaction(
         ( journal_assert(frames:frame_(Name, generic)),
           forall(member(P, Parents), journal_assert(frames:isa_(Name, P))),
@@ -298,7 +353,8 @@ new_instance(Generic, Name, SlotValues) :-
     journal_assert(frames:frame_(Name, instance)),
     journal_assert(frames:isa_(Name, Generic)),
     maplist(initial_value(Name), SlotValues),
-    run_if_new(Name).
+    run_if_new(Name),
+    forget_cached(Name).
 
 initial_value(Frame, SV) :-
     (   SV = (Slot=Value)
@@ -404,7 +460,8 @@ frame_delete(Frame) :-
     must_be_stored(Frame),
     (   ( isa_(_, Frame) ; value_(_, _, Frame) )
     ->  permission_error(delete, frame, Frame)
-    ;   journal_transaction(
+    ;   frames_changed,
+        journal_transaction(
             ( frame_kind(Frame, Kind),
               journal_retract(frames:frame_(Frame, Kind)),
               retractall(ancestors_cache_(Frame, _)),
@@ -577,7 +634,13 @@ frame_put(Frame, Slot, Value) :-
     must_be(atom, Slot),
     slot_facets(Frame, Slot, Facets),
     must_be_stored(Frame),
-    journal_transaction(put_value(Frame, Slot, Facets, Value)).
+    must_be(ground, Value),
+    (   value_(Frame, Slot, Value),
+        ( memberchk(multivalued, Facets) -> true ; \+ ( value_(Frame, Slot, V), V \== Value ) )
+    ->  true                        % nothing changes
+    ;   frames_changed,
+        journal_transaction(put_value(Frame, Slot, Facets, Value))
+    ).
 
 put_value(Frame, Slot, Facets, Value) :-
     check_value(Frame, Slot, Facets, Value),
@@ -609,6 +672,14 @@ frame_set(Frame, Slot, Values) :-
     ;   true
     ),
     maplist(check_value(Frame, Slot, Facets), Values),
+    own_values(Frame, Slot, Old),
+    (   Old == Values
+    ->  true                        % nothing changes
+    ;   frames_changed,
+        set_values(Frame, Slot, Facets, Values)
+    ).
+
+set_values(Frame, Slot, Facets, Values) :-
     journal_transaction(
         ( forall(value_(Frame, Slot, Old),
                  journal_retract(frames:value_(Frame, Slot, Old))),
@@ -624,7 +695,8 @@ frame_remove(Frame, Slot, Value) :-
     slot_facets(Frame, Slot, _),
     must_be_stored(Frame),
     (   value_(Frame, Slot, Value)
-    ->  journal_transaction(journal_retract(frames:value_(Frame, Slot, Value)))
+    ->  frames_changed,
+        journal_transaction(journal_retract(frames:value_(Frame, Slot, Value)))
     ;   true
     ).
 
@@ -672,8 +744,16 @@ frame_get(Frame, Slot, Value) :-
 
 frame_values(Frame, Slot, Values) :-
     (   atom(Slot) -> true ; must_be(atom, Slot) ),
-    slot_facets(Frame, Slot, Facets),
-    resolve(Frame, Slot, Facets, Values, _).
+    cache_valid,
+    (   values_cache_(Frame, Slot, Values0)
+    ->  Values = Values0
+    ;   slot_facets(Frame, Slot, Facets),
+        resolve(Frame, Slot, Facets, Values, Source),
+        (   Source == if_needed
+        ->  true
+        ;   cache_add(values_cache_(Frame, Slot, Values))
+        )
+    ).
 
 resolve(Frame, Slot, Facets, Values, Source) :-
     (   own_values(Frame, Slot, Vs), Vs \== []
@@ -798,7 +878,8 @@ subclass(I, Base, G, Path) :-
         forall(fisa(I, P), journal_assert(frames:isa_(G, P))),
         journal_assert(frames:origin_(G, I)),
         findall(S-Vs, frame_own_values(I, S, Vs), SVs),
-        forall(member(SV, SVs), subclass_slot(I, G, [I-G|Path], SV))
+        forall(member(SV, SVs), subclass_slot(I, G, [I-G|Path], SV)),
+        forget_cached(G)
     ).
 
 subclass_slot(I, G, Path, S-Vs) :-

@@ -271,4 +271,56 @@ test(multivalued_needs_list, [setup(fresh), cleanup(kb_close), error(type_error(
     frame_define(visit, [], [drinks-[multivalued]]),
     frame_new(visit, _, [drinks=beer]).
 
+% The caches of frames.pl: what a change shows at once, what changes the
+% generation and what does not.
+test(cached_values_follow_a_put, [setup(fresh), cleanup(kb_close), [V1, V2] == [[red], [green]]]) :-
+    frame_define(apple, [object], [colour]),
+    frame_new(apple, a1, [colour=red]),
+    frame_values(a1, colour, V1),
+    frame_put(a1, colour, green),
+    frame_values(a1, colour, V2).
+
+test(cached_inherited_values_follow_the_parent, [setup(fresh), cleanup(kb_close), [V1, V2] == [[red], [green]]]) :-
+    frame_define(apple, [object], [colour]),
+    frame_put(apple, colour, red),
+    frame_new(apple, a1, []),
+    frame_values(a1, colour, V1),
+    frame_set(apple, colour, [green]),
+    frame_values(a1, colour, V2).
+
+test(cached_values_roll_back_with_a_transaction, [setup(fresh), cleanup(kb_close), [V1, V2] == [[green], [red]]]) :-
+    frame_define(apple, [object], [colour]),
+    frame_new(apple, a1, [colour=red]),
+    frame_values(a1, colour, _),
+    catch(journal_transaction(( frame_put(a1, colour, green),
+                                frame_values(a1, colour, Vs),
+                                throw(undo(Vs)) )), undo(V1), true),
+    frame_values(a1, colour, V2).
+
+test(new_instance_keeps_the_generation, [setup(fresh), cleanup(kb_close), G1 == G0]) :-
+    frame_define(apple, [object], [colour]),
+    frames_generation(G0),
+    frame_new(apple, _, [colour=red]),
+    frames_generation(G1).
+
+test(put_changes_the_generation, [setup(fresh), cleanup(kb_close), true(G1 > G0)]) :-
+    frame_define(apple, [object], [colour]),
+    frame_new(apple, a1, [colour=red]),
+    frames_generation(G0),
+    frame_put(a1, colour, green),
+    frames_generation(G1).
+
+test(set_to_the_same_values_keeps_the_generation, [setup(fresh), cleanup(kb_close), G1 == G0]) :-
+    frame_define(apple, [object], [colour]),
+    frame_new(apple, a1, [colour=red]),
+    frames_generation(G0),
+    frame_set(a1, colour, [red]),
+    frame_put(a1, colour, red),
+    frames_generation(G1).
+
+test(put_of_unbound_value, [setup(fresh), cleanup(kb_close), error(instantiation_error)]) :-
+    frame_define(apple, [object], [colour]),
+    frame_new(apple, a1, [colour=red]),
+    frame_put(a1, colour, _).
+
 :- end_tests(frames).

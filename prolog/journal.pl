@@ -9,7 +9,10 @@
             journal_suspended/1,        % :Goal
             journal_compact/0,
             journal_reset/0,
-            journal_generation/1        % -Generation
+            journal_generation/1,       % -Generation
+            journal_generation/2,       % +Module:Name/Arity, -Generation
+            journal_watch/2,            % +Watch, +PIs
+            journal_watch_generation/2  % +Watch, -Generation
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
@@ -58,6 +61,9 @@ transaction is synced before it returns.
 
 :- dynamic
     persistent_/2,                  % Module, Name/Arity
+    generation_key_/4,              % Module, Name, Arity, global variable of its generation
+    watch_/4,                       % Module, Name, Arity, global variable of a watch
+    watch_key_/2,                   % Watch, its global variable
     state_/4,                       % Directory, Stream, Sync, JournalId
     size_/3,                        % Transactions, JournalBytes0, SnapshotBytes
     base_/2,                        % Hash, Module:Fact loaded at open, never written
@@ -65,7 +71,7 @@ transaction is synced before it returns.
     lock_/2.                        % Directory, FileDescriptor
 
 :- thread_local
-    pending_/1,                     % list of operations, newest first
+    pending_/1,                     % an operation of the transaction, in order
     suspended_/0.
 
 %!  journal_persistent(+PIs:list) is det.
@@ -83,7 +89,9 @@ declare_persistent(M:Name/Arity) :-
     (   persistent_(M, Name/Arity)
     ->  true
     ;   dynamic(M:Name/Arity),
-        assertz(persistent_(M, Name/Arity))
+        assertz(persistent_(M, Name/Arity)),
+        format(atom(K), 'journal_generation:~w:~w/~w', [M, Name, Arity]),
+        assertz(generation_key_(M, Name, Arity, K))
     ).
 declare_persistent(PI) :-
     type_error(qualified_predicate_indicator, PI).
@@ -213,7 +221,7 @@ journal_assert(Fact) :-
     checked_fact(Fact, M:T),
     in_transaction(( assertz(M:T), record(+(M:T)) )),
     (   suspended_ -> term_hash(M:T, H), assertz(base_(H, M:T)) ; true ),
-    changed.
+    changed(M:T).
 
 %!  journal_retract(+Fact) is semidet.
 %
@@ -225,7 +233,7 @@ journal_retract(Fact) :-
     persistent_check(M:T),
     in_transaction(( retract(M:T), record(-(M:T)) )),
     note_retracted(M:T),
-    changed.
+    changed(M:T).
 
 % A fact loaded at open that a transaction retracts must stay retracted
 % when the memory opens again from a snapshot: it is remembered as gone.
@@ -245,7 +253,74 @@ note_retracted(M:T) :-
 journal_generation(G) :-
     (   nb_current(journal_generation, G0) -> G = G0 ; G = 0 ).
 
+%!  journal_generation(+PI, -Generation) is det.
+%
+%   A number that changes whenever a fact of the persistent predicate PI
+%   (Module:Name/Arity) changes in this process: what depends on that
+%   predicate only can be cached for longer than journal_generation/1
+%   allows.
+
+journal_generation(M:Name/Arity, G) :-
+    (   generation_key_(M, Name, Arity, K)
+    ->  true
+    ;   existence_error(persistent_predicate, M:Name/Arity)
+    ),
+    (   nb_current(K, G0) -> true ; G0 = 0 ),
+    (   nb_current(journal_generation_all, G1) -> true ; G1 = 0 ),
+    G is max(G0, G1).
+
+%!  journal_watch(+Watch, +PIs) is det.
+%
+%   Watch the persistent predicates PIs (Module:Name/Arity) as one:
+%   journal_watch_generation/2 then changes whenever a fact of any of them
+%   changes.  One number to compare is cheaper than one a predicate for
+%   a cache checked at every call.
+
+journal_watch(W, PIs) :-
+    must_be(atom, W),
+    must_be(list, PIs),
+    (   watch_key_(W, K)
+    ->  true
+    ;   atom_concat('journal_watch:', W, K),
+        assertz(watch_key_(W, K)),
+        journal_generation(G),
+        nb_setval(K, G)
+    ),
+    forall(member(M:Name/Arity, PIs),
+           (   generation_key_(M, Name, Arity, _)
+           ->  (   watch_(M, Name, Arity, K) -> true ; assertz(watch_(M, Name, Arity, K)) )
+           ;   existence_error(persistent_predicate, M:Name/Arity)
+           )).
+
+%!  journal_watch_generation(+Watch, -Generation) is det.
+%
+%   A number that changes whenever a fact of a predicate of Watch
+%   (journal_watch/2) changes in this process, or all may have (a reset,
+%   a replay).  A watch of no predicates changes only then.
+%
+%   @error existence_error(journal_watch, Watch) if it was never declared.
+
+journal_watch_generation(W, G) :-
+    (   watch_key_(W, K)
+    ->  (   nb_current(K, G0) -> G = G0 ; G = 0 )
+    ;   existence_error(journal_watch, W)
+    ).
+
+% changed: any persistent fact may have changed (a reset, a replay).
 changed :-
+    next_generation(G),
+    nb_setval(journal_generation_all, G),
+    forall(watch_key_(_, K), nb_setval(K, G)).
+
+% changed(+Module:Head): a fact of Head's predicate changed.
+changed(M:H) :-
+    next_generation(G),
+    functor(H, Name, Arity),
+    generation_key_(M, Name, Arity, K),
+    nb_setval(K, G),
+    forall(watch_(M, Name, Arity, WK), nb_setval(WK, G)).
+
+next_generation(G) :-
     journal_generation(G0),
     G is G0 + 1,
     nb_setval(journal_generation, G).
@@ -275,9 +350,7 @@ persistent_check(M:T) :-
 record(Op) :-
     (   suspended_
     ->  true
-    ;   retract(pending_(Ops))
-    ->  assertz(pending_([Op|Ops]))
-    ;   assertz(pending_([Op]))
+    ;   assertz(pending_(Op))
     ).
 
 %!  journal_transaction(:Goal) is semidet.
@@ -304,9 +377,9 @@ b_setval_depth(D) :-
     nb_setval(journal_depth, D).
 
 commit_pending :-
-    (   retract(pending_(Rev))
-    ->  reverse(Rev, Ops),
-        (   state_(_, Out, Sync, _)
+    findall(Op, retract(pending_(Op)), Ops),
+    (   Ops \== []
+    ->  (   state_(_, Out, Sync, _)
         ->  write_line(Out, tx(Ops)),
             sync_stream(Out, Sync),
             retract(size_(N0, J, S)),

@@ -3,8 +3,8 @@
 :- use_module(library(filesex)).
 :- use_module(journal).
 
-:- dynamic jt_fact/2.
-:- journal_persistent([user:jt_fact/2]).
+:- dynamic jt_fact/2, jt_other/1.
+:- journal_persistent([user:jt_fact/2, user:jt_other/1]).
 
 % Every directory a test makes is removed when the suite ends.
 :- dynamic made_dir/1.
@@ -205,5 +205,20 @@ test(second_open_refused, [setup(journal_reset), error(permission_error(open, jo
 test(bad_sync_option, [setup(journal_reset), error(domain_error(oneof(_), sometimes))]) :-
     new_dir(D),
     journal_open(D, [sync(sometimes)]).
+
+test(generation_of_one_predicate, [setup(journal_reset), [G1, G3] == [G0, G2]]) :-
+    journal_watch(jt_watch, [user:jt_fact/2]),
+    journal_generation(user:jt_other/1, G0),
+    journal_watch_generation(jt_watch, W0),
+    journal_assert(user:jt_fact(a, 1)),
+    journal_generation(user:jt_other/1, G1),
+    journal_watch_generation(jt_watch, W1),
+    assertion(W1 > W0),
+    journal_generation(user:jt_fact/2, G2),
+    journal_assert(user:jt_other(x)),
+    journal_generation(user:jt_fact/2, G3).
+
+test(generation_of_unknown_predicate, [error(existence_error(persistent_predicate, user:nope/0))]) :-
+    journal_generation(user:nope/0, _).
 
 :- end_tests(journal).

@@ -18,6 +18,7 @@
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(journal).
+:- use_module(cache).
 :- use_module(frames).
 :- use_module(rdr).
 :- use_module(world).
@@ -131,25 +132,33 @@ frames_match(G, I, Concl, Path) :-
     ;   policy_of(G, P),
         policy_call(P, G, I, Concl, Rule),
         rdr_path(P, Rule, Path),
-        assertz(memo_(G, I, Concl, Path))
+        memo_add(memo_(G, I, Concl, Path))
     ).
+
+% Matching is a function of the frames, the policies and the class
+% hierarchy: its results are kept while none of them changes, so that the
+% clauses of a policy, which test a condition again in each clause that
+% needs it, the candidates of one recall, which share nested frames, and
+% the recalls of events that share their action frames (events.pl) do not
+% match the same pair twice.  A new frame (an event and its action) changes
+% none of them (frames_generation/1).  At most 200,000 results are kept;
+% then the memo starts again.
+:- dynamic memo_/4, memo_slot_/4.
 
 memo_valid :-
-    journal_generation(Gen),
-    (   memo_generation_(Gen)
-    ->  true
-    ;   retractall(memo_(_, _, _, _)),
-        retractall(memo_slot_(_, _, _, _)),
-        retractall(memo_generation_(_)),
-        assertz(memo_generation_(Gen))
-    ).
+    frames_generation(F),
+    journal_watch_generation(matching, W),
+    G is F + W,                     % both only grow: the sum changes when either does
+    cache_valid(matching_memo, G, memo_clear).
 
-% Matching is a function of the stored facts: its results are kept while
-% no persistent fact changes (journal_generation/1), so that the clauses of
-% a policy, which test a condition again in each clause that needs it, and
-% the candidates of one recall, which share nested frames, do not match
-% the same pair twice.
-:- dynamic memo_/4, memo_slot_/4, memo_generation_/1.
+:- initialization(journal_watch(matching, [rdr:rule_/5, world:subclass_/2, world:object_/2])).
+
+memo_clear :-
+    retractall(memo_(_, _, _, _)),
+    retractall(memo_slot_(_, _, _, _)).
+
+memo_add(Fact) :-
+    cache_add(matching_memo, 200000, memo_clear, Fact).
 
 %!  condition_holds(+Generic, +Instance, +Condition) is semidet.
 %
@@ -168,8 +177,8 @@ memo_condition(G, I, C) :-
     (   memo_slot_(G, I, C, R)
     ->  R == true
     ;   condition(C, G, I)
-    ->  assertz(memo_slot_(G, I, C, true))
-    ;   assertz(memo_slot_(G, I, C, false)),
+    ->  memo_add(memo_slot_(G, I, C, true))
+    ;   memo_add(memo_slot_(G, I, C, false)),
         fail
     ).
 

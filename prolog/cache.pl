@@ -1,0 +1,57 @@
+:- module(cache,
+          [ cache_valid/3,              % +Cache, +Generation, :Clear
+            cache_add/4                 % +Cache, +Limit, :Clear, :Fact
+          ]).
+:- use_module(library(error)).
+
+/** <module> Bounded caches kept while a generation stays the same
+
+A cache is a module's dynamic facts holding what was computed from stored
+facts, with a name (an atom) and a *generation*: a number that changes
+whenever what it was computed from may have (frames_generation/1,
+journal_watch_generation/2).  Before a lookup the owner calls
+cache_valid/3, which drops the facts (the owner's Clear goal) when the
+generation is not the one they were made at; cache_add/4 adds a fact and
+starts the cache again when it holds Limit facts, so that a long-running
+process never holds more than a bound.
+
+The facts are the owner's: asserted in its module, and, inside a
+transaction, undone with it, so that a cache always describes the facts
+it was computed from.
+
+```
+memo_valid :- frames_generation(G), cache_valid(my_memo, G, memo_clear).
+memo_add(F) :- cache_add(my_memo, 100000, memo_clear, F).
+```
+*/
+
+:- meta_predicate
+    cache_valid(+, +, 0),
+    cache_add(+, +, 0, :).
+
+%!  cache_valid(+Cache, +Generation, :Clear) is det.
+%
+%   Cache holds facts made at Generation: if it was made at another one,
+%   call Clear (which removes its facts) and note Generation.
+
+cache_valid(Cache, Gen, Clear) :-
+    (   nb_current(Cache, c(Gen0, _)), Gen0 == Gen
+    ->  true
+    ;   must_be(atom, Cache),
+        call(Clear),
+        nb_setval(Cache, c(Gen, 0))
+    ).
+
+%!  cache_add(+Cache, +Limit, :Clear, :Fact) is det.
+%
+%   Assert Fact in Cache; when Cache already holds Limit facts, Clear it
+%   first.
+
+cache_add(Cache, Limit, Clear, Fact) :-
+    (   nb_current(Cache, c(Gen, N0)) -> true ; Gen = none, N0 = 0 ),
+    (   N0 >= Limit
+    ->  call(Clear), N = 1
+    ;   N is N0 + 1
+    ),
+    nb_setval(Cache, c(Gen, N)),
+    assertz(Fact).
