@@ -19,6 +19,7 @@
             frame_remove/3,             % +Frame, +Slot, +Value
             frame_get/3,                % +Frame, +Slot, -Value
             frame_values/3,             % +Frame, +Slot, -Values
+            frame_slot_values/3,        % +Frame, +Slot, -Values
             frame_own_values/3,         % +Frame, ?Slot, -Values
             frame_describe/2,           % +Frame, -Description
             frame_subclass/3,           % +Instance, ?Name, -Generic
@@ -151,6 +152,8 @@ cache_add(Fact) :-
     cache_add(frames_cache, 300000, cache_clear, Fact).
 
 % a frame being made: nothing read from it while it was incomplete stays
+% (values_cache_/3 holds values(Values), or no_slot for a slot the frame
+% does not have)
 forget_cached(F) :-
     retractall(values_cache_(F, _, _)).
 
@@ -601,13 +604,19 @@ frame_slot_names(Frame, Slots) :-
 
 slot_facets(Frame, Slot, Facets) :-
     must_be_frame(Frame),
+    (   slot_def(Frame, Slot, Facets)
+    ->  true
+    ;   error_in(existence_error(slot, Slot), "in frame ~w", [Frame])
+    ).
+
+% slot_def(+Frame, +Slot, -Facets): the nearest declaration of Slot
+slot_def(Frame, Slot, Facets) :-
     (   slot_def_(Frame, Slot, Facets)
     ->  true
     ;   frame_ancestors(Frame, As),
         member(A, As),
         slot_def_(A, Slot, Facets)
     ->  true
-    ;   error_in(existence_error(slot, Slot), "in frame ~w", [Frame])
     ).
 
 %!  slot_multivalued(+Frame, +Slot) is semidet.
@@ -743,16 +752,42 @@ frame_get(Frame, Slot, Value) :-
 %   single-valued slot in a list, or [] when it has none.
 
 frame_values(Frame, Slot, Values) :-
+    (   cached_values(Frame, Slot, Values0)
+    ->  (   Values0 = values(Vs)
+        ->  Values = Vs
+        ;   error_in(existence_error(slot, Slot), "in frame ~w", [Frame])
+        )
+    ;   slot_facets(Frame, Slot, Facets),
+        resolve_and_cache(Frame, Slot, Facets, Values)
+    ).
+
+%!  frame_slot_values(+Frame, +Slot, -Values) is det.
+%
+%   As frame_values/3, but Values is [] when Frame has no slot Slot (no
+%   error: a matcher asks every frame for slots that few have).
+
+frame_slot_values(Frame, Slot, Values) :-
+    (   cached_values(Frame, Slot, Values0)
+    ->  (   Values0 = values(Vs) -> Values = Vs ; Values = [] )
+    ;   must_be_frame(Frame),
+        (   slot_def(Frame, Slot, Facets)
+        ->  resolve_and_cache(Frame, Slot, Facets, Values)
+        ;   cache_add(values_cache_(Frame, Slot, no_slot)),
+            Values = []
+        )
+    ).
+
+% cached_values(+Frame, +Slot, -Cached): values(Values) or no_slot
+cached_values(Frame, Slot, Cached) :-
     (   atom(Slot) -> true ; must_be(atom, Slot) ),
     cache_valid,
-    (   values_cache_(Frame, Slot, Values0)
-    ->  Values = Values0
-    ;   slot_facets(Frame, Slot, Facets),
-        resolve(Frame, Slot, Facets, Values, Source),
-        (   Source == if_needed
-        ->  true
-        ;   cache_add(values_cache_(Frame, Slot, Values))
-        )
+    values_cache_(Frame, Slot, Cached).
+
+resolve_and_cache(Frame, Slot, Facets, Values) :-
+    resolve(Frame, Slot, Facets, Values, Source),
+    (   Source == if_needed
+    ->  true
+    ;   cache_add(values_cache_(Frame, Slot, values(Values)))
     ).
 
 resolve(Frame, Slot, Facets, Values, Source) :-

@@ -318,6 +318,16 @@ test(set_to_the_same_values_keeps_the_generation, [setup(fresh), cleanup(kb_clos
     frame_put(a1, colour, red),
     frames_generation(G1).
 
+test(slot_values_of_a_missing_slot, [setup(fresh), cleanup(kb_close), [V1, V2] == [[], [red]]]) :-
+    frame_define(apple, [object], [colour]),
+    frame_new(apple, a1, [colour=red]),
+    frame_slot_values(a1, taste, V1),
+    frame_slot_values(a1, colour, V2),
+    catch(frame_values(a1, taste, _), error(existence_error(slot, taste), _), true).
+
+test(slot_values_of_a_missing_frame, [setup(fresh), cleanup(kb_close), error(existence_error(frame, nope))]) :-
+    frame_slot_values(nope, colour, _).
+
 test(put_of_unbound_value, [setup(fresh), cleanup(kb_close), error(instantiation_error)]) :-
     frame_define(apple, [object], [colour]),
     frame_new(apple, a1, [colour=red]),

@@ -236,7 +236,7 @@ same_name(G, I) :-
 %   does not have.
 
 slot_values(F, S, Vs) :-
-    catch(frame_values(F, S, Vs), error(existence_error(slot, _), _), Vs = []).
+    frame_slot_values(F, S, Vs).
 
 		 /*******************************
 		 *            PATHS             *
