@@ -178,16 +178,12 @@ frames_computed_new(F) :-
 %   frames (matching.pl's memo) can be kept while it stays the same.
 
 frames_generation(G) :-
-    (   nb_current(frames_generation, G0) -> true ; G0 = 0 ),
-    journal_watch_generation(frames, G1),   % all facts reset or replayed
-    G is G0 + G1.
+    journal_watch_generation(frames_changes, G).
 
-:- initialization(journal_watch(frames, [])).
+:- initialization(journal_watch(frames_changes, [])).
 
 frames_changed :-
-    (   nb_current(frames_generation, G0) -> true ; G0 = 0 ),
-    G is G0 + 1,
-    nb_setval(frames_generation, G).
+    journal_watch_touch(frames_changes).
 
 must_be_stored(F) :-
     (   frame_(F, _)

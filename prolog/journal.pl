@@ -11,7 +11,8 @@
             journal_reset/0,
             journal_generation/1,       % -Generation
             journal_generation/2,       % +Module:Name/Arity, -Generation
-            journal_watch/2,            % +Watch, +PIs
+            journal_watch/2,            % +Watch, +Sources
+            journal_watch_touch/1,      % +Watch
             journal_watch_generation/2  % +Watch, -Generation
           ]).
 :- use_module(library(error)).
@@ -62,8 +63,8 @@ transaction is synced before it returns.
 :- dynamic
     persistent_/2,                  % Module, Name/Arity
     generation_key_/4,              % Module, Name, Arity, global variable of its generation
-    watch_/4,                       % Module, Name, Arity, global variable of a watch
-    watch_key_/2,                   % Watch, its global variable
+    watch_/2,                       % Source (Module:Name/Arity or watch(W)), Watch
+    watch_key_/1,                   % Watch (also its global variable)
     state_/4,                       % Directory, Stream, Sync, JournalId
     size_/3,                        % Transactions, JournalBytes0, SnapshotBytes
     base_/2,                        % Hash, Module:Fact loaded at open, never written
@@ -269,40 +270,68 @@ journal_generation(M:Name/Arity, G) :-
     (   nb_current(journal_generation_all, G1) -> true ; G1 = 0 ),
     G is max(G0, G1).
 
-%!  journal_watch(+Watch, +PIs) is det.
+%!  journal_watch(+Watch, +Sources) is det.
 %
-%   Watch the persistent predicates PIs (Module:Name/Arity) as one:
-%   journal_watch_generation/2 then changes whenever a fact of any of them
-%   changes.  One number to compare is cheaper than one a predicate for
-%   a cache checked at every call.
+%   Watch the Sources as one: journal_watch_generation/2 then changes
+%   whenever a fact of any persistent predicate in Sources (Module:Name/Arity)
+%   changes, or a watch in Sources (watch(Other)) changes, or every fact
+%   may have (a reset, a replay).  One number to compare is cheaper than
+%   one a predicate, for a cache checked at every call.  Watch is an atom
+%   that also names the global variable (nb_setval/2) holding the number.
+%
+%   @error existence_error(persistent_predicate, PI) for a source that is
+%   no persistent predicate, existence_error(journal_watch, W) for an
+%   unknown watch.
 
-journal_watch(W, PIs) :-
+journal_watch(W, Sources) :-
     must_be(atom, W),
-    must_be(list, PIs),
-    (   watch_key_(W, K)
+    must_be(list, Sources),
+    (   watch_key_(W)
     ->  true
-    ;   atom_concat('journal_watch:', W, K),
-        assertz(watch_key_(W, K)),
+    ;   assertz(watch_key_(W)),
         journal_generation(G),
-        nb_setval(K, G)
+        nb_setval(W, G)
     ),
-    forall(member(M:Name/Arity, PIs),
-           (   generation_key_(M, Name, Arity, _)
-           ->  (   watch_(M, Name, Arity, K) -> true ; assertz(watch_(M, Name, Arity, K)) )
-           ;   existence_error(persistent_predicate, M:Name/Arity)
-           )).
+    forall(member(Source, Sources), watch_source(Source, W)).
+
+watch_source(watch(W0), W) :- !,
+    (   watch_key_(W0)
+    ->  ( watch_(watch(W0), W) -> true ; assertz(watch_(watch(W0), W)) )
+    ;   existence_error(journal_watch, W0)
+    ).
+watch_source(M:Name/Arity, W) :-
+    (   generation_key_(M, Name, Arity, _)
+    ->  ( watch_(M:Name/Arity, W) -> true ; assertz(watch_(M:Name/Arity, W)) )
+    ;   existence_error(persistent_predicate, M:Name/Arity)
+    ).
+
+%!  journal_watch_touch(+Watch) is det.
+%
+%   Change the number of Watch and of every watch that includes it: for
+%   a change the journal does not see (what a module computes from its
+%   facts changed meaning).
+
+journal_watch_touch(W) :-
+    (   watch_key_(W)
+    ->  next_generation(G),
+        touch(W, G)
+    ;   existence_error(journal_watch, W)
+    ).
+
+touch(W, G) :-
+    nb_setval(W, G),
+    forall(watch_(watch(W), W1), touch(W1, G)).
 
 %!  journal_watch_generation(+Watch, -Generation) is det.
 %
-%   A number that changes whenever a fact of a predicate of Watch
-%   (journal_watch/2) changes in this process, or all may have (a reset,
-%   a replay).  A watch of no predicates changes only then.
-%
-%   @error existence_error(journal_watch, Watch) if it was never declared.
+%   The number of Watch (journal_watch/2): it changes whenever what Watch
+%   watches changes.
 
 journal_watch_generation(W, G) :-
-    (   watch_key_(W, K)
-    ->  (   nb_current(K, G0) -> G = G0 ; G = 0 )
+    (   nb_current(W, G0)
+    ->  G = G0
+    ;   watch_key_(W)
+    ->  G = 0
     ;   existence_error(journal_watch, W)
     ).
 
@@ -310,7 +339,7 @@ journal_watch_generation(W, G) :-
 changed :-
     next_generation(G),
     nb_setval(journal_generation_all, G),
-    forall(watch_key_(_, K), nb_setval(K, G)).
+    forall(watch_key_(W), nb_setval(W, G)).
 
 % changed(+Module:Head): a fact of Head's predicate changed.
 changed(M:H) :-
@@ -318,7 +347,7 @@ changed(M:H) :-
     functor(H, Name, Arity),
     generation_key_(M, Name, Arity, K),
     nb_setval(K, G),
-    forall(watch_(M, Name, Arity, WK), nb_setval(WK, G)).
+    forall(watch_(M:Name/Arity, W), touch(W, G)).
 
 next_generation(G) :-
     journal_generation(G0),

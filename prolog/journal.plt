@@ -218,6 +218,21 @@ test(generation_of_one_predicate, [setup(journal_reset), [G1, G3] == [G0, G2]]) 
     journal_assert(user:jt_other(x)),
     journal_generation(user:jt_fact/2, G3).
 
+test(watch_of_a_watch, [setup(journal_reset)]) :-
+    journal_watch(jt_inner, []),
+    journal_watch(jt_outer, [watch(jt_inner)]),
+    journal_watch_generation(jt_outer, A0),
+    journal_watch_touch(jt_inner),
+    journal_watch_generation(jt_outer, A1),
+    assertion(A1 > A0),
+    journal_watch_generation(jt_inner, B0),
+    journal_watch_touch(jt_outer),              % the outer one does not touch the inner
+    journal_watch_generation(jt_inner, B1),
+    assertion(B1 == B0).
+
+test(watch_of_unknown_watch, [error(existence_error(journal_watch, jt_nope))]) :-
+    journal_watch(jt_other_watch, [watch(jt_nope)]).
+
 test(generation_of_unknown_predicate, [error(existence_error(persistent_predicate, user:nope/0))]) :-
     journal_generation(user:nope/0, _).
 

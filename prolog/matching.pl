@@ -127,12 +127,13 @@ own_policy(F) :-
 
 frames_match(G, I, Concl, Path) :-
     memo_valid,
-    (   memo_(G, I, Concl0, Path0)
+    term_hash(G-I, H),
+    (   memo_(H, G, I, Concl0, Path0)
     ->  Concl = Concl0, Path = Path0
     ;   policy_of(G, P),
         policy_call(P, G, I, Concl, Rule),
         rdr_path(P, Rule, Path),
-        memo_add(memo_(G, I, Concl, Path))
+        memo_add(memo_(H, G, I, Concl, Path))
     ).
 
 % Matching is a function of the frames, the policies and the class
@@ -140,22 +141,25 @@ frames_match(G, I, Concl, Path) :-
 % clauses of a policy, which test a condition again in each clause that
 % needs it, the candidates of one recall, which share nested frames, and
 % the recalls of events that share their action frames (events.pl) do not
-% match the same pair twice.  A new frame (an event and its action) changes
+% match the same pair twice, nor a recall's candidates read the same path
+% of the event again.  A new frame (an event and its action) changes
 % none of them (frames_generation/1).  At most 200,000 results are kept;
 % then the memo starts again.
-:- dynamic memo_/4, memo_slot_/4.
+% (keyed by a hash of the pair first: most facts share their frames)
+:- dynamic memo_/5, memo_slot_/5, memo_path_/3.
 
 memo_valid :-
-    frames_generation(F),
-    journal_watch_generation(matching, W),
-    G is F + W,                     % both only grow: the sum changes when either does
+    journal_watch_generation(matching_changes, G),
     cache_valid(matching_memo, G, memo_clear).
 
-:- initialization(journal_watch(matching, [rdr:rule_/5, world:subclass_/2, world:object_/2])).
+:- initialization(journal_watch(matching_changes,
+                                [ watch(frames_changes), rdr:rule_/5,
+                                  world:subclass_/2, world:object_/2 ])).
 
 memo_clear :-
-    retractall(memo_(_, _, _, _)),
-    retractall(memo_slot_(_, _, _, _)).
+    retractall(memo_(_, _, _, _, _)),
+    retractall(memo_slot_(_, _, _, _, _)),
+    retractall(memo_path_(_, _, _)).
 
 memo_add(Fact) :-
     cache_add(matching_memo, 200000, memo_clear, Fact).
@@ -174,11 +178,12 @@ condition_holds(_, _, true).
 % tests its ancestors' conditions again.
 memo_condition(G, I, C) :-
     memo_valid,
-    (   memo_slot_(G, I, C, R)
+    term_hash(G-I-C, H),
+    (   memo_slot_(H, G, I, C, R)
     ->  R == true
     ;   condition(C, G, I)
-    ->  memo_add(memo_slot_(G, I, C, true))
-    ;   memo_add(memo_slot_(G, I, C, false)),
+    ->  memo_add(memo_slot_(H, G, I, C, true))
+    ;   memo_add(memo_slot_(H, G, I, C, false)),
         fail
     ).
 
@@ -248,9 +253,14 @@ slot_values(F, S, Vs) :-
 %   sorted; [] when Frame has nothing there.
 
 path_values(F, Path, Vs) :-
-    path_steps(Path, Steps),
-    findall(V, steps_value(Steps, F, V), Vs0),
-    sort(Vs0, Vs).
+    memo_valid,
+    (   memo_path_(F, Path, Vs0)
+    ->  Vs = Vs0
+    ;   path_steps(Path, Steps),
+        findall(V, steps_value(Steps, F, V), Vs1),
+        sort(Vs1, Vs),
+        memo_add(memo_path_(F, Path, Vs))
+    ).
 
 path_steps(Path, Steps) :-
     path_steps(Path, [], Steps).
