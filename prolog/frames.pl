@@ -171,11 +171,13 @@ frames_computed_new(F) :-
 %
 %   A number that changes whenever a stored frame that existed changes (a
 %   value put, set or removed, a parent added, a frame deleted or a
-%   generic defined) or the caches are reset (frames_cache_reset/0).
-%   or every persistent fact may have changed (a journal reset or
-%   replayed).  Making a new instance frame does not change it: no
-%   frame's values, parents or matches change with it.  What is computed from existing
-%   frames (matching.pl's memo) can be kept while it stays the same.
+%   generic defined), the caches are reset (frames_cache_reset/0), or
+%   every persistent fact may have changed (a journal reset or replayed):
+%   the journal watch `frames_changes` (journal_watch/2), which other
+%   watches may include.  Making a new instance frame does not change it:
+%   no frame's values, parents or matches change with it.  What is
+%   computed from existing frames (matching.pl's memo) can be kept while
+%   it stays the same.
 
 frames_generation(G) :-
     journal_watch_generation(frames_changes, G).

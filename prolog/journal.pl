@@ -10,7 +10,6 @@
             journal_compact/0,
             journal_reset/0,
             journal_generation/1,       % -Generation
-            journal_generation/2,       % +Module:Name/Arity, -Generation
             journal_watch/2,            % +Watch, +Sources
             journal_watch_touch/1,      % +Watch
             journal_watch_generation/2  % +Watch, -Generation
@@ -62,7 +61,6 @@ transaction is synced before it returns.
 
 :- dynamic
     persistent_/2,                  % Module, Name/Arity
-    generation_key_/4,              % Module, Name, Arity, global variable of its generation
     watch_/2,                       % Source (Module:Name/Arity or watch(W)), Watch
     watch_key_/1,                   % Watch (also its global variable)
     state_/4,                       % Directory, Stream, Sync, JournalId
@@ -90,9 +88,7 @@ declare_persistent(M:Name/Arity) :-
     (   persistent_(M, Name/Arity)
     ->  true
     ;   dynamic(M:Name/Arity),
-        assertz(persistent_(M, Name/Arity)),
-        format(atom(K), 'journal_generation:~w:~w/~w', [M, Name, Arity]),
-        assertz(generation_key_(M, Name, Arity, K))
+        assertz(persistent_(M, Name/Arity))
     ).
 declare_persistent(PI) :-
     type_error(qualified_predicate_indicator, PI).
@@ -254,22 +250,6 @@ note_retracted(M:T) :-
 journal_generation(G) :-
     (   nb_current(journal_generation, G0) -> G = G0 ; G = 0 ).
 
-%!  journal_generation(+PI, -Generation) is det.
-%
-%   A number that changes whenever a fact of the persistent predicate PI
-%   (Module:Name/Arity) changes in this process: what depends on that
-%   predicate only can be cached for longer than journal_generation/1
-%   allows.
-
-journal_generation(M:Name/Arity, G) :-
-    (   generation_key_(M, Name, Arity, K)
-    ->  true
-    ;   existence_error(persistent_predicate, M:Name/Arity)
-    ),
-    (   nb_current(K, G0) -> true ; G0 = 0 ),
-    (   nb_current(journal_generation_all, G1) -> true ; G1 = 0 ),
-    G is max(G0, G1).
-
 %!  journal_watch(+Watch, +Sources) is det.
 %
 %   Watch the Sources as one: journal_watch_generation/2 then changes
@@ -300,7 +280,7 @@ watch_source(watch(W0), W) :- !,
     ;   existence_error(journal_watch, W0)
     ).
 watch_source(M:Name/Arity, W) :-
-    (   generation_key_(M, Name, Arity, _)
+    (   persistent_(M, Name/Arity)
     ->  ( watch_(M:Name/Arity, W) -> true ; assertz(watch_(M:Name/Arity, W)) )
     ;   existence_error(persistent_predicate, M:Name/Arity)
     ).
@@ -338,15 +318,12 @@ journal_watch_generation(W, G) :-
 % changed: any persistent fact may have changed (a reset, a replay).
 changed :-
     next_generation(G),
-    nb_setval(journal_generation_all, G),
     forall(watch_key_(W), nb_setval(W, G)).
 
 % changed(+Module:Head): a fact of Head's predicate changed.
 changed(M:H) :-
     next_generation(G),
     functor(H, Name, Arity),
-    generation_key_(M, Name, Arity, K),
-    nb_setval(K, G),
     forall(watch_(M:Name/Arity, W), touch(W, G)).
 
 next_generation(G) :-

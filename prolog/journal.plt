@@ -206,17 +206,18 @@ test(bad_sync_option, [setup(journal_reset), error(domain_error(oneof(_), someti
     new_dir(D),
     journal_open(D, [sync(sometimes)]).
 
-test(generation_of_one_predicate, [setup(journal_reset), [G1, G3] == [G0, G2]]) :-
+test(watch_of_one_predicate, [setup(journal_reset)]) :-
     journal_watch(jt_watch, [user:jt_fact/2]),
-    journal_generation(user:jt_other/1, G0),
     journal_watch_generation(jt_watch, W0),
-    journal_assert(user:jt_fact(a, 1)),
-    journal_generation(user:jt_other/1, G1),
-    journal_watch_generation(jt_watch, W1),
-    assertion(W1 > W0),
-    journal_generation(user:jt_fact/2, G2),
     journal_assert(user:jt_other(x)),
-    journal_generation(user:jt_fact/2, G3).
+    journal_watch_generation(jt_watch, W1),
+    assertion(W1 == W0),
+    journal_assert(user:jt_fact(a, 1)),
+    journal_watch_generation(jt_watch, W2),
+    assertion(W2 > W1),
+    journal_reset,
+    journal_watch_generation(jt_watch, W3),
+    assertion(W3 > W2).
 
 test(watch_of_a_watch, [setup(journal_reset)]) :-
     journal_watch(jt_inner, []),
@@ -233,7 +234,7 @@ test(watch_of_a_watch, [setup(journal_reset)]) :-
 test(watch_of_unknown_watch, [error(existence_error(journal_watch, jt_nope))]) :-
     journal_watch(jt_other_watch, [watch(jt_nope)]).
 
-test(generation_of_unknown_predicate, [error(existence_error(persistent_predicate, user:nope/0))]) :-
-    journal_generation(user:nope/0, _).
+test(watch_of_unknown_predicate, [error(existence_error(persistent_predicate, user:nope/0))]) :-
+    journal_watch(jt_watch, [user:nope/0]).
 
 :- end_tests(journal).
