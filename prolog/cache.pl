@@ -16,8 +16,8 @@ starts the cache again when it holds Limit facts, so that a long-running
 process never holds more than a bound.
 
 The facts are the owner's: asserted in its module, and, inside a
-transaction, undone with it, so that a cache always describes the facts
-it was computed from.
+transaction, undone with it, as is the generation they were made at, so
+that a cache always describes the facts it was computed from.
 
 ```
 memo_valid :- frames_generation(G), cache_valid(my_memo, G, memo_clear).
@@ -29,17 +29,26 @@ memo_add(F) :- cache_add(my_memo, 100000, memo_clear, F).
     cache_valid(+, +, 0),
     cache_add(+, +, 0, :).
 
+% The generation a cache's facts were made at is a fact too, so that a
+% transaction that fails undoes a clear and its new generation together
+% (a global variable would keep the new generation over the old facts).
+% The count of facts is a global variable: after a rollback it may be
+% off by what the transaction added, which only moves the bound.
+:- dynamic generation_/2.           % Cache, Generation
+
 %!  cache_valid(+Cache, +Generation, :Clear) is det.
 %
 %   Cache holds facts made at Generation: if it was made at another one,
 %   call Clear (which removes its facts) and note Generation.
 
 cache_valid(Cache, Gen, Clear) :-
-    (   nb_current(Cache, c(Gen0, _)), Gen0 == Gen
+    (   generation_(Cache, Gen0), Gen0 == Gen
     ->  true
     ;   must_be(atom, Cache),
         call(Clear),
-        nb_setval(Cache, c(Gen, 0))
+        retractall(generation_(Cache, _)),
+        assertz(generation_(Cache, Gen)),
+        nb_setval(Cache, 0)
     ).
 
 %!  cache_add(+Cache, +Limit, :Clear, :Fact) is det.
@@ -48,10 +57,10 @@ cache_valid(Cache, Gen, Clear) :-
 %   first.
 
 cache_add(Cache, Limit, Clear, Fact) :-
-    (   nb_current(Cache, c(Gen, N0)) -> true ; Gen = none, N0 = 0 ),
+    (   nb_current(Cache, N0) -> true ; N0 = 0 ),
     (   N0 >= Limit
     ->  call(Clear), N = 1
     ;   N is N0 + 1
     ),
-    nb_setval(Cache, c(Gen, N)),
+    nb_setval(Cache, N),
     assertz(Fact).

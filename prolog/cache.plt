@@ -10,7 +10,7 @@ ct_facts(Fs) :- findall(X, ct_fact(X), Fs).
 % the facts are asserted in the module that calls cache_add/4: this file's
 ct_add(Limit, X) :- cache_add(ct_cache, Limit, ct_clear, ct_fact(X)).
 
-ct_fresh :- ct_clear, nb_setval(ct_cache, c(none, 0)).
+ct_fresh :- ct_clear, cache_valid(ct_cache, none, ct_clear).
 
 :- begin_tests(cache, [cleanup(ct_clear)]).
 
@@ -34,6 +34,15 @@ test(starts_again_at_the_limit, [setup(ct_fresh), Fs == [c]]) :-
     ct_add(2, a),
     ct_add(2, b),
     ct_add(2, c),
+    ct_facts(Fs).
+
+% a clear undone by a failed transaction takes its generation with it
+test(rolled_back_clear_keeps_the_old_generation, [setup(ct_fresh), Fs == [a, b]]) :-
+    cache_valid(ct_cache, 1, ct_clear),
+    ct_add(10, a),
+    catch(transaction(( cache_valid(ct_cache, 2, ct_clear), throw(undo) )), undo, true),
+    cache_valid(ct_cache, 1, ct_clear),     % the facts are those of 1: kept
+    ct_add(10, b),
     ct_facts(Fs).
 
 test(cache_name_must_be_an_atom, [error(type_error(atom, "c"))]) :-

@@ -28,7 +28,8 @@
             frames_reset/0,
             frames_cache_reset/0,
             frames_generation/1,        % -Generation
-            frames_computed_new/1       % +Frame
+            frames_computed_new/1,      % +Frame
+            frames_volatile_reads/1     % -Count
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
@@ -174,8 +175,10 @@ frames_computed_new(F) :-
 %   generic defined), the caches are reset (frames_cache_reset/0), or
 %   every persistent fact may have changed (a journal reset or replayed):
 %   the journal watch `frames_changes` (journal_watch/2), which other
-%   watches may include.  Making a new instance frame does not change it:
-%   no frame's values, parents or matches change with it.  What is
+%   watches may include.  Making a new instance frame does not change it
+%   (unless its name is a stored value, or it is a subclass made by
+%   frame_subclass/3): no frame's values, parents or matches change with
+%   it.  What is
 %   computed from existing frames (matching.pl's memo) can be kept while
 %   it stays the same.
 
@@ -349,7 +352,11 @@ new_instance(Generic, Name, SlotValues) :-
     (   var(Name)
     ->  instance_name(Generic, Name)
     ;   must_be(atom, Name),
-        not_existing(Name)
+        not_existing(Name),
+        (   value_(_, _, Name)
+        ->  frames_changed          % a name that was a value is now a frame
+        ;   true
+        )
     ),
     journal_assert(frames:frame_(Name, instance)),
     journal_assert(frames:isa_(Name, Generic)),
@@ -784,9 +791,24 @@ cached_values(Frame, Slot, Cached) :-
 resolve_and_cache(Frame, Slot, Facets, Values) :-
     resolve(Frame, Slot, Facets, Values, Source),
     (   Source == if_needed
-    ->  true
+    ->  volatile_read
     ;   cache_add(values_cache_(Frame, Slot, values(Values)))
     ).
+
+%!  frames_volatile_reads(-Count) is det.
+%
+%   How many reads of slot values (in this thread) an if_needed procedure
+%   answered: such values may change with facts no generation covers, so
+%   what is computed from them must not be cached.  A caller compares the
+%   count before and after a computation.
+
+frames_volatile_reads(N) :-
+    (   nb_current(frames_volatile_reads, N0) -> N = N0 ; N = 0 ).
+
+volatile_read :-
+    frames_volatile_reads(N0),
+    N is N0 + 1,
+    nb_setval(frames_volatile_reads, N).
 
 resolve(Frame, Slot, Facets, Values, Source) :-
     (   own_values(Frame, Slot, Vs), Vs \== []
@@ -897,6 +919,7 @@ frame_subclass(Instance, Name, Generic) :-
     ;   must_be(atom, Name),
         Base = Name
     ),
+    frames_changed,                 % its name may be one a value had
     journal_transaction(subclass(Instance, Base, Generic, [])).
 
 % Path: the Instance-Generic pairs above this frame.  A frame met again on

@@ -297,6 +297,16 @@ test(cached_values_roll_back_with_a_transaction, [setup(fresh), cleanup(kb_close
                                 throw(undo(Vs)) )), undo(V1), true),
     frame_values(a1, colour, V2).
 
+% a write, then a call that fails in its own transaction after reading:
+% the cache must not go back to the values before the write
+test(cached_values_after_a_failed_call, [setup(fresh), cleanup(kb_close), V == [green]]) :-
+    frame_define(apple, [object], [colour, n-[type(integer)]]),
+    frame_new(apple, a1, [colour=red]),
+    frame_values(a1, colour, _),
+    frame_put(a1, colour, green),
+    catch(frame_put(a1, n, notanint), error(type_error(_, _), _), true),
+    frame_values(a1, colour, V).
+
 test(new_instance_keeps_the_generation, [setup(fresh), cleanup(kb_close), G1 == G0]) :-
     frame_define(apple, [object], [colour]),
     frames_generation(G0),

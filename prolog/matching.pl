@@ -130,10 +130,11 @@ frames_match(G, I, Concl, Path) :-
     term_hash(G-I, H),
     (   memo_(H, G, I, Concl0, Path0)
     ->  Concl = Concl0, Path = Path0
-    ;   policy_of(G, P),
+    ;   frames_volatile_reads(V0),
+        policy_of(G, P),
         policy_call(P, G, I, Concl, Rule),
         rdr_path(P, Rule, Path),
-        memo_add(memo_(H, G, I, Concl, Path))
+        memo_add(V0, memo_(H, G, I, Concl, Path))
     ).
 
 % Matching is a function of the frames, the policies and the class
@@ -143,8 +144,9 @@ frames_match(G, I, Concl, Path) :-
 % the recalls of events that share their action frames (events.pl) do not
 % match the same pair twice, nor a recall's candidates read the same path
 % of the event again.  A new frame (an event and its action) changes
-% none of them (frames_generation/1).  At most 200,000 results are kept;
-% then the memo starts again.
+% none of them (frames_generation/1).  A result computed from a value an
+% if_needed procedure gave is not kept (frames_volatile_reads/1).  At most
+% 200,000 results are kept; then the memo starts again.
 % (keyed by a hash of the pair first: most facts share their frames)
 :- dynamic memo_/5, memo_slot_/5, memo_path_/3.
 
@@ -161,8 +163,13 @@ memo_clear :-
     retractall(memo_slot_(_, _, _, _, _)),
     retractall(memo_path_(_, _, _)).
 
-memo_add(Fact) :-
-    cache_add(matching_memo, 200000, memo_clear, Fact).
+% memo_add(+VolatileReads0, +Fact): keep Fact unless a value it was
+% computed from came from an if_needed procedure (frames_volatile_reads/1)
+memo_add(V0, Fact) :-
+    (   frames_volatile_reads(V0)
+    ->  cache_add(matching_memo, 200000, memo_clear, Fact)
+    ;   true
+    ).
 
 %!  condition_holds(+Generic, +Instance, +Condition) is semidet.
 %
@@ -181,10 +188,12 @@ memo_condition(G, I, C) :-
     term_hash(G-I-C, H),
     (   memo_slot_(H, G, I, C, R)
     ->  R == true
-    ;   condition(C, G, I)
-    ->  memo_add(memo_slot_(H, G, I, C, true))
-    ;   memo_add(memo_slot_(H, G, I, C, false)),
-        fail
+    ;   frames_volatile_reads(V0),
+        (   condition(C, G, I)
+        ->  memo_add(V0, memo_slot_(H, G, I, C, true))
+        ;   memo_add(V0, memo_slot_(H, G, I, C, false)),
+            fail
+        )
     ).
 
 condition(match(S), G, I) :- slot_match(G, I, S).
@@ -256,10 +265,11 @@ path_values(F, Path, Vs) :-
     memo_valid,
     (   memo_path_(F, Path, Vs0)
     ->  Vs = Vs0
-    ;   path_steps(Path, Steps),
+    ;   frames_volatile_reads(V0),
+        path_steps(Path, Steps),
         findall(V, steps_value(Steps, F, V), Vs1),
         sort(Vs1, Vs),
-        memo_add(memo_path_(F, Path, Vs))
+        memo_add(V0, memo_path_(F, Path, Vs))
     ).
 
 path_steps(Path, Steps) :-

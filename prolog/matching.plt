@@ -291,4 +291,39 @@ test(condition_holds_for_each_kind_of_condition, [setup(fresh), cleanup(kb_close
     \+ condition_holds(E1, E1, differs(end_location/room_name)),
     condition_holds(E1, E2, true).
 
+% The memo of matching.pl follows what would be computed again.
+
+% a value that becomes the name of a frame
+test(memo_after_a_value_becomes_a_frame, [setup(kb_open_memory([])), cleanup(kb_close),
+                                          [V1, V2, W] == [[jack], [], [tag]]]) :-
+    frame_define(box, [], [label, owner]),
+    frame_new(box, b1, [owner=jack]),
+    path_values(b1, owner, V1),
+    path_values(b1, owner/label, _),
+    frame_new(box, jack, [label=tag]),
+    path_values(b1, owner, V2),
+    path_values(b1, owner/label, W).
+
+test(memo_after_a_subclass_takes_a_value_name, [setup(kb_open_memory([])), cleanup(kb_close),
+                                                [V1, V2] == [[crate], []]]) :-
+    frame_define(box, [], [label, kind]),
+    frame_new(box, b1, [kind=crate]),
+    frame_new(box, b2, [kind=crate]),
+    path_values(b1, kind, V1),
+    frame_subclass(b2, crate, _),
+    path_values(b1, kind, V2).
+
+% values an if_needed procedure gives are read afresh
+:- dynamic mt_weight/1.
+mt_weight_of(_, W) :- mt_weight(W).
+
+test(memo_of_if_needed_values, [setup(kb_open_memory([])), cleanup((retractall(mt_weight(_)), kb_close)),
+                                [V1, V2] == [[3], [4]]]) :-
+    frame_define(parcel, [], [weight-[if_needed(mt_weight_of)]]),
+    frame_new(parcel, p1, []),
+    retractall(mt_weight(_)), assertz(mt_weight(3)),
+    path_values(p1, weight, V1),
+    retractall(mt_weight(_)), assertz(mt_weight(4)),
+    path_values(p1, weight, V2).
+
 :- end_tests(matching).
