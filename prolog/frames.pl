@@ -178,9 +178,8 @@ frames_computed_new(F) :-
 %   watches may include.  Making a new instance frame does not change it
 %   (unless its name is a stored value, or it is a subclass made by
 %   frame_subclass/3): no frame's values, parents or matches change with
-%   it.  What is
-%   computed from existing frames (matching.pl's memo) can be kept while
-%   it stays the same.
+%   it.  What is computed from existing frames (matching.pl's memo) can
+%   be kept while it stays the same.
 
 frames_generation(G) :-
     journal_watch_generation(frames_changes, G).
