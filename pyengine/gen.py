@@ -279,15 +279,19 @@ class _Reader:
         return left
 
     def args(self) -> list[Value]:
+        return self.items(")", "',' or ')'")[0]
+
+    def items(self, closers: str, expected: str) -> tuple[list[Value], str]:
+        """Comma-separated arguments up to one of ``closers``: the terms and the closer."""
         out = [self.term(999)]
         while True:
             t = self.next()
             if t.kind == "punct" and t.text == ",":
                 out.append(self.term(999))
-            elif t.kind == "punct" and t.text == ")":
-                return out
+            elif t.kind == "punct" and t.text in closers:
+                return out, t.text
             else:
-                raise ParseError(f"expected ',' or ')' at offset {t.start}")
+                raise ParseError(f"expected {expected} at offset {t.start}")
 
     def primary(self, max_prec: int) -> tuple[Value, int]:
         t = self.next()
@@ -309,21 +313,14 @@ class _Reader:
             if n is not None and n.kind == "punct" and n.text == "]":
                 self.i += 1
                 return "[]", 0
-            items = [self.term(999)]
-            while True:
-                s = self.next()
-                if s.kind == "punct" and s.text == ",":
-                    items.append(self.term(999))
-                elif s.kind == "punct" and s.text == "]":
-                    return items, 0
-                elif s.kind == "punct" and s.text == "|":
-                    tail = self.term(999)
-                    self.expect("]")
-                    if tail == "[]":
-                        return items, 0
-                    return Compound("'[|]'", (items, tail)), 0   # partial list, kept opaque
-                else:
-                    raise ParseError(f"expected ',', '|' or ']' at offset {s.start}")
+            items, closer = self.items("]|", "',', '|' or ']'")
+            if closer == "]":
+                return items, 0
+            tail = self.term(999)
+            self.expect("]")
+            if tail == "[]":
+                return items, 0
+            return Compound("'[|]'", (items, tail)), 0   # partial list, kept opaque
         if t.kind == "punct" and t.text == "{":
             v = self.term(1200)
             self.expect("}")
