@@ -14,6 +14,7 @@
 :- use_module(episodic).
 :- use_module(policies, [policies_reset/0]).
 :- use_module(induction, [induction_reset/0]).
+:- use_module(recall, [event_types_reindex/0]).
 
 /** <module> Opening and closing a knowledge base
 
@@ -32,7 +33,8 @@ knowledge base is open in a Prolog process at a time.
 %
 %   Open the knowledge base kept in Directory (created if missing): load
 %   the core ontology and those named in Options, then the facts of the
-%   journal.  Options:
+%   journal, and bring the type index of a memory an earlier version
+%   wrote up to date (event_types_reindex/0).  Options:
 %
 %     - ontology(+Files): further ontology files, loaded in order;
 %     - sync(+How): see journal_open/2.
@@ -43,7 +45,8 @@ kb_open(Dir, Options) :-
     must_be(atom, Dir),
     load_ontologies(Options),
     catch(journal_open(Dir, Options), E, ( frames_reset, throw(E) )),
-    derived_reset.          % the journal changed facts behind their backs
+    derived_reset,          % the journal changed facts behind their backs
+    event_types_reindex.    % the index of a memory an earlier version wrote
 
 %!  kb_open_memory(+Options) is det.
 %

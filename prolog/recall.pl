@@ -6,6 +6,7 @@
             event_type_seen/1,          % +Type
             event_type_index/1,         % +Type
             event_type_remove/1,        % +Type
+            event_types_reindex/0,
             type_likeness/3             % +Type, +Event, -Shared
           ]).
 :- use_module(library(error)).
@@ -24,7 +25,7 @@
 An event type is a generic frame with a recall policy, and a count of the
 labelled occurrences that made it.  Recall is two-phase: a shallow indexed
 query finds the types that share an effect with the event (by predicate
-name, arity, sign and the class of the first argument), then their
+name, arity, sign and the classes of the first two arguments), then their
 policies are evaluated, the semantic collection (types seen more than
 once) first, then the episodic one.
 
@@ -109,6 +110,21 @@ event_type_remove(T) :-
         ( forall(type_(T, G, N, S), journal_retract(recall:type_(T, G, N, S))),
           forall(index_(K, T), journal_retract(recall:index_(K, T))) )).
 
+%!  event_types_reindex is det.
+%
+%   Index again every type that has an index entry of another form than
+%   event_keys/2 makes (a memory written by an earlier version, whose
+%   keys named the first argument's class only), in one transaction.
+%   Nothing is written when every entry is current.
+
+event_types_reindex :-
+    findall(T, ( index_(K, T), \+ K = key(_, _, _, _, _) ), Ts0),
+    sort(Ts0, Ts),
+    (   Ts == []
+    ->  true
+    ;   journal_transaction(forall(member(T, Ts), event_type_index(T)))
+    ).
+
 		 /*******************************
 		 *            RECALL            *
 		 *******************************/
@@ -178,28 +194,44 @@ type_likeness(T, E, Shared) :-
                   Shared).
 
 % The shallow query's keys: the effects of the action, by name, arity,
-% sign and the class of their first argument.  A type is indexed under its
-% own classes; an event is looked up under its classes and all their
-% ancestors, so that a type generalised to fruit is found for an apple.
+% sign and the classes of their first two arguments (`none` for one that
+% is missing or not an object).  A type is indexed under its own classes;
+% an event is looked up under its classes and all their ancestors, so that
+% a type generalised to fruit is found for an apple.  The default policies
+% (4.4.1) match an effect only if every argument's class is at or below
+% the type's, so the key drops no type those policies could match.  The
+% second argument keeps a fall, whose effects include
+% not(on(orange, fruit_bowl)), from finding the types of picking an orange
+% up, not(on(orange, floor)).
 event_keys(E, Keys) :-
     findall(K, ( effect(E, P), predicate_key(P, K) ), Ks),
     sort(Ks, Keys).
 
 query_keys(E, Keys) :-
-    findall(key(N, Ar, Neg, C),
-            ( effect(E, P), predicate_key(P, key(N, Ar, Neg, C0)),
-              ( C = C0 ; C0 \== none, world_superclass(C0, C) ) ), Ks),
+    findall(key(N, Ar, Neg, C1, C2),
+            ( effect(E, P), predicate_key(P, key(N, Ar, Neg, C01, C02)),
+              class_or_above(C01, C1), class_or_above(C02, C2) ), Ks),
     sort(Ks, Keys).
+
+class_or_above(C0, C) :-
+    (   C = C0
+    ;   C0 \== none, world_superclass(C0, C)
+    ).
 
 effect(E, P) :-
     frame_get(E, action, A),
     frame_get(A, effects, P).
 
-predicate_key(P, key(N, Ar, Neg, Class)) :-
+predicate_key(P, key(N, Ar, Neg, C1, C2)) :-
     frame_values(P, name, [N]),
     frame_values(P, arity, [Ar]),
     (   slot_values(P, negated, [Neg]) -> true ; Neg = false ),
-    (   slot_values(P, arguments, [[A1|_]]), is_frame(A1), slot_values(A1, class, [Class0])
+    (   slot_values(P, arguments, [Args]), is_list(Args) -> true ; Args = [] ),
+    argument_class(Args, 1, C1),
+    argument_class(Args, 2, C2).
+
+argument_class(Args, K, Class) :-
+    (   nth1(K, Args, A), is_frame(A), slot_values(A, class, [Class0])
     ->  Class = Class0
     ;   Class = none
     ).

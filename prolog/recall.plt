@@ -14,6 +14,7 @@
 :- use_module(events).
 :- use_module(matching, [frames_match/4, path_values/3]).
 :- use_module(recall).
+:- use_module(journal, [journal_transaction/1, journal_assert/1, journal_retract/1]).
 :- use_module(episodic, [memory_train/2, memory_train/3]).
 
 background_clauses([
@@ -123,6 +124,38 @@ test(a_type_is_indexed_again_when_generalised, [setup(fresh), cleanup(kb_close)]
     falls(banana_1, '2026-03-04', '08', kitchen, E3),
     memory_recall(E3, Recall),
     recall_parts(Recall, E3, fruit_falls, [fruit_falls], _, _).
+
+% The fall's effects include not(on(apple_1, table)), which shares name,
+% arity, sign and first class with the picking up's not(on(apple_1,
+% floor)): the second argument's class keeps the picking up out.
+test(a_type_of_the_undoing_is_no_candidate, [setup(fresh), cleanup(kb_close)]) :-
+    ev('2026-03-02T08:40:00', kitchen, [on(apple_1, floor)], E1),
+    memory_train(E1, apple_falls),
+    ev('2026-03-02T08:50:00', kitchen, [not(on(apple_1, floor))], E2),
+    memory_train(E2, apple_picked_up),
+    obs('2026-03-03T07:00:00', kitchen, [on(apple_1, table)], none),
+    ev('2026-03-03T08:40:00', kitchen, [on(apple_1, floor)], E),
+    memory_recall(E, Recall),
+    recall_parts(Recall, E, apple_falls, Candidates, _, _),
+    Candidates == [apple_falls].
+
+% A memory written when the keys named the first argument's class only:
+% its entries are replaced, and the type is found again.
+test(old_index_entries_are_replaced, [setup(fresh), cleanup(kb_close)]) :-
+    fruit_falls,
+    findall(K, recall:index_(K, fruit_falls), Keys),
+    Keys = [_|_],
+    journal_transaction(
+        ( forall(member(K, Keys), journal_retract(recall:index_(K, fruit_falls))),
+          journal_assert(recall:index_(key(on, 2, false, fruit), fruit_falls)) )),
+    falls(apple_1, '2026-03-04', '15', hallway, E1),
+    memory_recall(E1, recall(E1, none, [], [], none)),
+    event_types_reindex,
+    findall(K, recall:index_(K, fruit_falls), Keys1),
+    msort(Keys1, Sorted), msort(Keys, Sorted),
+    falls(apple_1, '2026-03-05', '15', hallway, E2),
+    memory_recall(E2, Recall),
+    recall_parts(Recall, E2, fruit_falls, [fruit_falls], _, _).
 
 		 /*******************************
 		 *         COLLECTIONS          *
