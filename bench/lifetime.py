@@ -6,7 +6,9 @@ a memory is built in a temporary directory through the user path::
     m = Memory(dir); m.load_background(bg)
     ev = m.observe(time, region, atoms); if label: m.label(ev, type)
 
-and measured: the build time; ``Memory.observe`` end to end (with recall)
+and measured: the build time (the whole loop, and the part of it in the
+memory's own calls: opening it, loading the background, observe, label and
+closing it, without the generator and the events' description for Soar); ``Memory.observe`` end to end (with recall)
 for snapshots that made an event; the recall alone (Prolog CPU time of
 ``episodic:memory_recall/2`` on a sample of stored events); candidates per
 query; label (training) time by how many occurrences the type had before;
@@ -163,6 +165,8 @@ class Build:
     built: bool = False
     events_done: int = 0
     seconds: float = 0.0
+    # opening, loading the background and closing (with its compaction)
+    open_close: list[float] = field(default_factory=list)
     observe_event: list[float] = field(default_factory=list)
     observe_other: list[float] = field(default_factory=list)
     candidates: list[int] = field(default_factory=list)
@@ -184,8 +188,10 @@ def build(size: int, seed: int, mem_dir: Path, bg_path: Path, timeout: float,
     gen.write_background(bg_path, background)
     tracker = EventTracker(background)
     b = Build(size)
+    t0 = time.perf_counter()
     memory: Memory | None = Memory(mem_dir, sync=sync)
     memory.load_background(bg_path)
+    b.open_close.append(time.perf_counter() - t0)
     seen: Counter[str] = Counter()
     event = None
     record: EventRecord | None = None
@@ -234,13 +240,17 @@ def build(size: int, seed: int, mem_dir: Path, bg_path: Path, timeout: float,
             if time.perf_counter() - start > timeout:
                 log.warning("size %d: build stopped at the timeout (%.0f s) after %d events",
                             size, timeout, b.events_done)
-                b.seconds = time.perf_counter() - start
+                t0 = time.perf_counter()
                 memory.close()
+                b.open_close.append(time.perf_counter() - t0)
+                b.seconds = time.perf_counter() - start
                 memory = None
         if memory is not None:
-            b.seconds = time.perf_counter() - start
             b.built = b.events_done == size
+            t0 = time.perf_counter()
             memory.close()
+            b.open_close.append(time.perf_counter() - t0)
+            b.seconds = time.perf_counter() - start
     except BaseException:
         if memory is not None:
             memory.close()
@@ -472,9 +482,12 @@ def bench_size(size: int, seed: int, timeout_build: float, timeout_soar: float,
             "events": size, "built": b.built, "events_done": b.events_done,
             "build_s": round(b.seconds, 2),
             "build_ms_per_event": round(1000 * b.seconds / b.events_done, 3) if b.events_done else None,
-            # the part of the build spent in Memory.observe and Memory.label (the
-            # rest is the generator and the description of the events for Soar)
-            "build_in_memory_s": round(sum(b.observe_event) + sum(b.observe_other)
+            # the part of the build spent in the memory's calls: opening it,
+            # loading the background, Memory.observe, Memory.label, closing it
+            # (the rest is the generator and the description of the events
+            # for Soar)
+            "build_in_memory_s": round(sum(b.open_close) + sum(b.observe_event)
+                                       + sum(b.observe_other)
                                        + sum(sum(ts) for ts in b.label_times.values()), 2),
             "observe_with_recall_ms": summary(b.observe_event),
             "observe_no_event_ms": summary(b.observe_other),
