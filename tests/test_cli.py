@@ -68,3 +68,46 @@ def test_missing_ontology_file_is_one_line(tmp_path: Path) -> None:
 def test_bad_arguments_are_one_line() -> None:
     assert_one_line_error(run("frames", "shw"), "invalid choice")
     assert_one_line_error(run(), "required")
+
+
+def _imports(path: Path) -> set[str]:
+    """The pyengine modules a source file imports (relative imports resolved)."""
+    import ast
+
+    package = ".".join(path.relative_to(ROOT).with_suffix("").parts)
+    if path.name == "__init__.py":
+        package = package.rsplit(".", 1)[0] + ".__init__"
+    out: set[str] = set()
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.ImportFrom):
+            base = package.split(".")[: -node.level] if node.level else []
+            module = ".".join([*base, *(node.module.split(".") if node.module else [])])
+            out.add(module)
+            out.update(f"{module}.{a.name}" for a in node.names)
+        elif isinstance(node, ast.Import):
+            out.update(a.name for a in node.names)
+    return {m for m in out if m.startswith("pyengine")}
+
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def test_the_library_never_imports_the_command_line() -> None:
+    for path in sorted((ROOT / "pyengine").rglob("*.py")):
+        rel = path.relative_to(ROOT / "pyengine")
+        if rel.parts[0] == "cli" or rel.name == "__main__.py":
+            continue
+        assert not any(m == "pyengine.cli" or m.startswith("pyengine.cli.")
+                       for m in _imports(path)), rel
+
+
+def test_command_groups_import_only_the_shared_helpers() -> None:
+    groups = [p for p in sorted((ROOT / "pyengine" / "cli").glob("*.py"))
+              if p.stem not in ("__init__", "main", "common")]
+    assert {p.stem for p in groups} >= {"frames", "memory", "topo"}
+    for path in groups:
+        cli = {m for m in _imports(path) if m.startswith("pyengine.cli.")}
+        assert cli <= {"pyengine.cli.common"} | {f"pyengine.cli.common.{n}" for n in
+                                                 ("Parser", "SubParsers", "UsageError",
+                                                  "add_memory_options", "existing_memory",
+                                                  "existing_file")}, (path.name, cli)

@@ -290,7 +290,7 @@ def test_ground_truth_rooms_are_8_connected_over_250() -> None:
 
 @pytest.mark.skipif(not BENCHMARK.is_dir(), reason="benchmark maps not present")
 def test_benchmark_figures_hold() -> None:
-    from pyengine.topo.commands import evaluate_folder
+    from pyengine.topo.evaluate import evaluate_folder
 
     auto = evaluate_folder(BENCHMARK, "auto")["mean"]
     assert auto["plain"]["precision"] >= 0.96 and auto["plain"]["recall"] >= 0.95

@@ -20,14 +20,22 @@ Examples
 """
 from __future__ import annotations
 
+import logging
 import os
+import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 from scipy import ndimage
 
-__all__ = ["Score", "score", "ground_truth_rooms", "MIN_AREA"]
+from .grid import MapError, load_map
+from .pipeline import segment
+
+__all__ = ["Score", "score", "ground_truth_rooms", "evaluate_folder", "MIN_AREA"]
+
+log = logging.getLogger(__name__)
 
 MIN_AREA = 100
 """Segments and rooms of this many pixels or fewer do not count."""
@@ -107,3 +115,45 @@ def score(segmentation: np.ndarray, rooms: np.ndarray) -> Score:
         segments=ns,
         rooms=ng,
     )
+
+
+def evaluate_folder(folder: Path, merge: str = "auto") -> dict[str, Any]:
+    """Score every map of a benchmark folder (names as in ../shared/maps/bormann).
+
+    For each ``M_gt_segmentation.png`` the maps ``M.png`` (variant plain) and
+    ``M_furnitures.png`` (variant furnished) are segmented and scored against
+    it.  Returns the JSON object of ``episodic topo eval``.
+    """
+    if not folder.is_dir():
+        raise MapError(folder, "no such folder")
+    truths = sorted(folder.glob("*_gt_segmentation.png"))
+    if not truths:
+        raise MapError(folder, "holds no *_gt_segmentation.png ground truth")
+    rows = []
+    for k, gt_path in enumerate(truths, start=1):
+        name = gt_path.name[: -len("_gt_segmentation.png")]
+        gt = ground_truth_rooms(gt_path)
+        for variant, suffix in (("plain", ""), ("furnished", "_furnitures")):
+            path = folder / f"{name}{suffix}.png"
+            if not path.is_file():
+                continue
+            grid = load_map(path)
+            if grid.shape != gt.shape:
+                raise MapError(path, f"is {grid.shape} but its ground truth is {gt.shape}")
+            start = time.perf_counter()
+            seg = segment(grid, merge=merge, ground_truth=gt)  # type: ignore[arg-type]
+            seconds = time.perf_counter() - start
+            s = score(seg.rooms.labels, gt)
+            rows.append({"map": name, "variant": variant, "precision": round(s.precision, 4),
+                         "recall": round(s.recall, 4), "precision_pooled": round(s.precision_pooled, 4),
+                         "recall_pooled": round(s.recall_pooled, 4), "seconds": round(seconds, 3)})
+        log.info("[%d/%d] %s", k, len(truths), name)
+    mean: dict[str, dict[str, float]] = {}
+    for variant in ("plain", "furnished"):
+        sel = [r for r in rows if r["variant"] == variant]
+        if sel:
+            mean[variant] = {key: round(sum(r[key] for r in sel) / len(sel), 4)
+                             for key in ("precision", "recall", "precision_pooled",
+                                         "recall_pooled", "seconds")}
+            mean[variant]["maps"] = len(sel)
+    return {"merge": merge, "maps": rows, "mean": mean}

@@ -37,10 +37,10 @@ from pathlib import Path
 import numpy as np
 from scipy import ndimage
 
-from .grid import MapError, read_json
+from .grid import MapError, OccupancyGrid, read_json
 from .regions import Regions
 
-__all__ = ["Rooms", "merge_regions", "read_label_file", "labels_from_objects",
+__all__ = ["Rooms", "merge_regions", "read_label_file", "read_objects_file", "labels_from_objects",
            "oracle_labels", "auto_labels", "name_rooms", "OBJECT_ROOMS"]
 
 OBJECT_ROOMS: dict[str, str] = {
@@ -155,6 +155,43 @@ def read_label_file(path: str | os.PathLike[str]) -> dict[int, str]:
             out[int(key)] = str(value)
         except ValueError:
             raise MapError(p, f"region id {key!r} is not a number") from None
+    return out
+
+
+def read_objects_file(path: str | os.PathLike[str], grid: OccupancyGrid) -> list[tuple[str, tuple[int, int]]]:
+    """Read an objects file: JSON ``[{"class": "fridge", "x": 1.2, "y": 3.4}, ...]``.
+
+    Each object gives its position in metres (``x``, ``y``, converted with
+    the grid's origin and resolution) or as a cell (``row``, ``col``).
+
+    Returns
+    -------
+    list of (class, (row, col))
+        As :func:`labels_from_objects` takes them.
+
+    Raises
+    ------
+    MapError
+        When the file is missing or an item is not such an object.
+    """
+    p = Path(path)
+    data = read_json(p, "objects file")
+    if not isinstance(data, list):
+        raise MapError(p, 'an objects file is a list of {"class": ..., "x": ..., "y": ...}')
+    out = []
+    for i, item in enumerate(data):
+        if not isinstance(item, dict) or "class" not in item:
+            raise MapError(p, f"item {i} has no 'class'")
+        try:
+            if "x" in item and "y" in item:
+                cell = grid.world_to_cell(float(item["x"]), float(item["y"]))
+            elif "row" in item and "col" in item:
+                cell = (int(item["row"]), int(item["col"]))
+            else:
+                raise MapError(p, f"item {i} needs x and y (metres) or row and col")
+        except (TypeError, ValueError):
+            raise MapError(p, f"item {i}: x, y, row and col must be numbers") from None
+        out.append((str(item["class"]), cell))
     return out
 
 

@@ -11,20 +11,20 @@ from __future__ import annotations
 
 import argparse
 import json
-import sys
 from pathlib import Path
 from typing import Any
+
+from ..errors import EngineError
+from .common import (Parser, SubParsers, UsageError, add_memory_options, existing_file,
+                     existing_memory)
 
 __all__ = ["register"]
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
-    from .memory import Memory, score_records
+    from ..memory import Memory, score_records
 
-    if not args.scenario.is_file():
-        from .cli import UsageError
-
-        raise UsageError(f"episodic: {args.scenario}: no such scenario file")
+    existing_file(args.scenario, "scenario file")
     records = []
     with Memory(args.memory, ontology=args.ontology) as memory:
         for record in memory.replay(args.scenario):
@@ -57,9 +57,7 @@ def _summary_text(s: dict[str, Any]) -> str:
 
 
 def _cmd_rules_show(args: argparse.Namespace) -> int:
-    from .cli import existing_memory
-    from .errors import EngineError
-    from .memory import Memory
+    from ..memory import Memory
 
     existing_memory(args)
     with Memory(args.memory, ontology=args.ontology) as memory:
@@ -73,14 +71,12 @@ def _cmd_rules_show(args: argparse.Namespace) -> int:
 
 
 def _cmd_train(args: argparse.Namespace) -> int:
-    from .cli import UsageError, existing_memory
-    from .memory import Memory, terminal_asker
+    from ..memory import Memory, terminal_asker
 
     existing_memory(args)
     asker = terminal_asker
     if args.answers is not None:
-        if not args.answers.is_file():
-            raise UsageError(f"episodic: {args.answers}: no such answers file")
+        existing_file(args.answers, "answers file")
         answers = [line.strip().lower() for line in args.answers.read_text().splitlines()
                    if line.strip() and not line.lstrip().startswith("#")]
         bad = [a for a in answers if a not in ("y", "yes", "n", "no")]
@@ -102,8 +98,7 @@ def _cmd_train(args: argparse.Namespace) -> int:
 
 
 def _cmd_memory_forget(args: argparse.Namespace) -> int:
-    from .cli import existing_memory
-    from .memory import Memory
+    from ..memory import Memory
 
     existing_memory(args)
     with Memory(args.memory, ontology=args.ontology) as memory:
@@ -120,35 +115,34 @@ def _cmd_memory_forget(args: argparse.Namespace) -> int:
     return 0
 
 
-def register(sub: Any) -> None:
-    """Add ``run`` and ``rules`` to the ``episodic`` parser."""
-    from .cli import _add_memory_options, _Parser
+def register(sub: SubParsers) -> None:
+    """Add ``run``, ``rules``, ``train`` and ``memory`` to the ``episodic`` parser."""
 
     run = sub.add_parser("run", help="replay a scenario into the memory")
     run.add_argument("scenario", type=Path, help="a scenario file (../shared/scenarios/FORMAT.md)")
-    _add_memory_options(run)
+    add_memory_options(run)
     run.add_argument("--json", action="store_true",
                      help="one JSON object per event, then a summary object")
     run.set_defaults(func=_cmd_run)
 
     rules = sub.add_parser("rules", help="the recall policies learned")
-    rsub = rules.add_subparsers(dest="rules_command", required=True, parser_class=_Parser)
+    rsub = rules.add_subparsers(dest="rules_command", required=True, parser_class=Parser)
     show = rsub.add_parser("show", help="print an event type's policy as Prolog clauses")
     show.add_argument("type", help="the event type")
-    _add_memory_options(show)
+    add_memory_options(show)
     show.set_defaults(func=_cmd_rules_show)
 
     train = sub.add_parser("train", help="train a policy on an event with a person "
                                          "(algorithms 37-39)")
     train.add_argument("event", help="the event (as in the output of run --json)")
     train.add_argument("type", help="the event type whose policy is trained")
-    _add_memory_options(train)
+    add_memory_options(train)
     train.add_argument("--answers", type=Path, metavar="FILE",
                        help="scripted answers, y or n one a line, instead of asking at the terminal")
     train.set_defaults(func=_cmd_train)
 
     mem = sub.add_parser("memory", help="manage a stored memory")
-    msub = mem.add_subparsers(dest="memory_command", required=True, parser_class=_Parser)
+    msub = mem.add_subparsers(dest="memory_command", required=True, parser_class=Parser)
     forget = msub.add_parser("forget", help="forget an event type, the episodes about "
                                             "someone, or the episodes before a date")
     what = forget.add_mutually_exclusive_group(required=True)
@@ -158,5 +152,5 @@ def register(sub: Any) -> None:
     what.add_argument("--before", metavar="TIME",
                       help="forget the episodes that ended before this local ISO 8601 time; "
                            "the types keep what they learned")
-    _add_memory_options(forget)
+    add_memory_options(forget)
     forget.set_defaults(func=_cmd_memory_forget)

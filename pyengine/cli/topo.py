@@ -10,45 +10,19 @@ from __future__ import annotations
 
 import argparse
 import json
-import logging
 import sys
-import time
 from pathlib import Path
-from typing import Any
 
-__all__ = ["register", "evaluate_folder"]
+from .common import Parser, SubParsers, UsageError
 
-log = logging.getLogger(__name__)
-
-
-def _read_objects(path: Path, grid: Any) -> list[tuple[str, tuple[int, int]]]:
-    from .grid import MapError, read_json
-
-    data = read_json(path, "objects file")
-    if not isinstance(data, list):
-        raise MapError(path, 'an objects file is a list of {"class": ..., "x": ..., "y": ...}')
-    out = []
-    for i, item in enumerate(data):
-        if not isinstance(item, dict) or "class" not in item:
-            raise MapError(path, f"item {i} has no 'class'")
-        try:
-            if "x" in item and "y" in item:
-                cell = grid.world_to_cell(float(item["x"]), float(item["y"]))
-            elif "row" in item and "col" in item:
-                cell = (int(item["row"]), int(item["col"]))
-            else:
-                raise MapError(path, f"item {i} needs x and y (metres) or row and col")
-        except (TypeError, ValueError):
-            raise MapError(path, f"item {i}: x, y, row and col must be numbers") from None
-        out.append((str(item["class"]), cell))
-    return out
+__all__ = ["register"]
 
 
 def _cmd_segment(args: argparse.Namespace) -> int:
-    from .grid import load_map
-    from .merge import read_label_file
-    from .outputs import load_into_kb, room_polygons, room_graph, write_outputs
-    from .pipeline import segment
+    from ..topo.grid import load_map
+    from ..topo.merge import read_label_file, read_objects_file
+    from ..topo.outputs import load_into_kb, room_polygons, room_graph, write_outputs
+    from ..topo.pipeline import segment
 
     merge = args.merge or ("labels" if args.labels else "objects" if args.objects else "auto")
     if merge == "labels" and not args.labels:
@@ -60,7 +34,7 @@ def _cmd_segment(args: argparse.Namespace) -> int:
         raise _usage(f"--memory {args.memory}: not a directory")
     grid = load_map(args.map)
     labels = read_label_file(args.labels) if args.labels else None
-    objects = _read_objects(args.objects, grid) if args.objects else None
+    objects = read_objects_file(args.objects, grid) if args.objects else None
     seg = segment(grid, merge=merge, labels=labels, objects=objects)
     files = write_outputs(seg, args.out)
     print(f"{args.map}: {len(seg.critical)} critical points, {seg.regions.count} regions, "
@@ -78,59 +52,13 @@ def _cmd_segment(args: argparse.Namespace) -> int:
     return 0
 
 
-def _usage(message: str) -> Exception:
-    from ..cli import UsageError
-
+def _usage(message: str) -> UsageError:
     return UsageError(f"episodic topo segment: {message}")
 
 
-def evaluate_folder(folder: Path, merge: str = "auto") -> dict[str, Any]:
-    """Score every map of a benchmark folder (names as in ../shared/maps/bormann).
-
-    For each ``M_gt_segmentation.png`` the maps ``M.png`` (variant plain) and
-    ``M_furnitures.png`` (variant furnished) are segmented and scored against
-    it.  Returns the JSON object of ``episodic topo eval``.
-    """
-    from .evaluate import ground_truth_rooms, score
-    from .grid import MapError, load_map
-    from .pipeline import segment
-
-    if not folder.is_dir():
-        raise MapError(folder, "no such folder")
-    truths = sorted(folder.glob("*_gt_segmentation.png"))
-    if not truths:
-        raise MapError(folder, "holds no *_gt_segmentation.png ground truth")
-    rows = []
-    for k, gt_path in enumerate(truths, start=1):
-        name = gt_path.name[: -len("_gt_segmentation.png")]
-        gt = ground_truth_rooms(gt_path)
-        for variant, suffix in (("plain", ""), ("furnished", "_furnitures")):
-            path = folder / f"{name}{suffix}.png"
-            if not path.is_file():
-                continue
-            grid = load_map(path)
-            if grid.shape != gt.shape:
-                raise MapError(path, f"is {grid.shape} but its ground truth is {gt.shape}")
-            start = time.perf_counter()
-            seg = segment(grid, merge=merge, ground_truth=gt)  # type: ignore[arg-type]
-            seconds = time.perf_counter() - start
-            s = score(seg.rooms.labels, gt)
-            rows.append({"map": name, "variant": variant, "precision": round(s.precision, 4),
-                         "recall": round(s.recall, 4), "precision_pooled": round(s.precision_pooled, 4),
-                         "recall_pooled": round(s.recall_pooled, 4), "seconds": round(seconds, 3)})
-        log.info("[%d/%d] %s", k, len(truths), name)
-    mean: dict[str, dict[str, float]] = {}
-    for variant in ("plain", "furnished"):
-        sel = [r for r in rows if r["variant"] == variant]
-        if sel:
-            mean[variant] = {key: round(sum(r[key] for r in sel) / len(sel), 4)
-                             for key in ("precision", "recall", "precision_pooled",
-                                         "recall_pooled", "seconds")}
-            mean[variant]["maps"] = len(sel)
-    return {"merge": merge, "maps": rows, "mean": mean}
-
-
 def _cmd_eval(args: argparse.Namespace) -> int:
+    from ..topo.evaluate import evaluate_folder
+
     result = evaluate_folder(args.dir, args.merge)
     if args.json:
         json.dump(result, sys.stdout)
@@ -146,12 +74,10 @@ def _cmd_eval(args: argparse.Namespace) -> int:
     return 0
 
 
-def register(sub: Any) -> None:
+def register(sub: SubParsers) -> None:
     """Add the ``topo`` command group to the ``episodic`` parser."""
-    from ..cli import _Parser
-
     topo = sub.add_parser("topo", help="topological mapping: segment maps into rooms")
-    tsub = topo.add_subparsers(dest="topo_command", required=True, parser_class=_Parser)
+    tsub = topo.add_subparsers(dest="topo_command", required=True, parser_class=Parser)
 
     seg = tsub.add_parser("segment", help="segment a map and write its outputs")
     seg.add_argument("map", type=Path, help="a ROS map YAML or a map image")
