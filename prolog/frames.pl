@@ -417,9 +417,16 @@ instance_name(Generic, Name) :-
     ),
     journal_assert(frames:name_counter_(Generic, N)).
 
+% A name that a computed frame has (every location_X is the location of
+% room X, events.pl) is not free, nor are all the names after it: an
+% instance of such a generic is named GenericN instead.
 next_free(Generic, N0, N, Name) :-
     N1 is N0 + 1,
-    atomic_list_concat([Generic, N1], '_', Name1),
+    atomic_list_concat([Generic, N1], '_', Name0),
+    (   frame_computed(Name0)
+    ->  atomic_list_concat([Generic, N1], Name1)
+    ;   Name1 = Name0
+    ),
     (   fkind(Name1, _)
     ->  next_free(Generic, N1, N, Name)
     ;   N = N1, Name = Name1

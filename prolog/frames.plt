@@ -38,6 +38,16 @@ test(default_when_nothing_stored, [setup(person_frames), cleanup(kb_close), S ==
     frame_new(person, jane, []),
     frame_get(jane, species, S).
 
+% every location_X is a computed frame (the location of room X): a new
+% instance of location cannot take such a name, and gets one
+test(an_instance_of_a_computed_generic_gets_a_name, [setup(fresh), cleanup(kb_close)]) :-
+    frame_new(location, L1, [room_name=kitchen]),
+    frame_new(location, L2, [room_name=hallway]),
+    L1 \== L2,
+    frame_get(L1, room_name, kitchen),
+    frame_get(L2, room_name, hallway),
+    \+ frame_computed(L1).
+
 test(inherits_slot_values_from_generic, [setup(fresh), cleanup(kb_close), C == fruit]) :-
     frame_define(fruit, [object], []),
     frame_put(fruit, class, fruit),
