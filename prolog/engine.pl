@@ -1,6 +1,6 @@
 :- module(engine, []).
 :- reexport([kb, frames, ontology, topo, rdr, world, scenario, events, matching, recall,
-             induction, explain, episodic, replay, trainer]).
+             induction, explain, episodic, replay, trainer, training]).
 
 /** <module> The episodic-memory engine: the one module to load
 
@@ -22,7 +22,9 @@ Loading this module gives the whole Prolog API of the engine:
   - explain.pl: why a recall came out as it did;
   - episodic.pl: training from labels, learned rules, forgetting;
   - replay.pl: replaying a scenario into the memory;
-  - trainer.pl: training a policy with a person (train_manual/4).
+  - trainer.pl: training a policy with a person (train_manual/4);
+  - training.pl: training a policy on labelled frames, no timeline needed
+    (training_start/2, training_train/4, training_ask/3).
 
 ```
 ?- use_module(library(engine)).      % with the engine's prolog/ on the path

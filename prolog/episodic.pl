@@ -6,6 +6,7 @@
             memory_types/1,             % -Types
             memory_type/3,              % ?Type, ?Generic, ?Count
             memory_rules/2,             % +Type, -Lines
+            frame_rules/3,              % +Generic, +Title, -Lines
             memory_label/2,             % ?Event, ?Label
             memory_forget_type/1,       % +Type
             memory_forget_about/2,      % +Object, -Count
@@ -179,8 +180,17 @@ memory_rules(Type, Lines) :-
     ->  true
     ;   existence_error(event_type, Type)
     ),
+    format(atom(Title), '~q (~d labelled occurrences)', [Type, N]),
+    frame_rules(G, Title, Lines).
+
+%!  frame_rules(+Generic, +Title, -Lines) is det.
+%
+%   As memory_rules/2 for any generic frame: its policy and those of the
+%   frames nested in it, under a header naming Title.
+
+frame_rules(G, Title, Lines) :-
     nested_generics(G, Gs),
-    format(atom(H), '%% Recall policy of ~q (~d labelled occurrences), root first', [Type, N]),
+    format(atom(H), '%% Recall policy of ~w, root first', [Title]),
     findall(P-F, ( member(F, [G|Gs]), policy_of(F, P) ), PFs),
     findall(P, member(P-_, PFs), Ps0),
     list_to_set(Ps0, Ps),

@@ -9,7 +9,10 @@
             case_signature/2,           % +Case, -Signature
             induction_forget/1,         % +Generics
             induction_reset/0,
-            unconditioned/1             % ?Slot
+            unconditioned/1,            % ?Slot
+            thesis_intersection/2,      % +Generic, +Instance
+            thesis_induce/3,            % +Generic, +Case, +Path
+            thesis_specialise/3         % +Generic, +Case, +Path
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
@@ -209,18 +212,25 @@ effects_pair(GA, IA) :-
 intersect_element(_, X, X, X) :- !.
 intersect_element(_, GV, IV, NV) :-
     is_frame(GV), is_frame(IV),
-    (   frame_kind(GV, generic)
-    ->  NV = GV
-    ;   frame_parents(GV, [P|_]),
-        atom_concat(GV, '_g', Base),
-        frame_define_unique(Base, P, NV),
-        forall(frame_own_values(GV, S, Vs), frame_set(NV, S, Vs))
-    ),
+    generic_copy(GV, NV),
     frame_intersection(NV, IV),
     % objects with nothing in common (no name, no class but `thing`) are no
     % common argument: the element, and so the list, has no intersection
     \+ empty_frame(NV),
     \+ slot_values(NV, class, [thing]).
+
+% generic_copy(+Frame, -Generic): Frame if it is generic, else a new
+% generic frame with its parent and values.  A frame in a generic's list
+% may be an instance (the objects a generic predicate was made with): it
+% is a copy that is intersected.
+generic_copy(F, G) :-
+    (   frame_kind(F, generic)
+    ->  G = F
+    ;   frame_parents(F, [P|_]),
+        atom_concat(F, '_g', Base),
+        frame_define_unique(Base, P, G),
+        forall(frame_own_values(F, S, Vs), frame_set(G, S, Vs))
+    ).
 
 frame_define_unique(Base, Parent, Name) :-
     (   \+ frame_exists(Base)
@@ -348,6 +358,128 @@ rank_of(action/effects/_/class, 5).
 rank_of(action/preconditions/_/name, 6).
 rank_of(action/preconditions/_/class, 7).
 rank_of(end_time/hour, 8).
+
+		 /*******************************
+		 *    CHAPTER 5 AS WRITTEN      *
+		 *******************************/
+
+% The thesis's own induction, for experiments that compare it with the
+% project's (training.pl, mode `thesis`).  It differs from the above
+% exactly by the deviations the README lists: a value that differs is
+% dropped (a class too, where the project keeps the least common
+% ancestor), every slot may become a condition, a list is intersected as
+% a set (algorithm 42), the induced rule goes under the last rule that
+% fired, and a wrong match gets an exception with the conditions of the
+% rule that fired (6.2.3.1, "if match(action) then no_match").
+
+%!  thesis_intersection(+Generic, +Instance) is det.
+%
+%   frameIntersection (algorithms 40 to 43) as written: keep, slot by
+%   slot, what Instance shares with Generic; a slot with nothing in common
+%   is removed.  Frames in a list pair with the first frame of the same
+%   parent in the other list (the thesis pairs every two and keeps every
+%   intersection: a generic frame here is one frame, so it keeps one).
+
+thesis_intersection(G, I) :-
+    ensure_generic(G),
+    findall(S-Vs, frame_own_values(G, S, Vs), SVs),
+    forall(member(S-GVs, SVs), thesis_slot(G, I, S, GVs)).
+
+thesis_slot(G, I, S, GVs) :-
+    slot_values(I, S, IVs),
+    (   IVs == []
+    ->  Kept = []
+    ;   slot_multivalued(G, S)
+    ->  thesis_list(GVs, IVs, Kept)
+    ;   GVs = [GV], IVs = [IV], thesis_value(GV, IV, NV)
+    ->  Kept = [NV]
+    ;   Kept = []
+    ),
+    set_changed(G, S, GVs, Kept).
+
+% slotIntersection (algorithm 41)
+thesis_value(GV, IV, NV) :-
+    is_frame(GV), !,
+    is_frame(IV), same_kind(GV, IV),
+    generic_copy(GV, NV),
+    thesis_intersection(NV, IV),
+    \+ empty_frame(NV).
+thesis_value(GV, IV, NV) :-
+    is_list(GV), !,
+    is_list(IV),
+    thesis_list(GV, IV, NV),
+    NV \== [].
+thesis_value(V, V, V).
+
+% listIntersection (algorithms 42 and 43): frames paired by parent, lists
+% with lists, atoms kept when the other list has them; in the order of
+% the generic's list.
+thesis_list(GVs, IVs, Kept) :-
+    foldl(thesis_item(IVs), GVs, Kept, []).
+
+thesis_item(IVs, GV, Kept0, Kept) :-
+    (   is_frame(GV)
+    ->  (   member(IV, IVs), is_frame(IV), same_kind(GV, IV),
+            thesis_value(GV, IV, NV)
+        ->  Kept0 = [NV|Kept]
+        ;   Kept0 = Kept
+        )
+    ;   is_list(GV)
+    ->  (   member(IV, IVs), is_list(IV), thesis_list(GV, IV, NV), NV \== []
+        ->  Kept0 = [NV|Kept]
+        ;   Kept0 = Kept
+        )
+    ;   memberchk(GV, IVs)
+    ->  Kept0 = [GV|Kept]
+    ;   Kept0 = Kept
+    ).
+
+%!  thesis_induce(+Generic, +Case, +Path) is det.
+%
+%   induceMatchPolicy (algorithms 44 to 47) as written: for Generic and
+%   every generic frame nested in it, the rule `if match(S) for every
+%   slot S with a value then match`, added as an exception to the last
+%   rule that fired for Case (Path, root first; for a nested frame, its
+%   own last rule for the part of Case it pairs with) unless that rule
+%   has it already.
+
+thesis_induce(G, Case, Path) :-
+    forall(( frame_own_values(G, S, Vs), member(V, Vs), is_frame(V),
+             frame_kind(V, generic) ),
+           thesis_induce_part(Case, S, V)),
+    findall(match(S), frame_own_values(G, S, _), Conds),
+    (   Conds == []
+    ->  true
+    ;   own_policy(G),
+        last(Path, Last),
+        (   rdr_rule(G, _, Last, Conds, match)
+        ->  true
+        ;   rdr_add(G, Last, Conds, match, Case, _)
+        )
+    ).
+
+thesis_induce_part(Case, S, V) :-
+    (   case_part(Case, S, V, Sub)
+    ->  frames_match(V, Sub, _, SubPath)
+    ;   Sub = none,
+        policy_of(V, P), rdr_root(P, Root), SubPath = [Root]
+    ),
+    thesis_induce(V, Sub, SubPath).
+
+%!  thesis_specialise(+Generic, +Case, +Path) is det.
+%
+%   A wrong match, corrected as 6.2.3.1 describes: under the rule that
+%   fired, an exception with its conditions and the conclusion no_match,
+%   unless it has one already.
+
+thesis_specialise(G, Case, Path) :-
+    last(Path, Last),
+    own_policy(G),
+    rdr_rule(G, Last, _, Conds, _),
+    (   rdr_rule(G, _, Last, Conds, no_match)
+    ->  true
+    ;   rdr_add(G, Last, Conds, no_match, Case, _)
+    ).
 
 		 /*******************************
 		 *     RULES AND CORNERSTONES   *

@@ -1,5 +1,6 @@
 :- module(ontology,
           [ ontology_load/1,            % +File
+            ontology_read_terms/3,      % +File, :Known, -Terms
             ontology_core_file/1,       % -File
             allen_relation/3,           % +Interval1, +Interval2, -Relation
             allen_relations/1           % -Relations
@@ -9,6 +10,8 @@
 :- use_module(library(apply)).
 :- use_module(frames).
 :- use_module(journal).
+
+:- meta_predicate ontology_read_terms(+, 1, -).
 
 /** <module> Ontology files: generic frames as Prolog terms
 
@@ -54,28 +57,39 @@ ontology_core_file(File) :-
 %   an unknown term or a frame that cannot be made raises an error with
 %   the file and line, and no frame of File is added.
 
-ontology_load(File0) :-
+ontology_load(File) :-
+    ontology_read_terms(File, known_term, Terms),
+    absolute_file_name(File, Abs, [access(read)]),
+    journal_suspended(transaction(maplist(load_term(Abs), Terms))).
+
+%!  ontology_read_terms(+File, :Known, -Terms) is det.
+%
+%   Read the terms of File (UTF-8, read_term/3, never consulted) as
+%   Line-Term pairs, each checked with call(Known, Term).  A syntax error,
+%   a variable or a term Known refuses raises an error naming the file and
+%   the line (domain_error(ontology_term, Term) for a refused one).
+
+ontology_read_terms(File0, Known, Terms) :-
     must_be(atom, File0),
     absolute_file_name(File0, File, [access(read), file_errors(error)]),
     setup_call_cleanup(open(File, read, In, [encoding(utf8)]),
-                       read_terms(In, File, Terms),
-                       close(In)),
-    journal_suspended(transaction(maplist(load_term(File), Terms))).
+                       read_terms(In, File, Known, Terms),
+                       close(In)).
 
-read_terms(In, File, Terms) :-
+read_terms(In, File, Known, Terms) :-
     read_term(In, T, [term_position(Pos)]),
     (   T == end_of_file
     ->  Terms = []
     ;   stream_position_data(line_count, Pos, Line),
-        check_term(T, File, Line),
+        check_term(Known, T, File, Line),
         Terms = [Line-T|Rest],
-        read_terms(In, File, Rest)
+        read_terms(In, File, Known, Rest)
     ).
 
-check_term(T, File, Line) :-
+check_term(Known, T, File, Line) :-
     (   var(T)
     ->  in_file(File, Line, instantiation_error(T))
-    ;   known_term(T)
+    ;   call(Known, T)
     ->  true
     ;   in_file(File, Line, domain_error(ontology_term, T))
     ).

@@ -1,0 +1,135 @@
+:- module(training,
+          [ training_start/2,           % +Exemplar, +Type
+            training_train/4,           % +Type, +Frame, +Label, +Options
+            training_ask/3,             % +Type, +Frame, -Conclusion
+            training_rules/2,           % +Type, -Lines
+            training_mode/1             % ?Mode
+          ]).
+:- use_module(library(error)).
+:- use_module(library(lists)).
+:- use_module(library(option)).
+:- use_module(journal).
+:- use_module(frames).
+:- use_module(rdr).
+:- use_module(matching).
+:- use_module(induction).
+:- use_module(episodic, [frame_rules/3]).
+
+/** <module> Training a recall policy on frames, without a timeline
+
+The frame-level training API of the induction experiments (thesis 6.2):
+a type is started from an exemplar frame with no policy of its own, so
+that it concludes no_match for every frame (false negatives start at
+100%); it is then trained on a stream of frames labelled `match` or
+`no_match`, and its policy can be asked about any frame.
+
+```
+?- frame_new(event, E1, [...]), training_start(E1, glass_breaks),
+   training_train(glass_breaks, E2, match, []),
+   training_ask(glass_breaks, E3, Conclusion).
+```
+
+Two modes (training_mode/1), given as the option mode(Mode):
+
+  - `project` (the default): what the memory does with a labelled
+    occurrence (episodic.pl).  A frame labelled match is intersected into
+    the type (frame_intersection/2) and the rule over what is left is
+    induced under the default (induce_policy/2), whatever the policy
+    concluded; a frame labelled no_match that the policy matches gets an
+    exception on a leaf path where it differs (specialise/3).
+  - `thesis`: chapter 5 as written (induction.pl, "chapter 5 as
+    written").  Only a wrong conclusion changes the policy: a missed match
+    is intersected with thesis_intersection/2 and induced under the last
+    rule that fired (thesis_induce/3); a wrong match gets an exception with
+    the conditions of the rule that fired (thesis_specialise/3).
+
+Each training step is one transaction.
+*/
+
+%!  training_mode(?Mode) is nondet.
+%
+%   The training modes: `project` and `thesis`.
+
+training_mode(project).
+training_mode(thesis).
+
+%!  training_start(+Exemplar, +Type) is det.
+%
+%   Make Type a generic frame from the instance frame Exemplar (nested
+%   frames copied, as for an event's first occurrence) whose policy is
+%   only the default rule `if true then no_match`.
+%
+%   @error permission_error(create, frame, Type) if Type exists.
+
+training_start(Exemplar, Type) :-
+    must_be(atom, Type),
+    must_be(atom, Exemplar),
+    (   frame_exists(Type)
+    ->  permission_error(create, frame, Type)
+    ;   true
+    ),
+    journal_transaction(
+        ( frame_subclass(Exemplar, Type, G),
+          rdr_new(G, no_match, 'no policy of its own yet') )).
+
+%!  training_ask(+Type, +Frame, -Conclusion) is det.
+%
+%   Conclusion (`match` or `no_match`) of Type's policy for Frame.
+
+training_ask(Type, Frame, Conclusion) :-
+    must_be_type(Type),
+    must_be(atom, Frame),
+    frames_match(Type, Frame, Conclusion, _).
+
+%!  training_rules(+Type, -Lines) is det.
+%
+%   Type's policy and those of its nested frames as Prolog clauses (as
+%   memory_rules/2 prints an event type's).
+
+training_rules(Type, Lines) :-
+    must_be_type(Type),
+    format(atom(Title), '~q (trained on frames)', [Type]),
+    frame_rules(Type, Title, Lines).
+
+%!  training_train(+Type, +Frame, +Label, +Options) is det.
+%
+%   Train Type's policy on Frame labelled Label (`match` or `no_match`).
+%   Options: mode(Mode), see training_mode/1 (default `project`).
+
+training_train(Type, Frame, Label, Options) :-
+    must_be_type(Type),
+    must_be(atom, Frame),
+    (   memberchk(Label, [match, no_match])
+    ->  true
+    ;   must_be(atom, Label),
+        domain_error(oneof([match, no_match]), Label)
+    ),
+    must_be(list, Options),
+    option(mode(Mode), Options, project),
+    (   training_mode(Mode)
+    ->  true
+    ;   must_be(atom, Mode),
+        domain_error(training_mode, Mode)
+    ),
+    frames_match(Type, Frame, Concl, Path),
+    journal_transaction(update(Mode, Label, Concl, Type, Frame, Path)).
+
+% update(+Mode, +Label, +Concluded, +Type, +Frame, +Path)
+update(project, match, _, G, F, _) :-
+    frame_intersection(G, F),
+    induce_policy(G, F).
+update(project, no_match, match, G, F, Path) :-
+    specialise(G, F, Path).
+update(thesis, match, no_match, G, F, Path) :-
+    thesis_intersection(G, F),
+    thesis_induce(G, F, Path).
+update(thesis, no_match, match, G, F, Path) :-
+    thesis_specialise(G, F, Path).
+update(_, Label, Label, _, _, _).        % right already: nothing to learn
+
+must_be_type(Type) :-
+    must_be(atom, Type),
+    (   frame_kind(Type, generic)
+    ->  true
+    ;   existence_error(generic_frame, Type)
+    ).

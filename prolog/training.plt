@@ -1,0 +1,128 @@
+% Unit tests of training.pl: the frame-level training API, in both modes.
+%
+% Everything, helpers included, lives inside the unit: .plt files are all
+% loaded into one module, so definitions outside a unit would clash.
+
+:- begin_tests(training).
+
+:- use_module(library(lists)).
+:- use_module(kb).
+:- use_module(frames).
+:- use_module(rdr).
+:- use_module(training).
+
+tr_fresh :-
+    kb_open_memory([]).
+
+% A time frame: weekday, part of day and hour.
+tr_time(Day, Part, Hour, T) :-
+    frame_new(time, T, [weekday=Day, part_of_day=Part, hour=Hour]).
+
+% Monday mornings: started from one at nine, trained on one at ten.
+tr_mornings(Mode) :-
+    tr_time(monday, morning, 9, E),
+    training_start(E, monday_mornings),
+    tr_time(monday, morning, 10, P),
+    training_train(monday_mornings, P, match, [mode(Mode)]).
+
+tr_ask(Day, Part, Hour, C) :-
+    tr_time(Day, Part, Hour, T),
+    training_ask(monday_mornings, T, C).
+
+test(a_started_type_matches_nothing, [setup(tr_fresh), cleanup(kb_close)]) :-
+    tr_time(monday, morning, 9, E),
+    training_start(E, monday_mornings),
+    training_ask(monday_mornings, E, no_match),
+    findall(Id, rdr_rule(monday_mornings, Id, _, _, _), [_]).
+
+test(one_positive_generalises, [setup(tr_fresh), cleanup(kb_close),
+                                forall(training_mode(Mode))]) :-
+    tr_mornings(Mode),
+    % the hour was dropped, the weekday and part of day kept
+    frame_own_values(monday_mornings, weekday, [monday]),
+    \+ frame_own_values(monday_mornings, hour, _),
+    tr_ask(monday, morning, 11, match),
+    tr_ask(tuesday, morning, 9, no_match),
+    tr_ask(monday, evening, 9, no_match).
+
+% The project's induced rule goes under the default; the thesis's under
+% the last rule that fired, which for a started type is the default too.
+test(the_induced_rule, [setup(tr_fresh), cleanup(kb_close),
+                        forall(training_mode(Mode))]) :-
+    tr_mornings(Mode),
+    rdr_root(monday_mornings, Root),
+    rdr_rule(monday_mornings, _, Root, Conds, match),
+    msort(Conds, [match(part_of_day), match(weekday)]).
+
+% A Monday morning labelled no_match (a misclassified example): the
+% thesis adds the exception `if <the rule's conditions> then no_match`
+% (6.2.3.1), so Monday mornings stop matching; the project finds no leaf
+% where it differs and leaves the policy as it was.
+test(a_wrong_match_in_thesis_mode, [setup(tr_fresh), cleanup(kb_close)]) :-
+    tr_mornings(thesis),
+    tr_time(monday, morning, 8, N),
+    training_train(monday_mornings, N, no_match, [mode(thesis)]),
+    tr_ask(monday, morning, 11, no_match),
+    % a correct example after it goes under the exception that fired
+    tr_time(monday, morning, 7, P),
+    training_train(monday_mornings, P, match, [mode(thesis)]),
+    tr_ask(monday, morning, 11, match).
+
+test(a_wrong_match_in_project_mode, [setup(tr_fresh), cleanup(kb_close)]) :-
+    tr_mornings(project),
+    tr_time(monday, morning, 8, N),
+    training_train(monday_mornings, N, no_match, [mode(project)]),
+    tr_ask(monday, morning, 11, match).
+
+% A negative the policy rejects already changes nothing, in either mode.
+test(a_rejected_negative_changes_nothing, [setup(tr_fresh), cleanup(kb_close),
+                                           forall(training_mode(Mode))]) :-
+    tr_mornings(Mode),
+    findall(R-C, rdr_rule(monday_mornings, R, _, C, _), Before),
+    tr_time(tuesday, morning, 9, N),
+    training_train(monday_mornings, N, no_match, [mode(Mode)]),
+    findall(R-C, rdr_rule(monday_mornings, R, _, C, _), After),
+    Before == After.
+
+test(only_wrong_conclusions_change_a_thesis_policy, [setup(tr_fresh), cleanup(kb_close)]) :-
+    tr_mornings(thesis),
+    findall(R-C, rdr_rule(monday_mornings, R, _, C, _), Before),
+    tr_time(monday, morning, 11, P),
+    training_train(monday_mornings, P, match, [mode(thesis)]),
+    findall(R-C, rdr_rule(monday_mornings, R, _, C, _), After),
+    Before == After.
+
+% In the thesis a value that differs is dropped, a list as a set; a class
+% too (the project would keep the least common ancestor).
+test(thesis_intersection_drops_what_differs, [setup(tr_fresh), cleanup(kb_close)]) :-
+    frame_new(object, A, [name=apple_1, class=apple]),
+    frame_new(object, B, [name=banana_1, class=banana]),
+    training_start(A, fruit_seen),
+    training_train(fruit_seen, B, match, [mode(thesis)]),
+    \+ frame_own_values(fruit_seen, class, _),
+    \+ frame_own_values(fruit_seen, name, _).
+
+test(a_type_is_started_once, [setup(tr_fresh), cleanup(kb_close),
+                              error(permission_error(create, frame, monday_mornings))]) :-
+    tr_mornings(project),
+    tr_time(monday, morning, 9, E),
+    training_start(E, monday_mornings).
+
+test(an_unknown_type, [setup(tr_fresh), cleanup(kb_close),
+                       error(existence_error(generic_frame, nothing_here))]) :-
+    tr_time(monday, morning, 9, E),
+    training_ask(nothing_here, E, _).
+
+test(an_unknown_mode, [setup(tr_fresh), cleanup(kb_close),
+                       error(domain_error(training_mode, greedy))]) :-
+    tr_mornings(project),
+    tr_time(monday, morning, 9, E),
+    training_train(monday_mornings, E, match, [mode(greedy)]).
+
+test(a_bad_label, [setup(tr_fresh), cleanup(kb_close),
+                   error(domain_error(oneof([match, no_match]), maybe))]) :-
+    tr_mornings(project),
+    tr_time(monday, morning, 9, E),
+    training_train(monday_mornings, E, maybe, []).
+
+:- end_tests(training).

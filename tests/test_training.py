@@ -1,0 +1,74 @@
+"""Training a type's policy on labelled frames from Python (pyengine.training)."""
+from __future__ import annotations
+
+import doctest
+
+import pytest
+
+import pyengine.training
+from pyengine.errors import EngineError, EnginePermissionError
+from pyengine.kb import KnowledgeBase
+from pyengine.training import MODES, TypeTrainer
+
+
+def time_frame(kb: KnowledgeBase, day: str, part: str, hour: int) -> str:
+    return kb.new("time", values={"weekday": day, "part_of_day": part, "hour": hour})
+
+
+def mornings(kb: KnowledgeBase, mode: str) -> TypeTrainer:
+    trainer = TypeTrainer(kb, "monday_mornings", time_frame(kb, "monday", "morning", 9),
+                          mode=mode)  # type: ignore[arg-type]
+    trainer.train(time_frame(kb, "monday", "morning", 10), "match")
+    return trainer
+
+
+@pytest.mark.parametrize("mode", MODES)
+def test_a_started_type_matches_nothing_until_trained(kb: KnowledgeBase, mode: str) -> None:
+    first = time_frame(kb, "monday", "morning", 9)
+    trainer = TypeTrainer(kb, "monday_mornings", first, mode=mode)  # type: ignore[arg-type]
+    assert trainer.ask(first) == "no_match"
+    trainer.train(time_frame(kb, "monday", "morning", 10), "match")
+    assert trainer.ask(time_frame(kb, "monday", "morning", 11)) == "match"
+    assert trainer.ask(time_frame(kb, "tuesday", "morning", 9)) == "no_match"
+    assert trainer.ask(time_frame(kb, "monday", "night", 9)) == "no_match"
+
+
+def test_the_modes_differ_on_a_misclassified_example(kb: KnowledgeBase) -> None:
+    # thesis 6.2.3.1: the exception "if <the rule's conditions> then no_match"
+    thesis = mornings(kb, "thesis")
+    thesis.train(time_frame(kb, "monday", "morning", 8), "no_match")
+    assert thesis.ask(time_frame(kb, "monday", "morning", 11)) == "no_match"
+
+
+def test_the_project_ignores_a_misclassified_example_it_cannot_tell_apart(kb: KnowledgeBase) -> None:
+    project = mornings(kb, "project")
+    project.train(time_frame(kb, "monday", "morning", 8), "no_match")
+    assert project.ask(time_frame(kb, "monday", "morning", 11)) == "match"
+
+
+def test_rules_are_clauses(kb: KnowledgeBase) -> None:
+    text = mornings(kb, "project").rules()
+    assert text.startswith("%% Recall policy of monday_mornings (trained on frames)")
+    assert "monday_mornings(Frame, Case, match, 2) :-" in text
+    assert "match(Frame, Case, weekday)" in text
+
+
+def test_bad_input(kb: KnowledgeBase) -> None:
+    first = time_frame(kb, "monday", "morning", 9)
+    with pytest.raises(ValueError, match="greedy"):
+        TypeTrainer(kb, "t", first, mode="greedy")  # type: ignore[arg-type]
+    trainer = TypeTrainer(kb, "monday_mornings", first)
+    with pytest.raises(EngineError, match="monday_mornings"):
+        TypeTrainer(kb, "monday_mornings", first)
+    with pytest.raises(EngineError, match="maybe"):
+        trainer.train(first, "maybe")  # type: ignore[arg-type]
+    with pytest.raises(EngineError):
+        TypeTrainer(kb, "from_a_generic", "time")            # not an instance
+    kb.close()
+    with pytest.raises(EnginePermissionError, match="closed"):
+        trainer.ask(first)
+
+
+def test_the_module_example_runs() -> None:
+    result = doctest.testmod(pyengine.training)
+    assert result.attempted > 0 and result.failed == 0
