@@ -1,0 +1,346 @@
+:- module(synth,
+          [ synth_load/2,               % +File, -EventTypes
+            synth_match_rules/2,        % +Generic, -Rules
+            synth_instance/3,           % +Generic, +Options, -Instance
+            synth_instances/5           % +Generic, +N, +Options, -Instances, -Rejected
+          ]).
+:- use_module(library(error)).
+:- use_module(library(lists)).
+:- use_module(library(apply)).
+:- use_module(library(option)).
+:- use_module(library(random)).
+:- use_module(library(yall)).
+:- use_module(journal).
+:- use_module(frames).
+:- use_module(rdr).
+:- use_module(matching).
+:- use_module(ontology, [ontology_read_terms/3]).
+
+/** <module> Synthesising instances of benchmark event types (thesis 6.2.2)
+
+A benchmark file (ontology/benchmark/, read term by term, never
+consulted) describes event types as generic frames with the values of a
+first observation, each with a hand-crafted recall policy and the legal
+values of its slots:
+
+```
+frame(glass_breaks, event, [action=glass_breaks_action, end_time=glass_breaks_time]).
+frame(glass_breaks_time, time, [weekday=monday, part_of_day=morning, hour=9]).
+policy(glass_breaks, if([], no_match, [if([match(action)], match, [])])).
+legal(glass_breaks_time, weekday, one_of([monday, tuesday, wednesday])).
+legal(glass_breaks_time, hour, between(0, 23)).
+event_type(glass_breaks).
+```
+
+  - frame(Name, Parent, Values): a generic frame below Parent (a frame of
+    the core ontology or of the file) with Values, `Slot = Value`; a value
+    naming a frame of the file is that nested generic frame; the value of
+    a multivalued slot is the list of its items.
+  - policy(Name, Tree): Name's recall policy as a Ripple-Down Rule,
+    `if(Conditions, Conclusion, Exceptions)` from the root down; the
+    conditions are match(Slot) and mismatch(Slot).  A frame without one
+    uses the policy it inherits.
+  - legal(Name, Slot, Spec): the values an instance may have in Slot,
+    `one_of(Values)` or `between(Low, High)` (the thesis's rule frame;
+    nested frames have their own).  A slot without one keeps its value.
+  - event_type(Name): a type to synthesise and learn.
+
+synth_instance/3 is synthesiseInstance (algorithms 48 to 53) with the
+corrections the issue asks for: every rule of the policy that concludes
+match is found (exceptions and alternatives, synth_match_rules/2); one is
+chosen; a slot the rule's conditions (and its ancestors') match keeps the
+generic's value, a mismatched one gets another legal value, any other slot
+a random legal value; a nested frame is synthesised from its own policy;
+a multivalued slot the rule matches gets 1..n of the generic's items, one
+it does not 0..n items made from their frames with every slot random.
+The policies are never changed.  Randomness is library(random)'s:
+set_random(seed(S)) makes a run reproducible.
+*/
+
+%!  synth_load(+File, -EventTypes) is det.
+%
+%   Load the benchmark File into the knowledge base: its frames, policies
+%   and legal values, in one transaction.  EventTypes are its
+%   event_type/1 names, in file order.  A term that is not one of the
+%   four, or a frame that cannot be made, raises an error naming the file
+%   and line; nothing of File is kept.
+
+synth_load(File, Types) :-
+    ontology_read_terms(File, synth:known_term, Terms),
+    journal_transaction(
+        ( forall(member(_-frame(N, P, _), Terms), frame_define(N, [P], [])),
+          forall(member(L-frame(N, _, Vs), Terms), at_line(File, L, put_values(N, Vs))),
+          forall(member(L-policy(N, Tree), Terms), at_line(File, L, put_policy(N, Tree))),
+          forall(member(L-legal(N, S, Spec), Terms), at_line(File, L, put_legal(N, S, Spec))),
+          forall(member(L-frame(N, _, _), Terms), at_line(File, L, acyclic(N, []))) )),
+    findall(T, member(_-event_type(T), Terms), Types).
+
+:- public known_term/1.
+known_term(frame(N, P, Vs)) :- atom(N), atom(P), is_list(Vs).
+known_term(policy(N, _)) :- atom(N).
+known_term(legal(N, S, _)) :- atom(N), atom(S).
+known_term(event_type(N)) :- atom(N).
+
+at_line(File, Line, Goal) :-
+    catch(Goal, error(E, _), throw(error(E, file(File, Line, -1, _)))).
+
+put_values(N, Vs) :-
+    forall(member(Slot=V, Vs),
+           (   slot_multivalued(N, Slot)
+           ->  must_be(list, V), frame_set(N, Slot, V)
+           ;   frame_set(N, Slot, [V])
+           )).
+
+% A frame of the file nested in itself (through the values of its slots)
+% would be synthesised for ever.
+acyclic(N, Above) :-
+    (   memberchk(N, Above)
+    ->  reverse([N|Above], Cycle),
+        domain_error(acyclic_nesting, Cycle)
+    ;   forall(nested_frame(N, X), acyclic(X, [N|Above]))
+    ).
+
+nested_frame(N, X) :-
+    frame_own_values(N, _, Vs),
+    member(V, Vs),
+    (   is_list(V) -> member(X, V) ; X = V ),
+    atom(X), frame_kind(X, generic).
+
+put_policy(N, if(Conds, Concl, Children)) :-
+    (   Conds == []
+    ->  true
+    ;   domain_error(root_without_conditions, Conds)
+    ),
+    (   rdr_exists(N) -> rdr_delete(N) ; true ),
+    rdr_new(N, Concl, 'hand-crafted (6.2.2.1)'),
+    rdr_root(N, Root),
+    put_children(N, Root, Children).
+
+put_children(N, Parent, Children) :-
+    must_be(list, Children),
+    forall(member(Child, Children), put_rule(N, Parent, Child)).
+
+put_rule(N, Parent, if(Conds, Concl, Children)) :-
+    must_be(list, Conds),
+    maplist(must_be_condition, Conds),
+    must_be(oneof([match, no_match]), Concl),
+    rdr_add(N, Parent, Conds, Concl, 'hand-crafted (6.2.2.1)', Id),
+    put_children(N, Id, Children).
+
+must_be_condition(match(S)) :- !, must_be(atom, S).
+must_be_condition(mismatch(S)) :- !, must_be(atom, S).
+must_be_condition(C) :- domain_error(benchmark_condition, C).
+
+% The legal values are kept as facts of this module, with the frames.
+:- dynamic legal_/3.                        % Frame, Slot, Spec
+:- journal_persistent([synth:legal_/3]).
+
+put_legal(N, S, Spec) :-
+    must_be_spec(Spec),
+    forall(legal_(N, S, Old), journal_retract(synth:legal_(N, S, Old))),
+    journal_assert(synth:legal_(N, S, Spec)).
+
+must_be_spec(one_of(Vs)) :- !,
+    must_be(list, Vs),
+    (   Vs == [] -> domain_error(non_empty_list, Vs) ; true ).
+must_be_spec(between(L, H)) :- !, must_be(integer, L), must_be(integer, H),
+    (   L =< H -> true ; domain_error(range, between(L, H)) ).
+must_be_spec(Spec) :- domain_error(legal_values, Spec).
+
+		 /*******************************
+		 *     SPLITTING A POLICY       *
+		 *******************************/
+
+%!  synth_match_rules(+Generic, -Rules) is det.
+%
+%   splitRule (algorithm 50), walking the whole tree: every rule of
+%   Generic's policy that concludes match, as Id-Conditions where
+%   Conditions are its own and those of every rule above it.
+
+synth_match_rules(G, Rules) :-
+    policy_of(G, P),
+    rdr_root(P, Root),
+    findall(Id-Conds, rule_below(P, Root, [], Id, Conds), Rules).
+
+rule_below(P, Parent, Above, Id, Conds) :-
+    rdr_children(P, Parent, Children),
+    member(Child, Children),
+    rdr_rule(P, Child, _, Own, Concl),
+    append(Above, Own, All),
+    (   Concl == match, Id = Child, Conds = All
+    ;   rule_below(P, Child, All, Id, Conds)
+    ).
+
+		 /*******************************
+		 *          SYNTHESIS           *
+		 *******************************/
+
+%!  synth_instance(+Generic, +Options, -Instance) is det.
+%
+%   synthesiseInstance (algorithm 49): a new instance frame of Generic's
+%   parent (so that it inherits none of Generic's values), its slots
+%   chosen as the module documentation says.  Options: none yet.
+%
+%   @error existence_error(match_rule, Generic) if its policy has no rule
+%   that concludes match.
+
+synth_instance(G, Options, I) :-
+    must_be(list, Options),
+    synth_match_rules(G, Rules),
+    (   Rules == []
+    ->  existence_error(match_rule, G)
+    ;   random_member(_-Conds, Rules)
+    ),
+    frame_parents(G, [Parent|_]),
+    findall(S-Vs, frame_own_values(G, S, Vs), SVs),
+    foldl(slot_value(G, Conds), SVs, Pairs, []),
+    frame_new(Parent, I, Pairs).
+
+% slot_value(+Generic, +Conds, +Slot-Values)// : Slot=Value pairs
+slot_value(G, Conds, S-GVs, Pairs0, Pairs) :-
+    (   slot_multivalued(G, S)
+    ->  items(G, Conds, S, GVs, Items),
+        Pairs0 = [S=Items|Pairs]
+    ;   GVs = [GV],
+        value(G, Conds, S, GV, V)
+    ->  Pairs0 = [S=V|Pairs]
+    ;   Pairs0 = Pairs
+    ).
+
+% synthesiseSlot (algorithm 51) and chooseSlotValue (52); a nested frame
+% whose policy never concludes match has nothing to keep: all random.
+value(_, _, _, GV, V) :-
+    is_frame(GV), frame_kind(GV, generic), !,
+    (   synth_match_rules(GV, [_|_])
+    ->  synth_instance(GV, [], V)
+    ;   random_item(GV, V)
+    ).
+value(_, Conds, S, GV, V) :-
+    is_list(GV), !,                 % an ordered list: a predicate's arguments
+    (   memberchk(match(S), Conds)
+    ->  maplist(element, GV, V)
+    ;   maplist(random_item, GV, V)
+    ).
+value(G, Conds, S, GV, V) :-
+    (   memberchk(match(S), Conds)
+    ->  V = GV
+    ;   memberchk(mismatch(S), Conds)
+    ->  other_legal(G, S, GV, V)
+    ;   random_legal(G, S, GV, V)
+    ).
+
+% synthesiseList (algorithm 53): 1..n of the items when the rule matches
+% the slot, else 0..n items with every slot random
+items(G, Conds, S, GVs, Items) :-
+    length(GVs, N),
+    (   memberchk(match(S), Conds), N > 0
+    ->  random_between(1, N, K),
+        random_subset(K, GVs, Chosen),
+        maplist(item(G, Conds, S), Chosen, Items)
+    ;   random_between(0, N, K),
+        random_subset(K, GVs, Chosen),
+        maplist(random_item, Chosen, Items)
+    ).
+
+item(G, Conds, S, GV, V) :-
+    value(G, Conds, S, GV, V).
+
+% An element of a matched ordered list: a frame is synthesised from its
+% own policy, a value kept.
+element(GV, V) :-
+    (   is_frame(GV), frame_kind(GV, generic)
+    ->  value(GV, [], none, GV, V)
+    ;   V = GV
+    ).
+
+% An item made with no rule at all (algorithm 53's resetMatchRule): every
+% slot of a frame random, a value kept.
+random_item(GV, V) :-
+    (   is_frame(GV), frame_kind(GV, generic)
+    ->  frame_parents(GV, [Parent|_]),
+        findall(S-Vs, frame_own_values(GV, S, Vs), SVs),
+        foldl(random_slot(GV), SVs, Pairs, []),
+        frame_new(Parent, V, Pairs)
+    ;   V = GV
+    ).
+
+random_slot(G, S-GVs, Pairs0, Pairs) :-
+    (   slot_multivalued(G, S)
+    ->  length(GVs, N), random_between(0, N, K),
+        random_subset(K, GVs, Chosen),
+        maplist(random_item, Chosen, Items),
+        Pairs0 = [S=Items|Pairs]
+    ;   GVs = [GV], ( is_list(GV) ; is_frame(GV), frame_kind(GV, generic) )
+    ->  (   is_list(GV) -> maplist(random_item, GV, V) ; random_item(GV, V) ),
+        Pairs0 = [S=V|Pairs]
+    ;   GVs = [GV]
+    ->  random_legal(G, S, GV, V), Pairs0 = [S=V|Pairs]
+    ;   Pairs0 = Pairs
+    ).
+
+random_subset(K, Xs, Subset) :-
+    random_permutation(Xs, Shuffled),
+    length(Subset0, K),
+    append(Subset0, _, Shuffled),
+    % in the generic's order
+    include([X]>>memberchk(X, Subset0), Xs, Subset).
+
+random_legal(G, S, GV, V) :-
+    (   legal(G, S, Spec)
+    ->  random_spec(Spec, V)
+    ;   V = GV
+    ).
+
+other_legal(G, S, GV, V) :-
+    (   legal(G, S, Spec), spec_values(Spec, Vs),
+        exclude(==(GV), Vs, Others), Others \== []
+    ->  random_member(V, Others)
+    ;   V = GV                      % nothing else is legal: the rule cannot hold
+    ).
+
+% The legal values of a slot: the frame's own, else an ancestor's.
+legal(G, S, Spec) :-
+    (   legal_(G, S, Spec0)
+    ->  Spec = Spec0
+    ;   frame_ancestors(G, As), member(A, As), legal_(A, S, Spec0)
+    ->  Spec = Spec0
+    ).
+
+random_spec(one_of(Vs), V) :- random_member(V, Vs).
+random_spec(between(L, H), V) :- random_between(L, H, V).
+
+spec_values(one_of(Vs), Vs).
+spec_values(between(L, H), Vs) :- numlist(L, H, Vs).
+
+%!  synth_instances(+Generic, +N, +Options, -Instances, -Rejected) is det.
+%
+%   synthesiseInstances (algorithm 48) with rejection sampling: N
+%   instances of Generic that its own policy matches and that no policy
+%   of the frames in option others(Frames) matches; Rejected is how many
+%   were synthesised and dropped on the way (each one's frames are
+%   undone, a transaction that fails).  Gives up with a resource error
+%   after 100 * N rejections.
+
+synth_instances(G, N, Options, Instances, Rejected) :-
+    must_be(nonneg, N),
+    option(others(Others), Options, []),
+    must_be(list(atom), Others),
+    Limit is 100 * max(N, 1),
+    collect(G, N, Others, Limit, Instances, 0, Rejected).
+
+collect(_, 0, _, _, [], R, R) :- !.
+collect(G, N, Others, Limit, Is, R0, R) :-
+    (   R0 > Limit
+    ->  resource_error(synth_rejections(G, R0))
+    ;   true
+    ),
+    (   journal_transaction(( synth_instance(G, [], I), accepted(G, Others, I) ))
+    ->  Is = [I|Is1], N1 is N - 1,
+        collect(G, N1, Others, Limit, Is1, R0, R)
+    ;   R1 is R0 + 1,
+        collect(G, N, Others, Limit, Is, R1, R)
+    ).
+
+accepted(G, Others, I) :-
+    frames_match(G, I, match, _),
+    \+ ( member(O, Others), O \== G, frames_match(O, I, match, _) ).
