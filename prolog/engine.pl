@@ -1,6 +1,7 @@
 :- module(engine, []).
 :- reexport([kb, frames, ontology, topo, rdr, world, scenario, events, matching, recall,
-             induction, explain, episodic, replay, trainer, training]).
+             induction, explain, episodic, replay, trainer, training,
+             synth]).
 
 /** <module> The episodic-memory engine: the one module to load
 
@@ -24,7 +25,9 @@ Loading this module gives the whole Prolog API of the engine:
   - replay.pl: replaying a scenario into the memory;
   - trainer.pl: training a policy with a person (train_manual/4);
   - training.pl: training a policy on labelled frames, no timeline needed
-    (training_start/2, training_train/4, training_ask/3).
+    (training_start/2, training_train/4, training_ask/3);
+  - synth.pl: benchmark event types and the synthesiser of their
+    instances (synth_load/2, synth_instances/5).
 
 ```
 ?- use_module(library(engine)).      % with the engine's prolog/ on the path

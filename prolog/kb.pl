@@ -15,6 +15,7 @@
 :- use_module(policies, [policies_reset/0]).
 :- use_module(induction, [induction_reset/0]).
 :- use_module(recall, [event_types_reindex/0]).
+:- use_module(synth, [synth_reset/0]).
 
 /** <module> Opening and closing a knowledge base
 
@@ -78,11 +79,12 @@ kb_close :-
     derived_reset.
 
 % Forget what is computed from the facts and kept beside them: frame
-% ancestors, compiled policies, intersections made.
+% ancestors, compiled policies, intersections made, synthesised origins.
 derived_reset :-
     frames_cache_reset,
     policies_reset,
-    induction_reset.
+    induction_reset,
+    synth_reset.
 
 %!  kb_directory(-Directory) is semidet.
 %

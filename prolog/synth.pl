@@ -2,7 +2,9 @@
           [ synth_load/2,               % +File, -EventTypes
             synth_match_rules/2,        % +Generic, -Rules
             synth_instance/3,           % +Generic, +Options, -Instance
-            synth_instances/5           % +Generic, +N, +Options, -Instances, -Rejected
+            synth_instances/5,          % +Generic, +N, +Options, -Instances, -Rejected
+            synth_noisy/3,              % +Instance, +Options, -Copy
+            synth_reset/0
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
@@ -194,7 +196,20 @@ synth_instance(G, Options, I) :-
     frame_parents(G, [Parent|_]),
     findall(S-Vs, frame_own_values(G, S, Vs), SVs),
     foldl(slot_value(G, Conds), SVs, Pairs, []),
-    frame_new(Parent, I, Pairs).
+    frame_new(Parent, I, Pairs),
+    assertz(origin_(I, G)).
+
+% origin_(Instance, Generic): the generic frame a synthesised frame was
+% made from (undone with a rejected instance's transaction; synth_reset/0
+% forgets them, kb.pl calls it when the knowledge base is closed).
+:- dynamic origin_/2.
+
+%!  synth_reset is det.
+%
+%   Forget which generic frame each synthesised frame was made from.
+
+synth_reset :-
+    retractall(origin_(_, _)).
 
 % slot_value(+Generic, +Conds, +Slot-Values)// : Slot=Value pairs
 slot_value(G, Conds, S-GVs, Pairs0, Pairs) :-
@@ -260,7 +275,8 @@ random_item(GV, V) :-
     ->  frame_parents(GV, [Parent|_]),
         findall(S-Vs, frame_own_values(GV, S, Vs), SVs),
         foldl(random_slot(GV), SVs, Pairs, []),
-        frame_new(Parent, V, Pairs)
+        frame_new(Parent, V, Pairs),
+        assertz(origin_(V, GV))
     ;   V = GV
     ).
 
@@ -311,6 +327,103 @@ random_spec(between(L, H), V) :- random_between(L, H, V).
 
 spec_values(one_of(Vs), Vs).
 spec_values(between(L, H), Vs) :- numlist(L, H, Vs).
+
+		 /*******************************
+		 *            STRESS            *
+		 *******************************/
+
+%!  synth_noisy(+Instance, +Options, -Copy) is det.
+%
+%   Copy is a synthesised Instance with the stress of 6.2.3.1 (the
+%   instance is left as it was).  Options:
+%
+%     - missing(P): each leaf value and list item the policy of its frame
+%       tests (match(S) or mismatch(S) in any rule) is, with probability
+%       P, wrong (another legal value) or, for a list item or a value with
+%       no other legal one, missing;
+%     - distraction(D): round(D * L) objects, L the leaves of Instance's
+%       generic frame (leaf_paths/3), each made with every slot random from
+%       a generic object frame that synthesis has made instances of, are
+%       added to the copy's other_information: correct observations that
+%       are not relevant.
+
+synth_noisy(I, Options, C) :-
+    must_be(list, Options),
+    option(missing(M), Options, 0),
+    option(distraction(D), Options, 0),
+    must_be(between(0.0, 1.0), M),
+    must_be(between(0.0, 1.0), D),
+    (   origin_(I, G)
+    ->  true
+    ;   domain_error(synthesised_frame, I)
+    ),
+    noisy(I, M, C0),
+    leaf_paths(G, [], Leaves),
+    length(Leaves, L),
+    K is round(D * L),
+    distract(C0, K, C).
+
+noisy(F, M, C) :-
+    origin_(F, G),
+    frame_parents(F, [P|_]),
+    findall(S-Vs, frame_own_values(F, S, Vs), SVs),
+    foldl(noisy_slot(G, M), SVs, Pairs, []),
+    frame_new(P, C, Pairs),
+    assertz(origin_(C, G)).
+
+noisy_slot(G, M, S-Vs, Pairs0, Pairs) :-
+    (   slot_multivalued(G, S)
+    ->  exclude(missing_item(G, S, M), Vs, Kept),
+        maplist(noisy_element(M), Kept, Vs1),
+        Pairs0 = [S=Vs1|Pairs]
+    ;   Vs = [V],
+        noisy_value(G, S, M, V, V1)
+    ->  Pairs0 = [S=V1|Pairs]
+    ;   Pairs0 = Pairs
+    ).
+
+missing_item(G, S, M, _) :-
+    tested(G, S),
+    random_float < M.
+
+noisy_value(G, S, M, V, V1) :-
+    (   atom(V), origin_(V, _)
+    ->  noisy(V, M, V1)
+    ;   is_list(V)
+    ->  maplist(noisy_element(M), V, V1)
+    ;   tested(G, S), random_float < M
+    ->  other_legal(G, S, V, V1)
+    ;   V1 = V
+    ).
+
+noisy_element(M, V, V1) :-
+    (   atom(V), origin_(V, _)
+    ->  noisy(V, M, V1)
+    ;   V1 = V
+    ).
+
+tested(G, S) :-
+    policy_of(G, P),
+    rdr_rule(P, _, _, Conds, _),
+    ( memberchk(match(S), Conds) ; memberchk(mismatch(S), Conds) ), !.
+
+distract(C, 0, C) :- !.
+distract(C0, K, C) :-
+    findall(O, ( origin_(_, O), frame_isa(O, object) ), Os0),
+    sort(Os0, Os),
+    (   Os == []
+    ->  C = C0
+    ;   length(Extra, K),
+        maplist(random_object(Os), Extra),
+        frame_values(C0, other_information, Old),
+        append(Old, Extra, New),
+        frame_set(C0, other_information, New),
+        C = C0
+    ).
+
+random_object(Generics, X) :-
+    random_member(O, Generics),
+    random_item(O, X).
 
 %!  synth_instances(+Generic, +N, +Options, -Instances, -Rejected) is det.
 %

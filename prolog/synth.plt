@@ -124,6 +124,41 @@ test(policies_are_never_changed, [setup(sy_fresh), cleanup(kb_close)]) :-
     maplist(sy_rules, Gs, After),
     Before == After.
 
+test(a_noisy_copy_without_stress_is_alike, [setup(sy_fresh), cleanup(kb_close)]) :-
+    set_random(seed(2)),
+    synth_instance(jack_visits_monday_morning, [], I),
+    synth_noisy(I, [], C),
+    C \== I,
+    sy_shape(I, S), sy_shape(C, S).
+
+% With every tested leaf and item stressed, Jack's visit keeps nothing the
+% policy tests as it was: it is no Monday morning visit by Jack any more
+test(missing_data_breaks_what_the_policy_tests, [setup(sy_fresh), cleanup(kb_close)]) :-
+    set_random(seed(2)),
+    synth_instance(jack_visits_monday_morning, [], I),
+    sy_shape(I, Before),
+    synth_noisy(I, [missing(1.0)], C),
+    sy_shape(I, Before),                    % the instance is left as it was
+    frames_match(jack_visits_monday_morning, I, match, _),
+    frames_match(jack_visits_monday_morning, C, no_match, _),
+    frame_get(C, end_time, T),
+    \+ frame_get(T, weekday, monday).
+
+test(distraction_adds_irrelevant_objects, [setup(sy_fresh), cleanup(kb_close)]) :-
+    set_random(seed(2)),
+    synth_instance(glass_breaks, [], I),
+    frame_values(I, other_information, []),
+    synth_noisy(I, [distraction(0.5)], C),
+    frame_values(C, other_information, Os),
+    length(Os, N), N > 0,
+    forall(member(O, Os), frame_isa(O, object)),
+    frames_match(glass_breaks, C, match, _).
+
+test(stress_is_a_share, [setup(sy_fresh), cleanup(kb_close),
+                         error(type_error(between(0.0, 1.0), 2))]) :-
+    synth_instance(glass_breaks, [], I),
+    synth_noisy(I, [missing(2)], _).
+
 test(a_bad_term_names_its_line, [setup(kb_open_memory([])), cleanup(kb_close),
                                  error(domain_error(ontology_term, frame(x)), file(_, 2, _, _))]) :-
     tmp_file_stream(text, File, Out),

@@ -20,7 +20,7 @@ import sys
 from collections.abc import Sequence
 
 from ..errors import EngineError
-from . import frames, memory, topo
+from . import experiments, frames, memory, topo
 from .common import Parser, UsageError
 
 __all__ = ["main", "build_parser"]
@@ -33,7 +33,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser = Parser(prog="episodic", description="Episodic memory for cognitive robots.")
     parser.add_argument("-v", "--verbose", action="store_true", help="log progress to stderr")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=Parser)
-    for group in (frames, topo, memory):
+    for group in (frames, topo, memory, experiments):
         group.register(sub)
     return parser
 

@@ -1,0 +1,133 @@
+"""``episodic experiment``: induction experiments on a benchmark (thesis 6.2.3).
+
+::
+
+    episodic experiment learn [--benchmark FILE] [--seeds N] [--per-type N] [--train N]
+                              [--mode project|thesis ...] [--missing P] [--distraction P]
+                              [--misclassified P] [--json]
+    episodic experiment sweep KIND LEVEL,LEVEL,... [the options of learn but stress]
+"""
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+from typing import Any
+
+from .common import Parser, SubParsers, UsageError, existing_file
+
+__all__ = ["register"]
+
+
+def _benchmark(args: argparse.Namespace) -> Path:
+    from ..experiments import EXAMPLE
+
+    if args.train >= args.per_type:
+        raise UsageError(f"episodic experiment: --train {args.train} must be less than "
+                         f"--per-type {args.per_type} (the rest are the test positives)")
+    return existing_file(args.benchmark, "benchmark file") if args.benchmark else EXAMPLE
+
+
+def _cmd_learn(args: argparse.Namespace) -> int:
+    from ..experiments import Stress, learning_experiment
+
+    benchmark = _benchmark(args)
+    modes = args.mode or ["project", "thesis"]
+    stress = Stress(missing=args.missing, distraction=args.distraction,
+                    misclassified=args.misclassified)
+    result = learning_experiment(benchmark, seeds=list(range(1, args.seeds + 1)),
+                                 per_type=args.per_type, train=args.train, modes=modes,
+                                 stress=stress)
+    if args.json:
+        print(json.dumps(result))
+        return 0
+    print(f"{benchmark}: {len(result['runs'])} seeds, {args.per_type} instances a type, "
+          f"{args.train} of them for training")
+    print(_HEADER)
+    for mode, s in result["summary"].items():
+        print(_summary_line(mode, s))
+    return 0
+
+
+_HEADER = f"{'mode':8s} {'ANTE':>6s} {'not recreated':>14s} {'final error':>12s}"
+
+
+def _summary_line(mode: str, s: dict[str, Any]) -> str:
+    ante = "n/a" if s["ante_mean"] is None else f"{s['ante_mean']:.2f}"
+    return (f"{mode:8s} {ante:>6s} {s['not_recreated']:>7d} of {s['runs']:<4d} "
+            f"{s['final_error_mean']:12.4f}")
+
+
+def _cmd_sweep(args: argparse.Namespace) -> int:
+    from ..experiments import stress_sweep
+
+    benchmark = _benchmark(args)
+    modes = args.mode or ["project", "thesis"]
+    result = stress_sweep(benchmark, kind=args.kind, levels=args.levels,
+                          seeds=list(range(1, args.seeds + 1)), per_type=args.per_type,
+                          train=args.train, modes=modes)
+    if args.json:
+        print(json.dumps(result))
+        return 0
+    print(f"{benchmark}: {args.kind}, {args.seeds} seeds")
+    print(f"{'level':>6s} {_HEADER}")
+    for row in result["levels"]:
+        for mode, s in row["summary"].items():
+            print(f"{row['level']:6.2f} {_summary_line(mode, s)}")
+    return 0
+
+
+def _share(text: str) -> float:
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text}: not a number") from None
+    if not 0.0 <= value <= 1.0:
+        raise argparse.ArgumentTypeError(f"{text}: a share between 0 and 1")
+    return value
+
+
+def _shares(text: str) -> list[float]:
+    return [_share(t) for t in text.split(",") if t.strip()]
+
+
+def _positive(text: str) -> int:
+    value = int(text)
+    if value < 1:
+        raise argparse.ArgumentTypeError(f"{text}: at least 1")
+    return value
+
+
+def register(sub: SubParsers) -> None:
+    """Add the ``experiment`` command group to the ``episodic`` parser."""
+    exp = sub.add_parser("experiment", help="induction experiments on a benchmark (6.2.3)")
+    esub = exp.add_subparsers(dest="experiment_command", required=True, parser_class=Parser)
+    learn = esub.add_parser("learn", help="learning curves and ANTE of every type, both modes")
+    _add_run_options(learn)
+    learn.add_argument("--missing", type=_share, default=0.0, metavar="P",
+                       help="training leaves and items the policies test wrong or missing")
+    learn.add_argument("--distraction", type=_share, default=0.0, metavar="P",
+                       help="irrelevant objects added, a share of the generic's leaves")
+    learn.add_argument("--misclassified", type=_share, default=0.0, metavar="P",
+                       help="training labels given as no_match")
+    learn.set_defaults(func=_cmd_learn)
+
+    sweep = esub.add_parser("sweep", help="the summary at each level of one kind of stress")
+    sweep.add_argument("kind", choices=["missing", "distraction", "misclassified"])
+    sweep.add_argument("levels", type=_shares, help="comma-separated shares, e.g. 0,0.3,0.6,0.9")
+    _add_run_options(sweep)
+    sweep.set_defaults(func=_cmd_sweep)
+
+
+def _add_run_options(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--benchmark", type=Path, metavar="FILE",
+                   help="a benchmark file (default: the example, ontology/benchmark/example.pl)")
+    p.add_argument("--seeds", type=_positive, default=10, metavar="N",
+                   help="seeds 1..N (default 10)")
+    p.add_argument("--per-type", type=_positive, default=60, metavar="N",
+                   help="instances synthesised a type (default 60)")
+    p.add_argument("--train", type=_positive, default=30, metavar="N",
+                   help="of them, the training stream (default 30)")
+    p.add_argument("--mode", action="append", choices=["project", "thesis"],
+                   help="a training mode (repeatable; default both)")
+    p.add_argument("--json", action="store_true", help="print one JSON object")

@@ -1,0 +1,193 @@
+"""Induction experiments on a benchmark (thesis 6.2.3): learning curves and policy recreation.
+
+For each seed a benchmark is loaded into a fresh in-memory knowledge base
+and every event type gets ``per_type`` synthesised instances that the
+hand-crafted policies agree on (:func:`pyengine.benchmark.synthesise`).
+The protocol decisions the thesis leaves open:
+
+- per type, the first ``train`` instances (shuffled with the seed) are the
+  training stream, the rest the test positives; the test negatives are the
+  other types' test instances;
+- a learner is a type started from the stream's first instance with no
+  policy of its own (:class:`pyengine.training.TypeTrainer`), then trained
+  on the rest of the stream, every instance labelled ``match``;
+- after the start and after each training instance, the false-positive
+  rate (negatives it matches) and the false-negative rate (positives it
+  does not) on the test set;
+- stress (thesis 6.2.3.1) is put on the training stream only, the test
+  sets stay clean: ``missing`` and ``distraction`` make each training
+  instance a noisy copy (:func:`pyengine.benchmark.noisy`), and
+  ``misclassified`` labels each training instance after the first
+  ``no_match`` with that probability;
+- ANTE counts the training instances after the first until the learned
+  policy decides like the hand-crafted one on every test instance and
+  stays so to the end of the stream; a run that never gets there counts as
+  not recreated (``None``), and is reported, not averaged.
+
+Examples
+--------
+>>> run = learning_run(EXAMPLE, seed=1, per_type=12, train=6)
+>>> sorted(run["types"]) == ['glass_breaks', 'jack_visits_friday_evening', 'jack_visits_monday_morning']
+True
+>>> run["types"]["glass_breaks"]["project"]["curve"][0]["fn"]     # no policy yet: every positive missed
+1.0
+"""
+from __future__ import annotations
+
+import logging
+import os
+import random
+import statistics
+from dataclasses import asdict, dataclass
+from collections.abc import Sequence
+from typing import Any
+
+from .benchmark import EXAMPLE, hand_crafted, load_benchmark, noisy, synthesise
+from .kb import KnowledgeBase
+from .training import MODES, Mode, TypeTrainer
+
+__all__ = ["learning_run", "learning_experiment", "stress_sweep", "Stress", "EXAMPLE"]
+
+log = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class Stress:
+    """The stress put on a training stream (each a share between 0 and 1)."""
+
+    missing: float = 0.0
+    distraction: float = 0.0
+    misclassified: float = 0.0
+
+    def __post_init__(self) -> None:
+        for name in ("missing", "distraction", "misclassified"):
+            value = getattr(self, name)
+            if not 0.0 <= value <= 1.0:
+                raise ValueError(f"{name}={value}: a share between 0 and 1")
+
+
+def _rates(trainer: TypeTrainer, positives: Sequence[str], negatives: Sequence[str],
+           expected: dict[str, str]) -> dict[str, Any]:
+    said = {f: trainer.ask(f) for f in [*positives, *negatives]}
+    fn = sum(said[f] != "match" for f in positives) / len(positives) if positives else 0.0
+    fp = sum(said[f] == "match" for f in negatives) / len(negatives) if negatives else 0.0
+    return {"fp": round(fp, 4), "fn": round(fn, 4),
+            "agrees": all(said[f] == expected[f] for f in said)}
+
+
+def _ante(curve: Sequence[dict[str, Any]]) -> int | None:
+    """Training instances after the first until the policy agrees and stays so."""
+    last = None
+    for k in range(len(curve) - 1, -1, -1):
+        if not curve[k]["agrees"]:
+            break
+        last = k
+    return last
+
+
+def learning_run(benchmark: str | os.PathLike[str], *, seed: int, per_type: int = 60,
+                 train: int = 30, modes: Sequence[Mode] = MODES,
+                 stress: Stress = Stress()) -> dict[str, Any]:
+    """One seed of the experiment: every type's curve and ANTE, in each mode.
+
+    Parameters
+    ----------
+    benchmark : path
+        A benchmark file (``ontology/benchmark/``).
+    seed : int
+        Seeds the synthesis and the shuffles.
+    per_type, train : int
+        Instances synthesised a type, and how many of them are its
+        training stream (the rest are test positives).
+    modes : sequence of {"project", "thesis"}
+        The training modes to run, each on the same instances.
+    stress : Stress
+        What is put on the training streams.
+    """
+    if not 1 <= train < per_type:
+        raise ValueError(f"train={train}, per_type={per_type}: need 1 <= train < per_type")
+    for mode in modes:
+        if mode not in MODES:
+            raise ValueError(f"mode {mode!r}: one of {', '.join(MODES)}")
+    rng = random.Random(seed)
+    out: dict[str, Any] = {"seed": seed, "per_type": per_type, "train": train,
+                           "stress": asdict(stress), "types": {}}
+    with KnowledgeBase() as kb:
+        types = load_benchmark(kb, benchmark)
+        streams: dict[str, list[str]] = {}
+        tests: dict[str, list[str]] = {}
+        rejected: dict[str, int] = {}
+        for k, t in enumerate(types):
+            batch = synthesise(kb, t, per_type, others=types, seed=seed * 1000 + k)
+            items = list(batch.instances)
+            rng.shuffle(items)
+            streams[t], tests[t], rejected[t] = items[:train], items[train:], batch.rejected
+        labels: dict[str, list[str]] = {}
+        for t in types:
+            if stress.missing or stress.distraction:
+                streams[t] = [noisy(kb, f, missing=stress.missing,
+                                    distraction=stress.distraction) for f in streams[t]]
+            labels[t] = ["match"] + ["no_match" if rng.random() < stress.misclassified
+                                     else "match" for _ in streams[t][1:]]
+        for t in types:
+            positives = tests[t]
+            negatives = [f for u in types if u != t for f in tests[u]]
+            expected = {f: hand_crafted(kb, t, f) for f in [*positives, *negatives]}
+            row: dict[str, Any] = {"rejected": rejected[t]}
+            for mode in modes:
+                trainer = TypeTrainer(kb, f"learned_{mode}_{t}", streams[t][0], mode=mode)
+                curve = [_rates(trainer, positives, negatives, expected)]
+                for frame, label in zip(streams[t][1:], labels[t][1:]):
+                    trainer.train(frame, label)  # type: ignore[arg-type]
+                    curve.append(_rates(trainer, positives, negatives, expected))
+                row[mode] = {"curve": curve, "ante": _ante(curve),
+                             "final_error": round(curve[-1]["fp"] + curve[-1]["fn"], 4)}
+            out["types"][t] = row
+            log.info("seed %d: %s done", seed, t)
+    return out
+
+
+def learning_experiment(benchmark: str | os.PathLike[str], *, seeds: Sequence[int],
+                        per_type: int = 60, train: int = 30, modes: Sequence[Mode] = MODES,
+                        stress: Stress = Stress()) -> dict[str, Any]:
+    """:func:`learning_run` over ``seeds``, with the mean ANTE of each mode
+    (over the runs that recreated the policy) and how many did not."""
+    runs = []
+    for i, seed in enumerate(seeds, start=1):
+        log.info("run %d/%d (seed %d)", i, len(seeds), seed)
+        runs.append(learning_run(benchmark, seed=seed, per_type=per_type, train=train,
+                                 modes=modes, stress=stress))
+    summary: dict[str, Any] = {}
+    for mode in modes:
+        antes = [r["types"][t][mode]["ante"] for r in runs for t in r["types"]]
+        reached = [a for a in antes if a is not None]
+        errors = [r["types"][t][mode]["final_error"] for r in runs for t in r["types"]]
+        summary[mode] = {"ante_mean": round(statistics.mean(reached), 3) if reached else None,
+                         "not_recreated": len(antes) - len(reached), "runs": len(antes),
+                         "final_error_mean": round(statistics.mean(errors), 4)}
+    return {"benchmark": str(benchmark), "seeds": list(seeds), "stress": asdict(stress),
+            "summary": summary, "runs": runs}
+
+
+def stress_sweep(benchmark: str | os.PathLike[str], *, kind: str, levels: Sequence[float],
+                 seeds: Sequence[int], per_type: int = 60, train: int = 30,
+                 modes: Sequence[Mode] = MODES) -> dict[str, Any]:
+    """:func:`learning_experiment` at each level of one kind of stress
+    (``missing``, ``distraction`` or ``misclassified``): the summary of each
+    level, and every level's mean curve (false-positive and false-negative
+    rates after each training instance, over types and seeds)."""
+    if kind not in ("missing", "distraction", "misclassified"):
+        raise ValueError(f"kind {kind!r}: missing, distraction or misclassified")
+    rows = []
+    for level in levels:
+        log.info("%s %.2f", kind, level)
+        result = learning_experiment(benchmark, seeds=seeds, per_type=per_type, train=train,
+                                     modes=modes, stress=Stress(**{kind: float(level)}))
+        curves: dict[str, list[dict[str, float]]] = {}
+        for mode in modes:
+            all_curves = [r["types"][t][mode]["curve"] for r in result["runs"] for t in r["types"]]
+            curves[mode] = [{"fp": round(statistics.mean(c[k]["fp"] for c in all_curves), 4),
+                             "fn": round(statistics.mean(c[k]["fn"] for c in all_curves), 4)}
+                            for k in range(len(all_curves[0]))]
+        rows.append({"level": level, "summary": result["summary"], "mean_curves": curves})
+    return {"benchmark": str(benchmark), "kind": kind, "seeds": list(seeds), "levels": rows}

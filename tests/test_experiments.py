@@ -1,0 +1,120 @@
+"""Benchmark files, the synthesiser and the induction experiments from Python."""
+from __future__ import annotations
+
+import doctest
+import subprocess
+import sys
+
+import pytest
+
+import pyengine.benchmark
+import pyengine.experiments
+from pyengine.benchmark import EXAMPLE, hand_crafted, load_benchmark, synthesise
+from pyengine.errors import EngineError
+from pyengine.experiments import learning_experiment, learning_run
+from pyengine.kb import KnowledgeBase
+
+
+def test_synthesised_instances_agree_with_the_hand_crafted_policies(kb: KnowledgeBase) -> None:
+    types = load_benchmark(kb, EXAMPLE)
+    for t in types:
+        batch = synthesise(kb, t, 10, others=types, seed=4)
+        assert len(batch.instances) == 10 and batch.rejected >= 0
+        for i in batch.instances:
+            assert [hand_crafted(kb, u, i) for u in types] == \
+                ["match" if u == t else "no_match" for u in types]
+
+
+def test_a_bad_benchmark_names_its_line(kb: KnowledgeBase, tmp_path) -> None:
+    bad = tmp_path / "bad.pl"
+    bad.write_text("frame(a, object, []).\nlegal(a, class, sometimes).\n")
+    with pytest.raises(EngineError, match=r"bad\.pl:2"):
+        load_benchmark(kb, bad)
+    assert not kb.exists("a")
+
+
+def test_a_run_is_reproducible() -> None:
+    a = learning_run(EXAMPLE, seed=3, per_type=12, train=6)
+    b = learning_run(EXAMPLE, seed=3, per_type=12, train=6)
+    assert a == b
+
+
+def test_curves_start_with_every_positive_missed_and_the_project_recreates() -> None:
+    result = learning_experiment(EXAMPLE, seeds=[1, 2], per_type=40, train=30)
+    for run in result["runs"]:
+        for row in run["types"].values():
+            for mode in ("project", "thesis"):
+                assert row[mode]["curve"][0] == {"fp": 0.0, "fn": 1.0, "agrees": False}
+                assert len(row[mode]["curve"]) == 30
+    project = result["summary"]["project"]
+    assert project["runs"] == 6 and project["not_recreated"] == 0
+    assert project["final_error_mean"] == 0.0
+    assert 1 <= project["ante_mean"] <= 29
+    assert result["summary"]["thesis"]["runs"] == 6
+
+
+def test_bad_arguments() -> None:
+    with pytest.raises(ValueError, match="train"):
+        learning_run(EXAMPLE, seed=1, per_type=5, train=5)
+    with pytest.raises(ValueError, match="greedy"):
+        learning_run(EXAMPLE, seed=1, modes=["greedy"])  # type: ignore[list-item]
+
+
+@pytest.mark.parametrize("module", [pyengine.benchmark, pyengine.experiments])
+def test_the_module_examples_run(module: object) -> None:
+    result = doctest.testmod(module)  # type: ignore[arg-type]
+    assert result.attempted > 0 and result.failed == 0
+
+
+def test_the_command_prints_json() -> None:
+    proc = subprocess.run([sys.executable, "-m", "pyengine", "experiment", "learn",
+                           "--seeds", "2", "--per-type", "10", "--train", "4", "--json"],
+                          capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 0, proc.stderr
+    import json
+    out = json.loads(proc.stdout)
+    assert set(out["summary"]) == {"project", "thesis"}
+    assert out["seeds"] == [1, 2]
+
+
+def test_the_command_refuses_a_missing_file() -> None:
+    proc = subprocess.run([sys.executable, "-m", "pyengine", "experiment", "learn",
+                           "--benchmark", "/nonexistent.pl"], capture_output=True, text=True,
+                          timeout=300)
+    assert proc.returncode == 2
+    assert proc.stderr.strip().splitlines() == ["episodic: /nonexistent.pl: no such benchmark file"]
+
+
+def test_stress_is_put_on_the_training_stream_only() -> None:
+    clean = learning_run(EXAMPLE, seed=2, per_type=20, train=10)
+    noisy = learning_run(EXAMPLE, seed=2, per_type=20, train=10,
+                         stress=pyengine.experiments.Stress(missing=0.4, misclassified=0.3))
+    assert noisy["stress"] == {"missing": 0.4, "distraction": 0.0, "misclassified": 0.3}
+    # the same test sets: a learner that has seen only the first (clean or
+    # noisy) instance rejects every positive in both
+    for t in clean["types"]:
+        assert clean["types"][t]["project"]["curve"][0]["fn"] == 1.0
+        assert noisy["types"][t]["project"]["curve"][0]["fn"] == 1.0
+    assert clean != noisy
+
+
+def test_a_sweep_reports_every_level() -> None:
+    result = pyengine.experiments.stress_sweep(EXAMPLE, kind="distraction", levels=[0.0, 0.9],
+                                               seeds=[1], per_type=12, train=6)
+    assert [row["level"] for row in result["levels"]] == [0.0, 0.9]
+    for row in result["levels"]:
+        assert set(row["summary"]) == {"project", "thesis"}
+        assert len(row["mean_curves"]["project"]) == 6
+    with pytest.raises(ValueError, match="noise"):
+        pyengine.experiments.stress_sweep(EXAMPLE, kind="noise", levels=[0.1], seeds=[1])
+    with pytest.raises(ValueError, match="missing"):
+        pyengine.experiments.Stress(missing=1.5)
+
+
+def test_the_command_refuses_a_split_with_no_test_set() -> None:
+    proc = subprocess.run([sys.executable, "-m", "pyengine", "experiment", "learn",
+                           "--per-type", "5", "--train", "5"], capture_output=True, text=True,
+                          timeout=300)
+    assert proc.returncode == 2
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and "--train 5 must be less than --per-type 5" in lines[0]
