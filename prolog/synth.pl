@@ -4,6 +4,7 @@
             synth_instance/3,           % +Generic, +Options, -Instance
             synth_instances/5,          % +Generic, +N, +Options, -Instances, -Rejected
             synth_noisy/3,              % +Instance, +Options, -Copy
+            synth_sequence/2,           % ?Name, ?Types
             synth_reset/0
           ]).
 :- use_module(library(error)).
@@ -46,6 +47,9 @@ event_type(glass_breaks).
     `one_of(Values)` or `between(Low, High)` (the thesis's rule frame;
     nested frames have their own).  A slot without one keeps its value.
   - event_type(Name): a type to synthesise and learn.
+  - sequence(Name, Types): a sequence type, event types of the file in
+    order, each after the first linked to the one before through its
+    connected_events (its event-sequence length, ESL, is their number).
 
 synth_instance/3 is synthesiseInstance (algorithms 48 to 53) with the
 corrections the issue asks for: every rule of the policy that concludes
@@ -64,24 +68,29 @@ set_random(seed(S)) makes a run reproducible.
 %   Load the benchmark File into the knowledge base: its frames, policies
 %   and legal values, in one transaction.  EventTypes are its
 %   event_type/1 names, in file order.  A term that is not one of the
-%   four, or a frame that cannot be made, raises an error naming the file
-%   and line; nothing of File is kept.
+%   five, a frame that cannot be made, a type that is no frame of it or a
+%   sequence of something else than its types raises an error naming the
+%   file and line; nothing of File is kept.
 
 synth_load(File, Types) :-
     ontology_read_terms(File, synth:known_term, Terms),
     journal_transaction(
-        ( forall(member(_-frame(N, P, _), Terms), frame_define(N, [P], [])),
+        ( forall(member(L-frame(N, P, _), Terms), at_line(File, L, frame_define(N, [P], []))),
           forall(member(L-frame(N, _, Vs), Terms), at_line(File, L, put_values(N, Vs))),
           forall(member(L-policy(N, Tree), Terms), at_line(File, L, put_policy(N, Tree))),
           forall(member(L-legal(N, S, Spec), Terms), at_line(File, L, put_legal(N, S, Spec))),
-          forall(member(L-frame(N, _, _), Terms), at_line(File, L, acyclic(N, []))) )),
-    findall(T, member(_-event_type(T), Terms), Types).
+          forall(member(L-frame(N, _, _), Terms), at_line(File, L, acyclic(N, []))),
+          findall(T, member(_-event_type(T), Terms), Types),
+          forall(member(L-event_type(T), Terms), at_line(File, L, must_be_generic(T))),
+          forall(member(L-sequence(N, Ts), Terms),
+                 at_line(File, L, put_sequence(N, Ts, Types))) )).
 
 :- public known_term/1.
 known_term(frame(N, P, Vs)) :- atom(N), atom(P), is_list(Vs).
 known_term(policy(N, _)) :- atom(N).
 known_term(legal(N, S, _)) :- atom(N), atom(S).
 known_term(event_type(N)) :- atom(N).
+known_term(sequence(N, Ts)) :- atom(N), is_list(Ts).
 
 at_line(File, Line, Goal) :-
     catch(Goal, error(E, _), throw(error(E, file(File, Line, -1, _)))).
@@ -107,6 +116,29 @@ nested_frame(N, X) :-
     member(V, Vs),
     (   is_list(V) -> member(X, V) ; X = V ),
     atom(X), frame_kind(X, generic).
+
+must_be_generic(T) :-
+    (   frame_kind(T, generic) -> true ; existence_error(generic_frame, T) ).
+
+put_sequence(N, Ts, Types) :-
+    (   Ts == []
+    ->  domain_error(non_empty_list, Ts)
+    ;   true
+    ),
+    forall(member(T, Ts),
+           (   memberchk(T, Types) -> true ; existence_error(event_type, T) )),
+    forall(sequence_(N, Old), journal_retract(synth:sequence_(N, Old))),
+    journal_assert(synth:sequence_(N, Ts)).
+
+%!  synth_sequence(?Name, ?Types) is nondet.
+%
+%   A sequence type of a loaded benchmark and its event types, in order.
+
+synth_sequence(N, Ts) :-
+    sequence_(N, Ts).
+
+:- dynamic sequence_/2.                     % Name, Types
+:- journal_persistent([synth:sequence_/2]).
 
 put_policy(N, if(Conds, Concl, Children)) :-
     (   Conds == []

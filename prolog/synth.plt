@@ -45,7 +45,10 @@ test(the_example_loads, [setup(kb_open_memory([])), cleanup(kb_close)]) :-
     Types == [glass_breaks, jack_visits_monday_morning, jack_visits_friday_evening],
     frame_kind(glass_breaks, generic),
     frame_get(glass_breaks, action, a_glass_breaks),
-    frame_values(a_glass_breaks, effects, [p_glass_on_floor, p_glass_broken]).
+    frame_values(a_glass_breaks, effects, [p_glass_on_floor, p_glass_broken]),
+    findall(N-Ts, synth_sequence(N, Ts), Seqs),
+    length(Seqs, 3),
+    memberchk(glass_accident-[glass_breaks], Seqs).
 
 % splitRule over the whole tree: both alternatives of the Friday evening
 % time, the second with its ancestors' conditions (none, under the root)
@@ -179,6 +182,14 @@ test(a_frame_nested_in_itself_is_refused, [setup(kb_open_memory([])), cleanup(kb
                                                   file(_, 1, _, _))]) :-
     tmp_file_stream(text, File, Out),
     format(Out, "frame(a, action, [effects=[b]]).~nframe(b, predicate, [arguments=[a]]).~n", []),
+    close(Out),
+    call_cleanup(synth_load(File, _), delete_file(File)).
+
+test(a_sequence_of_unknown_types_is_refused, [setup(kb_open_memory([])), cleanup(kb_close),
+                                               error(existence_error(event_type, b),
+                                                     file(_, 3, _, _))]) :-
+    tmp_file_stream(text, File, Out),
+    format(Out, "frame(a, event, []).~nevent_type(a).~nsequence(s, [a, b]).~n", []),
     close(Out),
     call_cleanup(synth_load(File, _), delete_file(File)).
 

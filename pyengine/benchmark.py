@@ -30,12 +30,14 @@ from .frames.terms import Compound, to_prolog
 from .kb import KnowledgeBase
 from .training import Label
 
-__all__ = ["EXAMPLE", "Batch", "load_benchmark", "synthesise", "noisy", "hand_crafted"]
+__all__ = ["EXAMPLE", "Batch", "load_benchmark", "sequences", "synthesise", "noisy",
+           "hand_crafted"]
 
 EXAMPLE = Path(str(importlib.resources.files("pyengine.ontology") / "benchmark" / "example.pl"))
 """The three-type example benchmark shipped with the engine."""
 
 _Q_LOAD = "pyterm:py_decode(F0, _F), synth:synth_load(_F, Types)"
+_Q_SEQUENCES = "findall(_N-_Ts, synth:synth_sequence(_N, _Ts), _Ps), pairs_keys_values(_Ps, Ns, Tss)"
 _Q_SEED = "set_random(seed(S0))"
 _Q_SYNTH = ("pyterm:py_decode(G0, _G), pyterm:py_decode(O0, _O), "
             "synth:synth_instances(_G, N0, [others(_O)], Is, Rejected)")
@@ -73,6 +75,14 @@ def load_benchmark(kb: KnowledgeBase, path: str | os.PathLike[str]) -> list[str]
     answer = query_once(_Q_LOAD, F0=str(Path(path)))
     assert answer is not None
     return [str(t) for t in answer["Types"]]
+
+
+def sequences(kb: KnowledgeBase) -> dict[str, list[str]]:
+    """The sequence types of the loaded benchmarks, each its event types in order."""
+    _open(kb)
+    answer = query_once(_Q_SEQUENCES)
+    assert answer is not None
+    return {str(n): [str(t) for t in ts] for n, ts in zip(answer["Ns"], answer["Tss"])}
 
 
 def synthesise(kb: KnowledgeBase, type: str, n: int, *, others: Sequence[str] = (),

@@ -39,14 +39,25 @@ import os
 import random
 import statistics
 from dataclasses import asdict, dataclass
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from typing import Any
 
-from .benchmark import EXAMPLE, hand_crafted, load_benchmark, noisy, synthesise
+from .benchmark import EXAMPLE, hand_crafted, load_benchmark, noisy, sequences, synthesise
 from .kb import KnowledgeBase
 from .training import MODES, Mode, TypeTrainer
 
-__all__ = ["learning_run", "learning_experiment", "stress_sweep", "Stress", "EXAMPLE"]
+__all__ = ["learning_run", "learning_experiment", "stress_sweep", "Stress", "EXAMPLE",
+           "THESIS_TABLE_6_1"]
+
+THESIS_TABLE_6_1: dict[int, dict[str, float]] = {
+    1: {"ansc": 7, "aisc": 1061, "ante": 2.03}, 2: {"ansc": 7, "aisc": 545, "ante": 2.83},
+    3: {"ansc": 4, "aisc": 421, "ante": 4.02}, 4: {"ansc": 2, "aisc": 412, "ante": 4.665},
+    5: {"ansc": 2, "aisc": 412, "ante": 4.35}, 6: {"ansc": 2, "aisc": 113, "ante": 6.5},
+    7: {"ansc": 1, "aisc": 106, "ante": 5.27}, 8: {"ansc": 1, "aisc": 85, "ante": 4.375},
+    9: {"ansc": 1, "aisc": 105, "ante": 5.5}}
+"""Table 6.1 of the thesis: by event-sequence length, the number of sequence
+types (ANSC), instances per type (AISC) and training examples to recreate
+the hand-crafted policy (ANTE)."""
 
 log = logging.getLogger(__name__)
 
@@ -114,6 +125,7 @@ def learning_run(benchmark: str | os.PathLike[str], *, seed: int, per_type: int 
                            "stress": asdict(stress), "types": {}}
     with KnowledgeBase() as kb:
         types = load_benchmark(kb, benchmark)
+        out["sequences"] = sequences(kb)
         streams: dict[str, list[str]] = {}
         tests: dict[str, list[str]] = {}
         rejected: dict[str, int] = {}
@@ -150,8 +162,9 @@ def learning_run(benchmark: str | os.PathLike[str], *, seed: int, per_type: int 
 def learning_experiment(benchmark: str | os.PathLike[str], *, seeds: Sequence[int],
                         per_type: int = 60, train: int = 30, modes: Sequence[Mode] = MODES,
                         stress: Stress = Stress()) -> dict[str, Any]:
-    """:func:`learning_run` over ``seeds``, with the mean ANTE of each mode
-    (over the runs that recreated the policy) and how many did not."""
+    """:func:`learning_run` over ``seeds``, with the mean and standard
+    deviation of each mode's ANTE (over the runs that recreated the policy),
+    how many did not, and the final error's mean and deviation."""
     runs = []
     for i, seed in enumerate(seeds, start=1):
         log.info("run %d/%d (seed %d)", i, len(seeds), seed)
@@ -163,10 +176,43 @@ def learning_experiment(benchmark: str | os.PathLike[str], *, seeds: Sequence[in
         reached = [a for a in antes if a is not None]
         errors = [r["types"][t][mode]["final_error"] for r in runs for t in r["types"]]
         summary[mode] = {"ante_mean": round(statistics.mean(reached), 3) if reached else None,
+                         "ante_sd": round(statistics.pstdev(reached), 3) if reached else None,
                          "not_recreated": len(antes) - len(reached), "runs": len(antes),
-                         "final_error_mean": round(statistics.mean(errors), 4)}
+                         "final_error_mean": round(statistics.mean(errors), 4),
+                         "final_error_sd": round(statistics.pstdev(errors), 4)}
     return {"benchmark": str(benchmark), "seeds": list(seeds), "stress": asdict(stress),
-            "summary": summary, "runs": runs}
+            "summary": summary, "by_esl": _by_esl(runs, modes), "runs": runs}
+
+
+def _by_esl(runs: Sequence[dict[str, Any]], modes: Sequence[Mode]) -> list[dict[str, Any]]:
+    """Table 6.1: by event-sequence length, the sequence types, and the ANTE
+    of the type that ends each sequence (its policy carries the chain),
+    averaged over sequences and seeds; the thesis's figures beside."""
+    seqs: dict[str, list[str]] = runs[0]["sequences"] if runs else {}
+    rows = []
+    for esl in sorted({len(ts) for ts in seqs.values()}):
+        names = sorted(n for n, ts in seqs.items() if len(ts) == esl)
+        row: dict[str, Any] = {"esl": esl, "ansc": len(names),
+                               "aisc": runs[0]["per_type"],
+                               "thesis_table_6_1": THESIS_TABLE_6_1.get(esl)}
+        for mode in modes:
+            antes = [r["types"][seqs[n][-1]][mode]["ante"] for r in runs for n in names]
+            reached = [a for a in antes if a is not None]
+            row[mode] = {"ante_mean": round(statistics.mean(reached), 3) if reached else None,
+                         "not_recreated": len(antes) - len(reached)}
+        rows.append(row)
+    return rows
+
+
+def _mean_sd(points: Iterable[dict[str, Any]]) -> dict[str, float]:
+    """Mean and (population) standard deviation of fp and fn over curve points."""
+    pts = list(points)
+    out: dict[str, float] = {}
+    for key in ("fp", "fn"):
+        values = [p[key] for p in pts]
+        out[key] = round(statistics.mean(values), 4)
+        out[f"{key}_sd"] = round(statistics.pstdev(values), 4)
+    return out
 
 
 def stress_sweep(benchmark: str | os.PathLike[str], *, kind: str, levels: Sequence[float],
@@ -175,7 +221,8 @@ def stress_sweep(benchmark: str | os.PathLike[str], *, kind: str, levels: Sequen
     """:func:`learning_experiment` at each level of one kind of stress
     (``missing``, ``distraction`` or ``misclassified``): the summary of each
     level, and every level's mean curve (false-positive and false-negative
-    rates after each training instance, over types and seeds)."""
+    rates after each training instance, mean and standard deviation over
+    types and seeds)."""
     if kind not in ("missing", "distraction", "misclassified"):
         raise ValueError(f"kind {kind!r}: missing, distraction or misclassified")
     rows = []
@@ -186,8 +233,6 @@ def stress_sweep(benchmark: str | os.PathLike[str], *, kind: str, levels: Sequen
         curves: dict[str, list[dict[str, float]]] = {}
         for mode in modes:
             all_curves = [r["types"][t][mode]["curve"] for r in result["runs"] for t in r["types"]]
-            curves[mode] = [{"fp": round(statistics.mean(c[k]["fp"] for c in all_curves), 4),
-                             "fn": round(statistics.mean(c[k]["fn"] for c in all_curves), 4)}
-                            for k in range(len(all_curves[0]))]
+            curves[mode] = [_mean_sd(c[k] for c in all_curves) for k in range(len(all_curves[0]))]
         rows.append({"level": level, "summary": result["summary"], "mean_curves": curves})
     return {"benchmark": str(benchmark), "kind": kind, "seeds": list(seeds), "levels": rows}

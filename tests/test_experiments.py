@@ -51,6 +51,11 @@ def test_curves_start_with_every_positive_missed_and_the_project_recreates() -> 
     assert project["final_error_mean"] == 0.0
     assert 1 <= project["ante_mean"] <= 29
     assert result["summary"]["thesis"]["runs"] == 6
+    # table 6.1: the example's three sequences are one event long
+    [row] = result["by_esl"]
+    assert row["esl"] == 1 and row["ansc"] == 3 and row["aisc"] == 40
+    assert row["thesis_table_6_1"]["ante"] == 2.03
+    assert row["project"]["not_recreated"] == 0
 
 
 def test_bad_arguments() -> None:

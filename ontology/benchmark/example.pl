@@ -7,6 +7,7 @@
 %   policy(Name, if(Conditions, Conclusion, Exceptions)).
 %   legal(Frame, Slot, one_of(Values) | between(Low, High)).
 %   event_type(Name).
+%   sequence(Name, [EventType, ...]).          a sequence type, in order
 %
 % A frame without a policy uses the one it inherits (an object: match its
 % class; a predicate: name, arity, arguments and sign).  Legal values given
@@ -69,3 +70,9 @@ frame(jack_visits_friday_evening, event, [action=a_jack_arrives, end_time=t_frid
 policy(jack_visits_friday_evening,
        if([], no_match, [if([match(action), match(end_time)], match, [])])).
 event_type(jack_visits_friday_evening).
+
+% -- the sequence types: here each one event long (ESL 1) -----------------
+
+sequence(glass_accident, [glass_breaks]).
+sequence(jack_on_monday, [jack_visits_monday_morning]).
+sequence(jack_on_friday, [jack_visits_friday_evening]).

@@ -46,7 +46,18 @@ def _cmd_learn(args: argparse.Namespace) -> int:
     print(_HEADER)
     for mode, s in result["summary"].items():
         print(_summary_line(mode, s))
+    print(f"\n{'ESL':>3s} {'ANSC':>5s} " + " ".join(f"{m + ' ANTE':>13s}" for m in modes)
+          + f" {'table 6.1 ANTE':>15s}")
+    for row in result["by_esl"]:
+        cells = " ".join(f"{_ante(row[m]):>13s}" for m in modes)
+        paper = row["thesis_table_6_1"]["ante"] if row["thesis_table_6_1"] else "-"
+        print(f"{row['esl']:>3d} {row['ansc']:>5d} {cells} {paper:>15}")
     return 0
+
+
+def _ante(cell: dict[str, Any]) -> str:
+    ante = "n/a" if cell["ante_mean"] is None else f"{cell['ante_mean']:.2f}"
+    return f"{ante} ({cell['not_recreated']} not)" if cell["not_recreated"] else ante
 
 
 _HEADER = f"{'mode':8s} {'ANTE':>6s} {'not recreated':>14s} {'final error':>12s}"
