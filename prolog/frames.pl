@@ -423,9 +423,12 @@ instance_name(Generic, Name) :-
 next_free(Generic, N0, N, Name) :-
     N1 is N0 + 1,
     atomic_list_concat([Generic, N1], '_', Name0),
-    (   frame_computed(Name0)
-    ->  atomic_list_concat([Generic, N1], Name1)
-    ;   Name1 = Name0
+    (   \+ frame_computed(Name0)
+    ->  Name1 = Name0
+    ;   atomic_list_concat([Generic, N1], Name1),
+        \+ frame_computed(Name1)
+    ->  true
+    ;   domain_error(generic_whose_instance_names_are_computed, Generic)
     ),
     (   fkind(Name1, _)
     ->  next_free(Generic, N1, N, Name)

@@ -48,6 +48,12 @@ test(an_instance_of_a_computed_generic_gets_a_name, [setup(fresh), cleanup(kb_cl
     frame_get(L2, room_name, hallway),
     \+ frame_computed(L1).
 
+test(no_instance_name_is_free, [setup(fresh), cleanup(kb_close),
+                                error(domain_error(generic_whose_instance_names_are_computed,
+                                                   location_))]) :-
+    frame_define(location_, [location], []),
+    frame_new(location_, _, []).
+
 test(inherits_slot_values_from_generic, [setup(fresh), cleanup(kb_close), C == fruit]) :-
     frame_define(fruit, [object], []),
     frame_put(fruit, class, fruit),

@@ -403,7 +403,11 @@ thesis_value(GV, IV, NV) :-
     is_frame(IV), same_kind(GV, IV),
     generic_copy(GV, NV),
     thesis_intersection(NV, IV),
-    \+ empty_frame(NV).
+    (   empty_frame(NV)
+    ->  ( NV \== GV -> frame_delete(NV) ; true ),      % no empty copy is left
+        fail
+    ;   true
+    ).
 thesis_value(GV, IV, NV) :-
     is_list(GV), !,
     is_list(IV),
@@ -417,16 +421,24 @@ thesis_value(V, V, V).
 thesis_list(GVs, IVs, Kept) :-
     foldl(thesis_item(IVs), GVs, Kept, []).
 
+% The partner is chosen first and intersected once: an intersection
+% changes the generic frame, so it is never tried on one partner after
+% another.
 thesis_item(IVs, GV, Kept0, Kept) :-
     (   is_frame(GV)
-    ->  (   member(IV, IVs), is_frame(IV), same_kind(GV, IV),
-            thesis_value(GV, IV, NV)
-        ->  Kept0 = [NV|Kept]
+    ->  (   member(IV, IVs), is_frame(IV), same_kind(GV, IV)
+        ->  (   thesis_value(GV, IV, NV)
+            ->  Kept0 = [NV|Kept]
+            ;   Kept0 = Kept
+            )
         ;   Kept0 = Kept
         )
     ;   is_list(GV)
-    ->  (   member(IV, IVs), is_list(IV), thesis_list(GV, IV, NV), NV \== []
-        ->  Kept0 = [NV|Kept]
+    ->  (   member(IV, IVs), is_list(IV)
+        ->  (   thesis_list(GV, IV, NV), NV \== []
+            ->  Kept0 = [NV|Kept]
+            ;   Kept0 = Kept
+            )
         ;   Kept0 = Kept
         )
     ;   memberchk(GV, IVs)
@@ -447,19 +459,36 @@ thesis_induce(G, Case, Path) :-
     forall(( frame_own_values(G, S, Vs), member(V, Vs), is_frame(V),
              frame_kind(V, generic) ),
            thesis_induce_part(Case, S, V)),
+    % induceMatchPolicyList (algorithm 45): the frames of a list, paired
+    % with the case's element at the same place
+    forall(( frame_own_values(G, S, [L]), is_list(L),
+             nth1(K, L, V), is_frame(V), frame_kind(V, generic) ),
+           thesis_induce_element(Case, S, K, V)),
     findall(match(S), frame_own_values(G, S, _), Conds),
     (   Conds == []
     ->  true
     ;   own_policy(G),
         last(Path, Last),
-        (   rdr_rule(G, _, Last, Conds, match)
-        ->  true
+        (   (   rdr_rule(G, Last, _, Conds, match)      % the rule that fired
+            ;   rdr_rule(G, _, Last, Conds, match)      % or one of its exceptions
+            )
+        ->  true                    % the rule is there already (5.2.4)
         ;   rdr_add(G, Last, Conds, match, Case, _)
         )
     ).
 
 thesis_induce_part(Case, S, V) :-
     (   case_part(Case, S, V, Sub)
+    ->  frames_match(V, Sub, _, SubPath)
+    ;   Sub = none,
+        policy_of(V, P), rdr_root(P, Root), SubPath = [Root]
+    ),
+    thesis_induce(V, Sub, SubPath).
+
+thesis_induce_element(Case, S, K, V) :-
+    (   Case \== none,
+        slot_values(Case, S, [IL]), is_list(IL),
+        nth1(K, IL, Sub), is_frame(Sub), same_kind(V, Sub)
     ->  frames_match(V, Sub, _, SubPath)
     ;   Sub = none,
         policy_of(V, P), rdr_root(P, Root), SubPath = [Root]

@@ -196,8 +196,9 @@ type_likeness(T, E, Shared) :-
 % The shallow query's keys: the effects of the action, by name, arity,
 % sign and the classes of their first two arguments (`none` for one that
 % is missing or not an object).  A type is indexed under its own classes;
-% an event is looked up under its classes and all their ancestors, so that
-% a type generalised to fruit is found for an apple.  The default policies
+% an event is looked up under its classes and all their ancestors (through
+% every parent, and `thing`), so that a type generalised to fruit is found
+% for an apple, and for a tomato that is a vegetable first.  The default policies
 % (4.4.1) match an effect only if every argument's class is at or below
 % the type's, so the key drops no type those policies could match.  The
 % second argument keeps a fall, whose effects include
@@ -213,9 +214,14 @@ query_keys(E, Keys) :-
               class_or_above(C01, C1), class_or_above(C02, C2) ), Ks),
     sort(Ks, Keys).
 
+% every class a type's argument may have been generalised to: the class,
+% its ancestors through every parent, and `thing`, above everything
 class_or_above(C0, C) :-
     (   C = C0
-    ;   C0 \== none, world_superclass(C0, C)
+    ;   C0 \== none,
+        (   world_superclass(C0, C)
+        ;   C0 \== thing, C = thing
+        )
     ).
 
 effect(E, P) :-

@@ -22,8 +22,9 @@ background_clauses([
     region(kitchen), region(hallway),
     object(apple_1, apple), object(banana_1, banana),
     object(glass_1, glass), object(table, table), object(floor, floor),
-    object(jack, friend), object(mia, friend),
+    object(jack, friend), object(mia, friend), object(tomato_1, tomato),
     subclass(apple, fruit), subclass(banana, fruit), subclass(friend, person),
+    subclass(tomato, vegetable), subclass(tomato, fruit),
     critical_class(hazard, 1, none),
     critical_class(trip_hazard, 1, hazard),
     critical_class(hospitality, 2, none),
@@ -124,6 +125,19 @@ test(a_type_is_indexed_again_when_generalised, [setup(fresh), cleanup(kb_close)]
     falls(banana_1, '2026-03-04', '08', kitchen, E3),
     memory_recall(E3, Recall),
     recall_parts(Recall, E3, fruit_falls, [fruit_falls], _, _).
+
+% a tomato is a vegetable first and a fruit too: a type generalised from
+% an apple and a tomato to fruit is found for the next tomato
+test(a_class_of_two_parents_finds_the_type_of_either, [setup(fresh), cleanup(kb_close)]) :-
+    falls(apple_1, '2026-03-02', '08', kitchen, E1),
+    memory_train(E1, fruit_falls),
+    falls(tomato_1, '2026-03-03', '08', kitchen, E2),
+    memory_train(E2, fruit_falls),
+    event_type(fruit_falls, G, 2),
+    path_values(G, action/effects/on(1)/class, [fruit]),
+    falls(tomato_1, '2026-03-04', '08', kitchen, E),
+    memory_recall(E, Recall),
+    recall_parts(Recall, E, fruit_falls, [fruit_falls], _, _).
 
 % The fall's effects include not(on(apple_1, table)), which shares name,
 % arity, sign and first class with the picking up's not(on(apple_1,

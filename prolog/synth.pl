@@ -96,10 +96,13 @@ at_line(File, Line, Goal) :-
     catch(Goal, error(E, _), throw(error(E, file(File, Line, -1, _)))).
 
 put_values(N, Vs) :-
-    forall(member(Slot=V, Vs),
-           (   slot_multivalued(N, Slot)
-           ->  must_be(list, V), frame_set(N, Slot, V)
-           ;   frame_set(N, Slot, [V])
+    forall(member(Item, Vs),
+           (   Item = (Slot=V), atom(Slot)
+           ->  (   slot_multivalued(N, Slot)
+               ->  must_be(list, V), frame_set(N, Slot, V)
+               ;   frame_set(N, Slot, [V])
+               )
+           ;   domain_error(slot_value, Item)
            )).
 
 % A frame of the file nested in itself (through the values of its slots)
@@ -140,7 +143,12 @@ synth_sequence(N, Ts) :-
 :- dynamic sequence_/2.                     % Name, Types
 :- journal_persistent([synth:sequence_/2]).
 
-put_policy(N, if(Conds, Concl, Children)) :-
+put_policy(N, Tree) :-
+    must_be_generic(N),
+    (   Tree = if(Conds, Concl, Children)
+    ->  true
+    ;   domain_error(benchmark_policy, Tree)
+    ),
     (   Conds == []
     ->  true
     ;   domain_error(root_without_conditions, Conds)
@@ -154,7 +162,11 @@ put_children(N, Parent, Children) :-
     must_be(list, Children),
     forall(member(Child, Children), put_rule(N, Parent, Child)).
 
-put_rule(N, Parent, if(Conds, Concl, Children)) :-
+put_rule(N, Parent, Rule) :-
+    (   Rule = if(Conds, Concl, Children)
+    ->  true
+    ;   domain_error(benchmark_rule, Rule)
+    ),
     must_be(list, Conds),
     maplist(must_be_condition, Conds),
     must_be(oneof([match, no_match]), Concl),
@@ -170,6 +182,8 @@ must_be_condition(C) :- domain_error(benchmark_condition, C).
 :- journal_persistent([synth:legal_/3]).
 
 put_legal(N, S, Spec) :-
+    must_be_generic(N),
+    (   frame_slot(N, S, _) -> true ; existence_error(slot, N:S) ),
     must_be_spec(Spec),
     forall(legal_(N, S, Old), journal_retract(synth:legal_(N, S, Old))),
     journal_assert(synth:legal_(N, S, Spec)).
@@ -409,8 +423,11 @@ noisy_slot(G, M, S-Vs, Pairs0, Pairs) :-
         maplist(noisy_element(M), Kept, Vs1),
         Pairs0 = [S=Vs1|Pairs]
     ;   Vs = [V],
-        noisy_value(G, S, M, V, V1)
-    ->  Pairs0 = [S=V1|Pairs]
+        noisy_value(G, S, M, V, Out)
+    ->  (   Out = value(V1)
+        ->  Pairs0 = [S=V1|Pairs]
+        ;   Pairs0 = Pairs          % missing: a value with no other legal one
+        )
     ;   Pairs0 = Pairs
     ).
 
@@ -418,14 +435,19 @@ missing_item(G, S, M, _) :-
     tested(G, S),
     random_float < M.
 
-noisy_value(G, S, M, V, V1) :-
+% noisy_value(+Generic, +Slot, +P, +Value, -Out): Out is value(V1) or
+% `missing`
+noisy_value(G, S, M, V, Out) :-
     (   atom(V), origin_(V, _)
-    ->  noisy(V, M, V1)
+    ->  noisy(V, M, V1), Out = value(V1)
     ;   is_list(V)
-    ->  maplist(noisy_element(M), V, V1)
+    ->  maplist(noisy_element(M), V, V1), Out = value(V1)
     ;   tested(G, S), random_float < M
-    ->  other_legal(G, S, V, V1)
-    ;   V1 = V
+    ->  (   other_legal(G, S, V, V1), V1 \== V
+        ->  Out = value(V1)         % wrong
+        ;   Out = missing           % no other legal value
+        )
+    ;   Out = value(V)
     ).
 
 noisy_element(M, V, V1) :-
@@ -463,8 +485,9 @@ random_object(Generics, X) :-
 %   instances of Generic that its own policy matches and that no policy
 %   of the frames in option others(Frames) matches; Rejected is how many
 %   were synthesised and dropped on the way (each one's frames are
-%   undone, a transaction that fails).  Gives up with a resource error
-%   after 100 * N rejections.
+%   undone, a transaction that fails; called inside a transaction of the
+%   caller's, which a nested one joins, they stay until it ends).  Gives
+%   up with a resource error after 100 * N rejections.
 
 synth_instances(G, N, Options, Instances, Rejected) :-
     must_be(nonneg, N),

@@ -157,6 +157,40 @@ test(distraction_adds_irrelevant_objects, [setup(sy_fresh), cleanup(kb_close)]) 
     forall(member(O, Os), frame_isa(O, object)),
     frames_match(glass_breaks, C, match, _).
 
+% a tested value with no other legal one goes missing: the glass's class
+test(a_value_with_no_other_is_missing, [setup(sy_fresh), cleanup(kb_close)]) :-
+    set_random(seed(2)),
+    synth_instance(glass_breaks, [], I),
+    synth_noisy(I, [missing(1.0)], C),
+    frame_get(I, action, A), frame_values(A, preconditions, [P]),
+    frame_get(P, arguments, [G|_]), frame_get(G, class, glass),
+    frame_get(C, action, CA), frame_values(CA, preconditions, CPs),
+    forall(( member(CP, CPs), frame_get(CP, arguments, Args), member(X, Args) ),
+           \+ frame_own_values(X, class, _)).
+
+test(a_policy_of_another_form_names_its_line, [setup(kb_open_memory([])), cleanup(kb_close),
+                                               error(domain_error(benchmark_policy, foo),
+                                                     file(_, 2, _, _))]) :-
+    tmp_file_stream(text, File, Out),
+    format(Out, "frame(a, object, [class=cup]).~npolicy(a, foo).~n", []),
+    close(Out),
+    call_cleanup(synth_load(File, _), delete_file(File)).
+
+test(a_value_not_slot_eq_value_names_its_line, [setup(kb_open_memory([])), cleanup(kb_close),
+                                                error(domain_error(slot_value, class-cup),
+                                                      file(_, 1, _, _))]) :-
+    tmp_file_stream(text, File, Out),
+    format(Out, "frame(a, object, [class-cup]).~n", []),
+    close(Out),
+    call_cleanup(synth_load(File, _), delete_file(File)).
+
+test(legal_values_of_an_unknown_slot, [setup(kb_open_memory([])), cleanup(kb_close),
+                                       error(existence_error(slot, a:colour), file(_, 2, _, _))]) :-
+    tmp_file_stream(text, File, Out),
+    format(Out, "frame(a, object, [class=cup]).~nlegal(a, colour, one_of([red])).~n", []),
+    close(Out),
+    call_cleanup(synth_load(File, _), delete_file(File)).
+
 test(stress_is_a_share, [setup(sy_fresh), cleanup(kb_close),
                          error(type_error(between(0.0, 1.0), 2))]) :-
     synth_instance(glass_breaks, [], I),

@@ -70,7 +70,8 @@ training_start(Exemplar, Type) :-
     ),
     journal_transaction(
         ( frame_subclass(Exemplar, Type, G),
-          rdr_new(G, no_match, 'no policy of its own yet') )).
+          rdr_new(G, no_match, 'no policy of its own yet'),
+          journal_assert(training:type_(G)) )).
 
 %!  training_ask(+Type, +Frame, -Conclusion) is det.
 %
@@ -127,9 +128,15 @@ update(thesis, no_match, match, G, F, Path) :-
     thesis_specialise(G, F, Path).
 update(_, Label, Label, _, _, _).        % right already: nothing to learn
 
+% Only a type made by training_start/2 is trained or asked: training
+% changes the type's frames, and those of another generic frame may be
+% shared (a benchmark's types share nested frames).
+:- dynamic type_/1.                         % Type
+:- journal_persistent([training:type_/1]).
+
 must_be_type(Type) :-
     must_be(atom, Type),
-    (   frame_kind(Type, generic)
+    (   type_(Type)
     ->  true
-    ;   existence_error(generic_frame, Type)
+    ;   existence_error(training_type, Type)
     ).

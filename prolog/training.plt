@@ -109,9 +109,14 @@ test(a_type_is_started_once, [setup(tr_fresh), cleanup(kb_close),
     training_start(E, monday_mornings).
 
 test(an_unknown_type, [setup(tr_fresh), cleanup(kb_close),
-                       error(existence_error(generic_frame, nothing_here))]) :-
+                       error(existence_error(training_type, nothing_here))]) :-
     tr_time(monday, morning, 9, E),
     training_ask(nothing_here, E, _).
+
+test(a_generic_frame_not_started_is_no_type, [setup(tr_fresh), cleanup(kb_close),
+                                              error(existence_error(training_type, time))]) :-
+    tr_time(monday, morning, 9, E),
+    training_train(time, E, match, []).
 
 test(an_unknown_mode, [setup(tr_fresh), cleanup(kb_close),
                        error(domain_error(training_mode, greedy))]) :-

@@ -245,11 +245,19 @@ world_lca(A, B, C) :-
 %!  world_superclass(+Class, -Ancestor) is nondet.
 %
 %   Ancestor is a proper ancestor of Class in the subclass hierarchy,
-%   nearest first (`thing` is not enumerated).
+%   through every parent, nearest first (`thing` is not enumerated).
 
 world_superclass(C, A) :-
-    ancestors(C, [C|As]),
+    breadth_first([C], [C], [C|As]),
     member(A, As).
+
+breadth_first([], Seen, Seen).
+breadth_first([X|Queue], Seen0, Seen) :-
+    findall(P, ( subclass_(X, P), \+ memberchk(P, Seen0) ), Ps0),
+    list_to_set(Ps0, Ps),
+    append(Seen0, Ps, Seen1),
+    append(Queue, Ps, Queue1),
+    breadth_first(Queue1, Seen1, Seen).
 
 ancestors(C, As) :-
     ancestors(C, [C], Rev),

@@ -125,6 +125,9 @@ def learning_run(benchmark: str | os.PathLike[str], *, seed: int, per_type: int 
                            "stress": asdict(stress), "types": {}}
     with KnowledgeBase() as kb:
         types = load_benchmark(kb, benchmark)
+        if len(types) < 2:
+            raise ValueError(f"{benchmark}: {len(types)} event types; the experiment "
+                             "needs two or more (the negatives are the other types')")
         out["sequences"] = sequences(kb)
         streams: dict[str, list[str]] = {}
         tests: dict[str, list[str]] = {}

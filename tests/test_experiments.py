@@ -123,3 +123,14 @@ def test_the_command_refuses_a_split_with_no_test_set() -> None:
     assert proc.returncode == 2
     lines = proc.stderr.strip().splitlines()
     assert len(lines) == 1 and "--train 5 must be less than --per-type 5" in lines[0]
+
+
+
+def test_the_command_refuses_a_benchmark_of_one_type(tmp_path) -> None:
+    one = tmp_path / "one.pl"
+    one.write_text("frame(t, event, []).\npolicy(t, if([], no_match, [])).\nevent_type(t).\n")
+    proc = subprocess.run([sys.executable, "-m", "pyengine", "experiment", "learn",
+                           "--benchmark", str(one)], capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 2
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and "needs two or more" in lines[0], proc.stderr

@@ -366,3 +366,14 @@ def test_cli_out_that_is_a_file_is_one_line(tmp_path: Path) -> None:
     proc = run("topo", "segment", str(files["map"]), "--out", str(tmp_path / "afile"))
     assert proc.returncode == 2 and "Traceback" not in proc.stderr
     assert len(proc.stderr.strip().splitlines()) == 1 and "afile" in proc.stderr
+
+
+def test_an_object_without_a_position_is_named(tmp_path: Path) -> None:
+    from pyengine.topo.grid import MapError, OccupancyGrid
+    from pyengine.topo.merge import read_objects_file
+
+    path = tmp_path / "objects.json"
+    path.write_text('[{"class": "fridge", "x": 1.0, "y": 2.0}, {"class": "sofa"}]')
+    grid = OccupancyGrid(np.zeros((50, 80), np.uint8), resolution=0.05, origin=(0.0, 0.0, 0.0))
+    with pytest.raises(MapError, match="item 1 needs x and y"):
+        read_objects_file(path, grid)

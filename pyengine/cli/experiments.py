@@ -35,9 +35,12 @@ def _cmd_learn(args: argparse.Namespace) -> int:
     modes = args.mode or ["project", "thesis"]
     stress = Stress(missing=args.missing, distraction=args.distraction,
                     misclassified=args.misclassified)
-    result = learning_experiment(benchmark, seeds=list(range(1, args.seeds + 1)),
-                                 per_type=args.per_type, train=args.train, modes=modes,
-                                 stress=stress)
+    try:
+        result = learning_experiment(benchmark, seeds=list(range(1, args.seeds + 1)),
+                                     per_type=args.per_type, train=args.train, modes=modes,
+                                     stress=stress)
+    except ValueError as err:
+        raise UsageError(f"episodic experiment: {err}") from None
     if args.json:
         print(json.dumps(result))
         return 0
@@ -74,9 +77,12 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
 
     benchmark = _benchmark(args)
     modes = args.mode or ["project", "thesis"]
-    result = stress_sweep(benchmark, kind=args.kind, levels=args.levels,
-                          seeds=list(range(1, args.seeds + 1)), per_type=args.per_type,
-                          train=args.train, modes=modes)
+    try:
+        result = stress_sweep(benchmark, kind=args.kind, levels=args.levels,
+                              seeds=list(range(1, args.seeds + 1)), per_type=args.per_type,
+                              train=args.train, modes=modes)
+    except ValueError as err:
+        raise UsageError(f"episodic experiment: {err}") from None
     if args.json:
         print(json.dumps(result))
         return 0

@@ -182,13 +182,13 @@ def read_objects_file(path: str | os.PathLike[str], grid: OccupancyGrid) -> list
     for i, item in enumerate(data):
         if not isinstance(item, dict) or "class" not in item:
             raise MapError(p, f"item {i} has no 'class'")
+        if not ("x" in item and "y" in item) and not ("row" in item and "col" in item):
+            raise MapError(p, f"item {i} needs x and y (metres) or row and col")
         try:
             if "x" in item and "y" in item:
                 cell = grid.world_to_cell(float(item["x"]), float(item["y"]))
-            elif "row" in item and "col" in item:
-                cell = (int(item["row"]), int(item["col"]))
             else:
-                raise MapError(p, f"item {i} needs x and y (metres) or row and col")
+                cell = (int(item["row"]), int(item["col"]))
         except (TypeError, ValueError):
             raise MapError(p, f"item {i}: x, y, row and col must be numbers") from None
         out.append((str(item["class"]), cell))
