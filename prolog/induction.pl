@@ -421,24 +421,22 @@ thesis_value(V, V, V).
 thesis_list(GVs, IVs, Kept) :-
     foldl(thesis_item(IVs), GVs, Kept, []).
 
-% The partner is chosen first and intersected once: an intersection
-% changes the generic frame, so it is never tried on one partner after
-% another.
+% The partner is the first one the item shares something with.  An
+% intersection changes the generic frame, so each partner is tried in a
+% snapshot (its changes discarded) and only the one chosen is intersected.
 thesis_item(IVs, GV, Kept0, Kept) :-
     (   is_frame(GV)
-    ->  (   member(IV, IVs), is_frame(IV), same_kind(GV, IV)
-        ->  (   thesis_value(GV, IV, NV)
-            ->  Kept0 = [NV|Kept]
-            ;   Kept0 = Kept
-            )
+    ->  (   member(IV, IVs), is_frame(IV), same_kind(GV, IV),
+            snapshot(thesis_value(GV, IV, _))
+        ->  thesis_value(GV, IV, NV),
+            Kept0 = [NV|Kept]
         ;   Kept0 = Kept
         )
     ;   is_list(GV)
-    ->  (   member(IV, IVs), is_list(IV)
-        ->  (   thesis_list(GV, IV, NV), NV \== []
-            ->  Kept0 = [NV|Kept]
-            ;   Kept0 = Kept
-            )
+    ->  (   member(IV, IVs), is_list(IV),
+            snapshot(( thesis_list(GV, IV, NV0), NV0 \== [] ))
+        ->  thesis_list(GV, IV, NV),
+            Kept0 = [NV|Kept]
         ;   Kept0 = Kept
         )
     ;   memberchk(GV, IVs)

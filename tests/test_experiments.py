@@ -134,3 +134,24 @@ def test_the_command_refuses_a_benchmark_of_one_type(tmp_path) -> None:
     assert proc.returncode == 2
     lines = proc.stderr.strip().splitlines()
     assert len(lines) == 1 and "needs two or more" in lines[0], proc.stderr
+
+
+HOUSEHOLD = EXAMPLE.parent / "household.pl"
+
+
+def test_the_household_benchmark_has_the_shape_of_table_6_1(kb: KnowledgeBase) -> None:
+    before = sum(1 for k in kb.frames().values() if k == "generic")
+    types = load_benchmark(kb, HOUSEHOLD)
+    added = sum(1 for k in kb.frames().values() if k == "generic") - before
+    assert len(types) == 40
+    seqs = pyengine.benchmark.sequences(kb)
+    by_length: dict[int, int] = {}
+    for ts in seqs.values():
+        by_length[len(ts)] = by_length.get(len(ts), 0) + 1
+    assert by_length == {1: 7, 2: 7, 3: 4, 4: 2, 5: 2, 6: 2, 7: 1, 8: 1, 9: 1}
+    assert {t for ts in seqs.values() for t in ts} == set(types)
+    assert 300 <= added <= 360
+    # every type can be synthesised, and its instances are no other type's
+    for t in types:
+        batch = synthesise(kb, t, 1, others=types, seed=1)
+        assert len(batch.instances) == 1
