@@ -45,14 +45,15 @@ event_type(glass_breaks).
     uses the policy it inherits.
   - legal(Name, Slot, Spec): the values an instance may have in Slot,
     `one_of(Values)` or `between(Low, High)` (the thesis's rule frame;
-    nested frames have their own).  A slot without one keeps its value.
+    nested frames have their own; a frame without one for a slot uses
+    its nearest ancestor's).  A slot without any keeps its value.
   - event_type(Name): a type to synthesise and learn.
   - sequence(Name, Types): a sequence type, event types of the file in
     order, each after the first linked to the one before through its
     connected_events (its event-sequence length, ESL, is their number).
 
-synth_instance/3 is synthesiseInstance (algorithms 48 to 53) with the
-corrections the issue asks for: every rule of the policy that concludes
+synth_instance/3 is synthesiseInstance (algorithms 48 to 53) with these
+corrections: every rule of the policy that concludes
 match is found (exceptions and alternatives, synth_match_rules/2); one is
 chosen; a slot the rule's conditions (and its ancestors') match keeps the
 generic's value, a mismatched one gets another legal value, any other slot
