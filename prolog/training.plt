@@ -102,6 +102,23 @@ test(thesis_intersection_drops_what_differs, [setup(tr_fresh), cleanup(kb_close)
     \+ frame_own_values(fruit_seen, class, _),
     \+ frame_own_values(fruit_seen, name, _).
 
+% A list is intersected as a set (algorithm 42): each frame pairs with the
+% first frame of the other list it shares something with, so the table
+% pairs with the table, not with the first object of the list.
+test(thesis_list_items_pair_with_what_they_share, [setup(tr_fresh), cleanup(kb_close)]) :-
+    frame_new(object, G1, [name=glass_1, class=glass]),
+    frame_new(object, T1, [name=table_1, class=table]),
+    frame_new(predicate, P1, [name=on, arity=2, arguments=[G1, T1], negated=false]),
+    frame_new(object, G2, [name=glass_2, class=glass]),
+    frame_new(object, T2, [name=table_2, class=table]),
+    frame_new(predicate, P2, [name=on, arity=2, arguments=[G2, T2], negated=false]),
+    training_start(P1, glass_on_table),
+    training_train(glass_on_table, P2, match, [mode(thesis)]),
+    frame_get(glass_on_table, arguments, [A, B]),
+    frame_get(A, class, glass),
+    frame_get(B, class, table),
+    \+ frame_own_values(A, name, _).
+
 test(a_type_is_started_once, [setup(tr_fresh), cleanup(kb_close),
                               error(permission_error(create, frame, monday_mornings))]) :-
     tr_mornings(project),
