@@ -76,6 +76,9 @@ training_start(Exemplar, Type) :-
 %!  training_ask(+Type, +Frame, -Conclusion) is det.
 %
 %   Conclusion (`match` or `no_match`) of Type's policy for Frame.
+%
+%   @error existence_error(training_type, Type) unless training_start/2
+%   made Type.
 
 training_ask(Type, Frame, Conclusion) :-
     must_be_type(Type),
@@ -96,6 +99,10 @@ training_rules(Type, Lines) :-
 %
 %   Train Type's policy on Frame labelled Label (`match` or `no_match`).
 %   Options: mode(Mode), see training_mode/1 (default `project`).
+%
+%   @error existence_error(training_type, Type) unless training_start/2
+%   made Type.
+%   @error domain_error(training_mode, Mode) for an unknown mode.
 
 training_train(Type, Frame, Label, Options) :-
     must_be_type(Type),
