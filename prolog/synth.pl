@@ -240,9 +240,15 @@ synth_instance(G, Options, I) :-
     ->  existence_error(match_rule, G)
     ;   random_member(_-Conds, Rules)
     ),
-    frame_parents(G, [Parent|_]),
-    findall(S-Vs, frame_own_values(G, S, Vs), SVs),
-    foldl(slot_value(G, Conds), SVs, Pairs, []),
+    new_frame(G, G, slot_value(G, Conds), I).
+
+% new_frame(+Source, +Generic, :Step, -Instance): a new instance of
+% Source's parent, its slots made from Source's by
+% call(Step, Slot-Values, Pairs0, Pairs); made from Generic.
+new_frame(F, G, Step, I) :-
+    frame_parents(F, [Parent|_]),
+    findall(S-Vs, frame_own_values(F, S, Vs), SVs),
+    foldl(Step, SVs, Pairs, []),
     frame_new(Parent, I, Pairs),
     assertz(origin_(I, G)).
 
@@ -258,7 +264,8 @@ synth_instance(G, Options, I) :-
 synth_reset :-
     retractall(origin_(_, _)).
 
-% slot_value(+Generic, +Conds, +Slot-Values)// : Slot=Value pairs
+% slot_value(+Generic, +Conds, +Slot-Values)// : Slot=Value pairs; Conds
+% `none` is no rule at all, every slot random (random_item/2)
 slot_value(G, Conds, S-GVs, Pairs0, Pairs) :-
     (   slot_multivalued(G, S)
     ->  items(G, Conds, S, GVs, Items),
@@ -271,22 +278,22 @@ slot_value(G, Conds, S-GVs, Pairs0, Pairs) :-
 
 % synthesiseSlot (algorithm 51) and chooseSlotValue (52); a nested frame
 % whose policy never concludes match has nothing to keep: all random.
-value(_, _, _, GV, V) :-
+value(_, Conds, _, GV, V) :-
     is_frame(GV), frame_kind(GV, generic), !,
-    (   synth_match_rules(GV, [_|_])
+    (   Conds \== none, synth_match_rules(GV, [_|_])
     ->  synth_instance(GV, [], V)
     ;   random_item(GV, V)
     ).
 value(_, Conds, S, GV, V) :-
     is_list(GV), !,                 % an ordered list: a predicate's arguments
-    (   memberchk(match(S), Conds)
+    (   in_rule(match(S), Conds)
     ->  maplist(element, GV, V)
     ;   maplist(random_item, GV, V)
     ).
 value(G, Conds, S, GV, V) :-
-    (   memberchk(match(S), Conds)
+    (   in_rule(match(S), Conds)
     ->  V = GV
-    ;   memberchk(mismatch(S), Conds)
+    ;   in_rule(mismatch(S), Conds)
     ->  other_legal(G, S, GV, V)
     ;   random_legal(G, S, GV, V)
     ).
@@ -295,17 +302,14 @@ value(G, Conds, S, GV, V) :-
 % the slot, else 0..n items with every slot random
 items(G, Conds, S, GVs, Items) :-
     length(GVs, N),
-    (   memberchk(match(S), Conds), N > 0
+    (   in_rule(match(S), Conds), N > 0
     ->  random_between(1, N, K),
         random_subset(K, GVs, Chosen),
-        maplist(item(G, Conds, S), Chosen, Items)
+        maplist(value(G, Conds, S), Chosen, Items)
     ;   random_between(0, N, K),
         random_subset(K, GVs, Chosen),
         maplist(random_item, Chosen, Items)
     ).
-
-item(G, Conds, S, GV, V) :-
-    value(G, Conds, S, GV, V).
 
 % An element of a matched ordered list: a frame is synthesised from its
 % own policy, a value kept.
@@ -317,28 +321,14 @@ element(GV, V) :-
 
 % An item made with no rule at all (algorithm 53's resetMatchRule): every
 % slot of a frame random, a value kept.
+in_rule(C, Conds) :-
+    Conds \== none,
+    memberchk(C, Conds).
+
 random_item(GV, V) :-
     (   is_frame(GV), frame_kind(GV, generic)
-    ->  frame_parents(GV, [Parent|_]),
-        findall(S-Vs, frame_own_values(GV, S, Vs), SVs),
-        foldl(random_slot(GV), SVs, Pairs, []),
-        frame_new(Parent, V, Pairs),
-        assertz(origin_(V, GV))
+    ->  new_frame(GV, GV, slot_value(GV, none), V)
     ;   V = GV
-    ).
-
-random_slot(G, S-GVs, Pairs0, Pairs) :-
-    (   slot_multivalued(G, S)
-    ->  length(GVs, N), random_between(0, N, K),
-        random_subset(K, GVs, Chosen),
-        maplist(random_item, Chosen, Items),
-        Pairs0 = [S=Items|Pairs]
-    ;   GVs = [GV], ( is_list(GV) ; is_frame(GV), frame_kind(GV, generic) )
-    ->  (   is_list(GV) -> maplist(random_item, GV, V) ; random_item(GV, V) ),
-        Pairs0 = [S=V|Pairs]
-    ;   GVs = [GV]
-    ->  random_legal(G, S, GV, V), Pairs0 = [S=V|Pairs]
-    ;   Pairs0 = Pairs
     ).
 
 random_subset(K, Xs, Subset) :-
@@ -412,11 +402,7 @@ synth_noisy(I, Options, C) :-
 
 noisy(F, M, C) :-
     origin_(F, G),
-    frame_parents(F, [P|_]),
-    findall(S-Vs, frame_own_values(F, S, Vs), SVs),
-    foldl(noisy_slot(G, M), SVs, Pairs, []),
-    frame_new(P, C, Pairs),
-    assertz(origin_(C, G)).
+    new_frame(F, G, noisy_slot(G, M), C).
 
 noisy_slot(G, M, S-Vs, Pairs0, Pairs) :-
     (   slot_multivalued(G, S)

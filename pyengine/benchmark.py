@@ -25,7 +25,6 @@ from pathlib import Path
 from typing import Sequence
 
 from .bridge import query_once
-from .errors import EnginePermissionError
 from .frames.terms import Compound, to_prolog
 from .kb import KnowledgeBase
 from .training import Label
@@ -56,11 +55,6 @@ class Batch:
     rejected: int
 
 
-def _open(kb: KnowledgeBase) -> None:
-    if kb.closed:
-        raise EnginePermissionError("the knowledge base is closed", "permission_error")
-
-
 def load_benchmark(kb: KnowledgeBase, path: str | os.PathLike[str]) -> list[str]:
     """Load a benchmark file into ``kb``; returns its event types in file order.
 
@@ -71,7 +65,7 @@ def load_benchmark(kb: KnowledgeBase, path: str | os.PathLike[str]) -> list[str]
         a frame, policy or legal value that cannot be made; nothing of the
         file is kept.
     """
-    _open(kb)
+    kb.check_open()
     answer = query_once(_Q_LOAD, F0=str(Path(path)))
     assert answer is not None
     return [str(t) for t in answer["Types"]]
@@ -79,7 +73,7 @@ def load_benchmark(kb: KnowledgeBase, path: str | os.PathLike[str]) -> list[str]
 
 def sequences(kb: KnowledgeBase) -> dict[str, list[str]]:
     """The sequence types of the loaded benchmarks, each its event types in order."""
-    _open(kb)
+    kb.check_open()
     answer = query_once(_Q_SEQUENCES)
     assert answer is not None
     return {str(n): [str(t) for t in ts] for n, ts in zip(answer["Ns"], answer["Tss"])}
@@ -93,7 +87,7 @@ def synthesise(kb: KnowledgeBase, type: str, n: int, *, others: Sequence[str] = 
     ``seed`` seeds Prolog's random generator first, so that the same seed
     and the same calls give the same instances.
     """
-    _open(kb)
+    kb.check_open()
     if n < 0:
         raise ValueError(f"n={n}: a number of instances is at least 0")
     if seed is not None:
@@ -112,7 +106,7 @@ def noisy(kb: KnowledgeBase, frame: str, *, missing: float = 0.0,
     its other information, as a share of its generic frame's leaves (see
     ``synth_noisy/3``).  Both between 0 and 1.
     """
-    _open(kb)
+    kb.check_open()
     for name, value in (("missing", missing), ("distraction", distraction)):
         if not 0.0 <= value <= 1.0:
             raise ValueError(f"{name}={value}: a share between 0 and 1")
@@ -125,7 +119,7 @@ def noisy(kb: KnowledgeBase, frame: str, *, missing: float = 0.0,
 
 def hand_crafted(kb: KnowledgeBase, type: str, frame: str) -> Label:
     """The conclusion of ``type``'s hand-crafted policy for ``frame``."""
-    _open(kb)
+    kb.check_open()
     answer = query_once(_Q_HAND, G0=type, F0=frame)
     assert answer is not None
     return "match" if str(answer["C"]) == "match" else "no_match"

@@ -176,15 +176,21 @@ def learning_experiment(benchmark: str | os.PathLike[str], *, seeds: Sequence[in
     summary: dict[str, Any] = {}
     for mode in modes:
         antes = [r["types"][t][mode]["ante"] for r in runs for t in r["types"]]
-        reached = [a for a in antes if a is not None]
         errors = [r["types"][t][mode]["final_error"] for r in runs for t in r["types"]]
-        summary[mode] = {"ante_mean": round(statistics.mean(reached), 3) if reached else None,
-                         "ante_sd": round(statistics.pstdev(reached), 3) if reached else None,
-                         "not_recreated": len(antes) - len(reached), "runs": len(antes),
+        summary[mode] = {**_antes(antes), "runs": len(antes),
                          "final_error_mean": round(statistics.mean(errors), 4),
                          "final_error_sd": round(statistics.pstdev(errors), 4)}
     return {"benchmark": str(benchmark), "seeds": list(seeds), "stress": asdict(stress),
             "summary": summary, "by_esl": _by_esl(runs, modes), "runs": runs}
+
+
+def _antes(antes: Sequence[int | None]) -> dict[str, Any]:
+    """Mean and deviation of the ANTEs of the runs that recreated the
+    policy, and how many did not."""
+    reached = [a for a in antes if a is not None]
+    return {"ante_mean": round(statistics.mean(reached), 3) if reached else None,
+            "ante_sd": round(statistics.pstdev(reached), 3) if reached else None,
+            "not_recreated": len(antes) - len(reached)}
 
 
 def _by_esl(runs: Sequence[dict[str, Any]], modes: Sequence[Mode]) -> list[dict[str, Any]]:
@@ -200,9 +206,7 @@ def _by_esl(runs: Sequence[dict[str, Any]], modes: Sequence[Mode]) -> list[dict[
                                "thesis_table_6_1": THESIS_TABLE_6_1.get(esl)}
         for mode in modes:
             antes = [r["types"][seqs[n][-1]][mode]["ante"] for r in runs for n in names]
-            reached = [a for a in antes if a is not None]
-            row[mode] = {"ante_mean": round(statistics.mean(reached), 3) if reached else None,
-                         "not_recreated": len(antes) - len(reached)}
+            row[mode] = {k: v for k, v in _antes(antes).items() if k != "ante_sd"}
         rows.append(row)
     return rows
 

@@ -159,13 +159,14 @@ class KnowledgeBase:
         """True once :meth:`close` has been called."""
         return _open_kb is not self
 
-    def _check(self) -> None:
+    def check_open(self) -> None:
+        """Raise :class:`EnginePermissionError` if the knowledge base is closed."""
         if self.closed:
             raise EnginePermissionError("the knowledge base is closed", "permission_error")
 
     def compact(self) -> None:
         """Rewrite the directory as one snapshot (faster to open)."""
-        self._check()
+        self.check_open()
         query_once(_Q_COMPACT)
 
     # -- frames ---------------------------------------------------------
@@ -173,7 +174,7 @@ class KnowledgeBase:
     def define(self, name: str, parents: Sequence[str] = (),
                slots: Mapping[str, SlotSpec | None] | Sequence[str] = ()) -> str:
         """Create a generic frame; ``slots`` maps slot names to facets."""
-        self._check()
+        self.check_open()
         items = slots.items() if isinstance(slots, Mapping) else ((s, None) for s in slots)
         specs = [Compound("-", (s, _facets(s, spec))) for s, spec in items]
         query_once(_Q_DEFINE, N0=name, P0=list(parents), S0=to_prolog(specs))
@@ -187,7 +188,7 @@ class KnowledgeBase:
         ``Compound("new", (generic, [Compound("=", (slot, v)), ...]))`` makes a
         nested instance; :meth:`nested` builds one.
         """
-        self._check()
+        self.check_open()
         pairs = [Compound("=", (k, v)) for k, v in (values or {}).items()]
         answer = query_once(_Q_NEW, G0=generic, V0=to_prolog(pairs),
                             Name0=[] if name is None else [name])
@@ -202,34 +203,34 @@ class KnowledgeBase:
 
     def subclass(self, instance: str, name: str | None = None) -> str:
         """createFrameSubclass (algorithm 14): a generic frame made from ``instance``."""
-        self._check()
+        self.check_open()
         answer = query_once(_Q_SUBCLASS, I0=instance, N0=[] if name is None else [name])
         assert answer is not None
         return str(answer["G"])
 
     def add_parent(self, frame: str, parent: str) -> None:
         """Add ``parent`` to the parents of ``frame`` (refuses a cycle)."""
-        self._check()
+        self.check_open()
         query_once(_Q_ADD_PARENT, F0=frame, P0=parent)
 
     def put(self, frame: str, slot: str, value: Value) -> None:
         """Set a single-valued slot, or add an item to a multivalued one."""
-        self._check()
+        self.check_open()
         query_once(_Q_PUT, F0=frame, S0=slot, V0=to_prolog(value))
 
     def set(self, frame: str, slot: str, values: Sequence[Value]) -> None:
         """Replace all own values of a slot."""
-        self._check()
+        self.check_open()
         query_once(_Q_SET, F0=frame, S0=slot, V0=to_prolog(list(values)))
 
     def remove(self, frame: str, slot: str, value: Value) -> None:
         """Remove one own value (item) of a slot, if present."""
-        self._check()
+        self.check_open()
         query_once(_Q_REMOVE, F0=frame, S0=slot, V0=to_prolog(value))
 
     def values(self, frame: str, slot: str) -> list[Value]:
         """The values of a slot: own, inherited, needed or default."""
-        self._check()
+        self.check_open()
         answer = query_once(_Q_VALUES, F0=frame, S0=slot)
         assert answer is not None
         return from_prolog(answer["Vs"])
@@ -241,50 +242,50 @@ class KnowledgeBase:
 
     def multivalued(self, frame: str, slot: str) -> bool:
         """Whether ``slot`` of ``frame`` is multivalued."""
-        self._check()
+        self.check_open()
         answer = query_once(_Q_MULTI, F0=frame, S0=slot)
         assert answer is not None
         return answer["M"] == "true"
 
     def frame(self, name: str) -> Frame:
         """A view of the frame with its own and inherited slots."""
-        self._check()
+        self.check_open()
         answer = query_once(_Q_FRAME, F0=name)
         assert answer is not None
         return Frame.from_prolog(answer["D"])
 
     def exists(self, name: str) -> bool:
         """Whether a frame of that name exists."""
-        self._check()
+        self.check_open()
         return query_once(_Q_EXISTS, F0=name) is not None
 
     def kind(self, name: str) -> str | None:
         """``generic``, ``instance`` or ``None`` for no such frame."""
-        self._check()
+        self.check_open()
         answer = query_once(_Q_KIND, F0=name)
         return None if answer is None else str(answer["K"])
 
     def ancestors(self, name: str) -> list[str]:
         """The frames above ``name``, nearest first (the inheritance order)."""
-        self._check()
+        self.check_open()
         answer = query_once(_Q_ANCESTORS, F0=name)
         assert answer is not None
         return [str(a) for a in answer["A"]]
 
     def isa(self, name: str, ancestor: str) -> bool:
         """Whether ``ancestor`` is ``name`` or above it."""
-        self._check()
+        self.check_open()
         return query_once(_Q_ISA, F0=name, A0=ancestor) is not None
 
     def origin(self, generic: str) -> str | None:
         """The instance a generic frame was made from by :meth:`subclass`."""
-        self._check()
+        self.check_open()
         answer = query_once(_Q_ORIGIN, G0=generic)
         return None if answer is None else str(answer["I"])
 
     def frames(self) -> dict[str, str]:
         """Every frame's name with its kind."""
-        self._check()
+        self.check_open()
         answer = query_once(_Q_FRAMES)
         assert answer is not None
         return {str(f): str(k) for f, k in zip(answer["Fs"], answer["Ks"])}

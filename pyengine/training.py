@@ -25,7 +25,6 @@ from __future__ import annotations
 from typing import Literal
 
 from .bridge import query_once
-from .errors import EnginePermissionError
 from .frames.terms import Compound, to_prolog
 from .kb import KnowledgeBase
 
@@ -74,29 +73,25 @@ class TypeTrainer:
         self.kb = kb
         self.type = type
         self.mode: Mode = mode
-        self._open()
+        self.kb.check_open()
         query_once(_Q_START, E0=exemplar, T0=type)
-
-    def _open(self) -> None:
-        if self.kb.closed:
-            raise EnginePermissionError("the knowledge base is closed", "permission_error")
 
     def ask(self, frame: str) -> Label:
         """The policy's conclusion for ``frame``: ``"match"`` or ``"no_match"``."""
-        self._open()
+        self.kb.check_open()
         answer = query_once(_Q_ASK, T0=self.type, F0=frame)
         assert answer is not None
         return "match" if str(answer["C"]) == "match" else "no_match"
 
     def train(self, frame: str, label: Label) -> None:
         """Train the policy on ``frame`` labelled ``label`` (one transaction)."""
-        self._open()
+        self.kb.check_open()
         options = [Compound("mode", (self.mode,))]
         query_once(_Q_TRAIN, T0=self.type, F0=frame, L0=label, O0=to_prolog(options))
 
     def rules(self) -> str:
         """The type's policy, and those of its nested frames, as Prolog clauses."""
-        self._open()
+        self.kb.check_open()
         answer = query_once(_Q_RULES, T0=self.type)
         assert answer is not None
         return "\n".join(str(x) for x in answer["Lines"])

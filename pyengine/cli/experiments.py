@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import json
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -28,21 +29,29 @@ def _benchmark(args: argparse.Namespace) -> Path:
     return existing_file(args.benchmark, "benchmark file") if args.benchmark else EXAMPLE
 
 
-def _cmd_learn(args: argparse.Namespace) -> int:
-    from ..experiments import Stress, learning_experiment
-
+def _experiment(args: argparse.Namespace, run: Callable[..., dict[str, Any]],
+                **options: Any) -> tuple[Path, list[str], dict[str, Any]]:
+    """Run ``run`` (learning_experiment or stress_sweep) with the common
+    options; a protocol the experiment refuses is a usage error."""
     benchmark = _benchmark(args)
     modes = args.mode or ["project", "thesis"]
-    stress = Stress(missing=args.missing, distraction=args.distraction,
-                    misclassified=args.misclassified)
     try:
-        result = learning_experiment(benchmark, seeds=list(range(1, args.seeds + 1)),
-                                     per_type=args.per_type, train=args.train, modes=modes,
-                                     stress=stress)
+        result = run(benchmark, seeds=list(range(1, args.seeds + 1)), per_type=args.per_type,
+                     train=args.train, modes=modes, **options)
     except ValueError as err:
         raise UsageError(f"episodic experiment: {err}") from None
     if args.json:
         print(json.dumps(result))
+    return benchmark, modes, result
+
+
+def _cmd_learn(args: argparse.Namespace) -> int:
+    from ..experiments import Stress, learning_experiment
+
+    stress = Stress(missing=args.missing, distraction=args.distraction,
+                    misclassified=args.misclassified)
+    benchmark, modes, result = _experiment(args, learning_experiment, stress=stress)
+    if args.json:
         return 0
     print(f"{benchmark}: {len(result['runs'])} seeds, {args.per_type} instances a type, "
           f"{args.train} of them for training")
@@ -58,33 +67,11 @@ def _cmd_learn(args: argparse.Namespace) -> int:
     return 0
 
 
-def _ante(cell: dict[str, Any]) -> str:
-    ante = "n/a" if cell["ante_mean"] is None else f"{cell['ante_mean']:.2f}"
-    return f"{ante} ({cell['not_recreated']} not)" if cell["not_recreated"] else ante
-
-
-_HEADER = f"{'mode':8s} {'ANTE':>6s} {'not recreated':>14s} {'final error':>12s}"
-
-
-def _summary_line(mode: str, s: dict[str, Any]) -> str:
-    ante = "n/a" if s["ante_mean"] is None else f"{s['ante_mean']:.2f}"
-    return (f"{mode:8s} {ante:>6s} {s['not_recreated']:>7d} of {s['runs']:<4d} "
-            f"{s['final_error_mean']:12.4f}")
-
-
 def _cmd_sweep(args: argparse.Namespace) -> int:
     from ..experiments import stress_sweep
 
-    benchmark = _benchmark(args)
-    modes = args.mode or ["project", "thesis"]
-    try:
-        result = stress_sweep(benchmark, kind=args.kind, levels=args.levels,
-                              seeds=list(range(1, args.seeds + 1)), per_type=args.per_type,
-                              train=args.train, modes=modes)
-    except ValueError as err:
-        raise UsageError(f"episodic experiment: {err}") from None
+    benchmark, _, result = _experiment(args, stress_sweep, kind=args.kind, levels=args.levels)
     if args.json:
-        print(json.dumps(result))
         return 0
     print(f"{benchmark}: {args.kind}, {args.seeds} seeds")
     print(f"{'level':>6s} {_HEADER}")
@@ -92,6 +79,23 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
         for mode, s in row["summary"].items():
             print(f"{row['level']:6.2f} {_summary_line(mode, s)}")
     return 0
+
+
+def _ante_text(mean: float | None) -> str:
+    return "n/a" if mean is None else f"{mean:.2f}"
+
+
+def _ante(cell: dict[str, Any]) -> str:
+    ante = _ante_text(cell["ante_mean"])
+    return f"{ante} ({cell['not_recreated']} not)" if cell["not_recreated"] else ante
+
+
+_HEADER = f"{'mode':8s} {'ANTE':>6s} {'not recreated':>14s} {'final error':>12s}"
+
+
+def _summary_line(mode: str, s: dict[str, Any]) -> str:
+    return (f"{mode:8s} {_ante_text(s['ante_mean']):>6s} {s['not_recreated']:>7d} of "
+            f"{s['runs']:<4d} {s['final_error_mean']:12.4f}")
 
 
 def _share(text: str) -> float:
