@@ -45,7 +45,7 @@ $(INSTALLED): pyproject.toml Makefile $(SWIPL_PATH)
 	else \
 	  PATH="$$swipl_bin:$$PATH" $(BIN)/pip install -q --no-cache-dir --no-binary janus-swi "janus-swi>=1.5"; \
 	fi
-	$(BIN)/pip install -q -e '.[test]'
+	$(BIN)/pip install -q -e '.[test,experiments]'
 	@# libswipl finds its home through `swipl` on PATH, which may be another
 	@# (older) SWI-Prolog: pin the venv's Python to ours, and put our swipl
 	@# first in .venv/bin.

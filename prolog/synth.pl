@@ -5,6 +5,7 @@
             synth_instances/5,          % +Generic, +N, +Options, -Instances, -Rejected
             synth_noisy/3,              % +Instance, +Options, -Copy
             synth_sequence/2,           % ?Name, ?Types
+            synth_leaves/2,             % +Frame, -Leaves
             synth_reset/0
           ]).
 :- use_module(library(error)).
@@ -256,6 +257,20 @@ new_frame(F, G, Step, I) :-
 % made from (undone with a rejected instance's transaction; synth_reset/0
 % forgets them, kb.pl calls it when the knowledge base is closed).
 :- dynamic origin_/2.
+
+%!  synth_leaves(+Frame, -Leaves) is det.
+%
+%   Leaves is the sorted list of Path=Value texts (`~q`) of every leaf of
+%   Frame, through nested frames and predicate arguments (leaf_paths/3,
+%   nothing excluded): the frame as a case-retrieval baseline sees it, a
+%   set of attribute-value pairs.
+
+synth_leaves(F, Leaves) :-
+    must_be(atom, F),
+    (   frame_exists(F) -> true ; existence_error(frame, F) ),
+    leaf_paths(F, [], PVs),
+    findall(T, ( member(P-V, PVs), format(atom(T), '~q=~q', [P, V]) ), Ts),
+    sort(Ts, Leaves).
 
 %!  synth_reset is det.
 %

@@ -157,6 +157,21 @@ test(distraction_adds_irrelevant_objects, [setup(sy_fresh), cleanup(kb_close)]) 
     forall(member(O, Os), frame_isa(O, object)),
     frames_match(glass_breaks, C, match, _).
 
+% the leaves name the weekday through the end time, and a noisy copy with
+% distraction has every leaf of the instance and more
+test(leaves_are_path_value_texts, [setup(sy_fresh), cleanup(kb_close)]) :-
+    set_random(seed(2)),
+    synth_instance(jack_visits_monday_morning, [], I),
+    synth_leaves(I, Ls),
+    memberchk('end_time/weekday=monday', Ls),
+    synth_noisy(I, [distraction(0.5)], C),
+    synth_leaves(C, CLs),
+    length(Ls, N), length(CLs, CN), CN > N.
+
+test(leaves_of_no_frame, [setup(sy_fresh), cleanup(kb_close),
+                          error(existence_error(frame, no_such_frame))]) :-
+    synth_leaves(no_such_frame, _).
+
 % a tested value with no other legal one goes missing: the glass's class
 test(a_value_with_no_other_is_missing, [setup(sy_fresh), cleanup(kb_close)]) :-
     set_random(seed(2)),

@@ -30,7 +30,7 @@ from .kb import KnowledgeBase
 from .training import Label
 
 __all__ = ["EXAMPLE", "Batch", "load_benchmark", "sequences", "synthesise", "noisy",
-           "hand_crafted"]
+           "hand_crafted", "leaves"]
 
 EXAMPLE = Path(str(importlib.resources.files("pyengine.ontology") / "benchmark" / "example.pl"))
 """The three-type example benchmark shipped with the engine."""
@@ -42,6 +42,7 @@ _Q_SYNTH = ("pyterm:py_decode(G0, _G), pyterm:py_decode(O0, _O), "
             "synth:synth_instances(_G, N0, [others(_O)], Is, Rejected)")
 _Q_NOISY = ("pyterm:py_decode(F0, _F), pyterm:py_decode(O0, _O), "
             "synth:synth_noisy(_F, _O, C)")
+_Q_LEAVES = "pyterm:py_decode(F0, _F), synth:synth_leaves(_F, Leaves)"
 _Q_HAND = ("pyterm:py_decode(G0, _G), pyterm:py_decode(F0, _F), "
            "matching:frames_match(_G, _F, C, _)")
 
@@ -123,3 +124,13 @@ def hand_crafted(kb: KnowledgeBase, type: str, frame: str) -> Label:
     answer = query_once(_Q_HAND, G0=type, F0=frame)
     assert answer is not None
     return "match" if str(answer["C"]) == "match" else "no_match"
+
+
+def leaves(kb: KnowledgeBase, frame: str) -> frozenset[str]:
+    """The leaves of ``frame`` as ``Path=Value`` texts, through its nested
+    frames and predicate arguments (``synth_leaves/2``): the frame as
+    attribute-value pairs, which is how the case-retrieval baselines see it."""
+    kb.check_open()
+    answer = query_once(_Q_LEAVES, F0=frame)
+    assert answer is not None
+    return frozenset(str(x) for x in answer["Leaves"])
