@@ -2,6 +2,7 @@
           [ training_start/2,           % +Exemplar, +Type
             training_train/4,           % +Type, +Frame, +Label, +Options
             training_ask/3,             % +Type, +Frame, -Conclusion
+            training_ask_list/3,        % +Type, +Frames, -Conclusions
             training_rules/2,           % +Type, -Lines
             training_mode/1             % ?Mode
           ]).
@@ -85,6 +86,19 @@ training_ask(Type, Frame, Conclusion) :-
     must_be(atom, Frame),
     frames_match(Type, Frame, Conclusion, _).
 
+%!  training_ask_list(+Type, +Frames, -Conclusions) is det.
+%
+%   Conclusions are those of Type's policy for each of Frames, in order
+%   (training_ask/3 over a list: one call for a whole test set).
+
+training_ask_list(Type, Frames, Conclusions) :-
+    must_be_type(Type),
+    must_be(list(atom), Frames),
+    maplist(frame_conclusion(Type), Frames, Conclusions).
+
+frame_conclusion(Type, Frame, Conclusion) :-
+    frames_match(Type, Frame, Conclusion, _).
+
 %!  training_rules(+Type, -Lines) is det.
 %
 %   Type's policy and those of its nested frames as Prolog clauses (as
@@ -98,7 +112,12 @@ training_rules(Type, Lines) :-
 %!  training_train(+Type, +Frame, +Label, +Options) is det.
 %
 %   Train Type's policy on Frame labelled Label (`match` or `no_match`).
-%   Options: mode(Mode), see training_mode/1 (default `project`).
+%   Options:
+%
+%     - mode(+Mode): see training_mode/1 (default `project`);
+%     - changed(-Changed): `true` if the step changed a stored fact (the
+%       type's frames, its policy or a cornerstone), `false` if it left
+%       everything as it was, so that every conclusion stays the same.
 %
 %   @error existence_error(training_type, Type) unless training_start/2
 %   made Type.
@@ -120,7 +139,13 @@ training_train(Type, Frame, Label, Options) :-
         domain_error(training_mode, Mode)
     ),
     frames_match(Type, Frame, Concl, Path),
-    journal_transaction(update(Mode, Label, Concl, Type, Frame, Path)).
+    journal_generation(G0),
+    journal_transaction(update(Mode, Label, Concl, Type, Frame, Path)),
+    (   option(changed(Changed), Options)
+    ->  journal_generation(G),
+        ( G == G0 -> Changed = false ; Changed = true )
+    ;   true
+    ).
 
 % update(+Mode, +Label, +Concluded, +Type, +Frame, +Path)
 update(project, match, _, G, F, _) :-

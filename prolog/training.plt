@@ -84,6 +84,30 @@ test(a_rejected_negative_changes_nothing, [setup(tr_fresh), cleanup(kb_close),
     findall(R-C, rdr_rule(monday_mornings, R, _, C, _), After),
     Before == After.
 
+% changed(C) says whether a step changed anything: a negative the policy
+% rejects leaves everything; a first positive changes the type
+test(changed_says_whether_a_step_changed_anything, [setup(tr_fresh), cleanup(kb_close),
+                                                    forall(training_mode(Mode))]) :-
+    tr_time(monday, morning, 9, E),
+    training_start(E, monday_mornings),
+    tr_time(monday, morning, 10, P),
+    training_train(monday_mornings, P, match, [mode(Mode), changed(C1)]),
+    C1 == true,
+    tr_time(tuesday, morning, 9, N),
+    training_train(monday_mornings, N, no_match, [mode(Mode), changed(C2)]),
+    C2 == false.
+
+test(ask_a_list, [setup(tr_fresh), cleanup(kb_close)]) :-
+    tr_mornings(project),
+    tr_time(monday, morning, 11, A),
+    tr_time(tuesday, morning, 11, B),
+    training_ask_list(monday_mornings, [A, B, A], [match, no_match, match]).
+
+test(ask_a_list_of_no_frames, [setup(tr_fresh), cleanup(kb_close),
+                               error(type_error(list(atom), foo))]) :-
+    tr_mornings(project),
+    training_ask_list(monday_mornings, foo, _).
+
 test(only_wrong_conclusions_change_a_thesis_policy, [setup(tr_fresh), cleanup(kb_close)]) :-
     tr_mornings(thesis),
     findall(R-C, rdr_rule(monday_mornings, R, _, C, _), Before),

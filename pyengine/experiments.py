@@ -79,7 +79,8 @@ class Stress:
 
 def _rates(trainer: TypeTrainer, positives: Sequence[str], negatives: Sequence[str],
            expected: dict[str, str]) -> dict[str, Any]:
-    said = {f: trainer.ask(f) for f in [*positives, *negatives]}
+    frames = [*positives, *negatives]
+    said = dict(zip(frames, trainer.ask_all(frames)))
     fn = sum(said[f] != "match" for f in positives) / len(positives) if positives else 0.0
     fp = sum(said[f] == "match" for f in negatives) / len(negatives) if negatives else 0.0
     return {"fp": round(fp, 4), "fn": round(fn, 4),
@@ -153,8 +154,9 @@ def learning_run(benchmark: str | os.PathLike[str], *, seed: int, per_type: int 
                 trainer = TypeTrainer(kb, f"learned_{mode}_{t}", streams[t][0], mode=mode)
                 curve = [_rates(trainer, positives, negatives, expected)]
                 for frame, label in zip(streams[t][1:], labels[t][1:]):
-                    trainer.train(frame, label)  # type: ignore[arg-type]
-                    curve.append(_rates(trainer, positives, negatives, expected))
+                    changed = trainer.train(frame, label)  # type: ignore[arg-type]
+                    curve.append(_rates(trainer, positives, negatives, expected)
+                                 if changed else curve[-1])
                 row[mode] = {"curve": curve, "ante": _ante(curve),
                              "final_error": round(curve[-1]["fp"] + curve[-1]["fn"], 4)}
             out["types"][t] = row

@@ -13,7 +13,7 @@ Examples
 ...     first = kb.new("time", values={"weekday": "monday", "part_of_day": "morning", "hour": 9})
 ...     trainer = TypeTrainer(kb, "monday_mornings", first)
 ...     trainer.ask(first)
-...     trainer.train(kb.new("time", values={"weekday": "monday", "part_of_day": "morning",
+...     changed = trainer.train(kb.new("time", values={"weekday": "monday", "part_of_day": "morning",
 ...                                          "hour": 10}), "match")
 ...     trainer.ask(kb.new("time", values={"weekday": "monday", "part_of_day": "morning",
 ...                                        "hour": 11}))
@@ -22,6 +22,7 @@ Examples
 """
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import Literal
 
 from .bridge import query_once
@@ -41,8 +42,10 @@ _Q_START = ("pyterm:py_decode(E0, _E), pyterm:py_decode(T0, _T), "
             "training:training_start(_E, _T)")
 _Q_ASK = ("pyterm:py_decode(T0, _T), pyterm:py_decode(F0, _F), "
           "training:training_ask(_T, _F, C)")
+_Q_ASK_LIST = ("pyterm:py_decode(T0, _T), pyterm:py_decode(F0, _Fs), "
+               "training:training_ask_list(_T, _Fs, Cs)")
 _Q_TRAIN = ("pyterm:py_decode(T0, _T), pyterm:py_decode(F0, _F), pyterm:py_decode(L0, _L), "
-            "pyterm:py_decode(O0, _O), training:training_train(_T, _F, _L, _O)")
+            "pyterm:py_decode(O0, _O), training:training_train(_T, _F, _L, [changed(C)|_O])")
 _Q_RULES = "pyterm:py_decode(T0, _T), training:training_rules(_T, Lines)"
 
 
@@ -83,11 +86,23 @@ class TypeTrainer:
         assert answer is not None
         return "match" if str(answer["C"]) == "match" else "no_match"
 
-    def train(self, frame: str, label: Label) -> None:
-        """Train the policy on ``frame`` labelled ``label`` (one transaction)."""
+    def ask_all(self, frames: Sequence[str]) -> list[Label]:
+        """The policy's conclusion for each of ``frames``, in one call."""
+        self.kb.check_open()
+        answer = query_once(_Q_ASK_LIST, T0=self.type, F0=list(frames))
+        assert answer is not None
+        return ["match" if str(c) == "match" else "no_match" for c in answer["Cs"]]
+
+    def train(self, frame: str, label: Label) -> bool:
+        """Train the policy on ``frame`` labelled ``label`` (one transaction).
+
+        Returns whether the step changed anything stored (when it did not,
+        every conclusion is what it was)."""
         self.kb.check_open()
         options = [Compound("mode", (self.mode,))]
-        query_once(_Q_TRAIN, T0=self.type, F0=frame, L0=label, O0=to_prolog(options))
+        answer = query_once(_Q_TRAIN, T0=self.type, F0=frame, L0=label, O0=to_prolog(options))
+        assert answer is not None
+        return str(answer["C"]) == "true"
 
     def rules(self) -> str:
         """The type's policy, and those of its nested frames, as Prolog clauses."""

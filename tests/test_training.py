@@ -72,3 +72,14 @@ def test_bad_input(kb: KnowledgeBase) -> None:
 def test_the_module_example_runs() -> None:
     result = doctest.testmod(pyengine.training)
     assert result.attempted > 0 and result.failed == 0
+
+
+def test_ask_all_and_changed(kb: KnowledgeBase) -> None:
+    first = kb.new("time", values={"weekday": "monday", "part_of_day": "morning", "hour": 9})
+    trainer = TypeTrainer(kb, "monday_mornings", first)
+    assert trainer.train(kb.new("time", values={"weekday": "monday", "part_of_day": "morning",
+                                                "hour": 10}), "match") is True
+    tuesday = kb.new("time", values={"weekday": "tuesday", "part_of_day": "morning", "hour": 9})
+    assert trainer.train(tuesday, "no_match") is False
+    monday = kb.new("time", values={"weekday": "monday", "part_of_day": "morning", "hour": 7})
+    assert trainer.ask_all([monday, tuesday, monday]) == ["match", "no_match", "match"]
