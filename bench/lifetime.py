@@ -13,10 +13,10 @@ for snapshots that made an event; the recall alone (Prolog CPU time of
 ``episodic:memory_recall/2`` on a sample of stored events); candidates per
 query; label (training) time by how many occurrences the type had before;
 the number of types; bytes per event on disk; reopening (``Memory(dir)``
-and a trivial query).  Then Soar's episodic memory (soar-sml) gets the same
-events as working-memory graphs and is queried with each event (before it
-is stored, as our recall is before the label) and with the same sample of
-stored events at the end.
+and a trivial query).  Then Soar's episodic memory (soar-sml, driven by
+``pyengine.soar``) gets the same events as working-memory graphs and is
+queried with each event (before it is stored, as our recall is before the
+label) and with the same sample of stored events at the end.
 
 Progress goes to stderr; the JSON object to stdout.
 
@@ -45,6 +45,7 @@ from pyengine import gen
 from pyengine.bridge import query_once
 from pyengine.frames import Compound
 from pyengine.memory import Memory
+from pyengine.soar import SETUP, SoarMemory
 
 log = logging.getLogger("bench.lifetime")
 
@@ -285,135 +286,33 @@ def measure_memory(b: Build, mem_dir: Path, sample: list[int]) -> dict[str, Any]
 
 
 # ---------------------------------------------------------------------------
-# Soar
+# Soar (the set-up, rules and driving: pyengine.soar)
 # ---------------------------------------------------------------------------
 
-_SOAR_RULES = r"""
-sp {epmem*query
-   (state <s> ^superstate nil ^io.input-link.cue <c> ^epmem.command <cmd>)
--->
-   (<cmd> ^query <c>)}
-sp {epmem*result
-   (state <s> ^superstate nil ^epmem.result.retrieved <r> ^io.output-link <ol>)
-   (<r> ^io.input-link.event.label <l>)
--->
-   (<ol> ^label <l>)}
-sp {epmem*failure
-   (state <s> ^superstate nil ^epmem.result.failure <f> ^io.output-link <ol>)
--->
-   (<ol> ^label |none|)}
-"""
-
-_SOAR_SETUP = ("soar wait-snc on", "soar stop-phase input", "watch 0",
-               "epmem --set learning on", "epmem --set phase selection",
-               # graph-match on (the default) makes a cue with a perfect leaf match
-               # unify structurally: exponential in the cue's same-attribute children
-               # (21 s for one 8-effect event among 40 episodes), so it is off
-               "epmem --set graph-match off",
-               "epmem --set timers two",          # epmem_query: Soar's own query time
-               "epmem --set trigger none")
-
-
-class Soar:
-    """Soar's episodic memory through soar-sml, one event an episode.
-
-    Set-up: ``soar wait-snc on``, ``soar stop-phase input``, epmem learning
-    on in the selection phase, graph-match off (see ``_SOAR_SETUP``); episodes are stored only while an event is
-    on the input-link (``epmem --set trigger dc`` for that one decision
-    cycle, ``none`` otherwise).  A query is a cue ``^io.input-link.cue``
-    shaped like a stored state (``^io.input-link.event ...`` without the
-    label): one rule makes it the epmem query, another copies the retrieved
-    episode's label to the output-link.
-    """
-
-    def __init__(self) -> None:
-        import soar_sml as sml
-        self.sml = sml
-        self.kernel = sml.Kernel.CreateKernelInCurrentThread(True, sml.Kernel.kSuppressListener)
-        if self.kernel.HadError():
-            raise RuntimeError(self.kernel.GetLastErrorDescription())
-        self.agent = self.kernel.CreateAgent("memory")
-        if self.agent is None:
-            raise RuntimeError(self.kernel.GetLastErrorDescription())
-        for cmd in _SOAR_SETUP:
-            self.command(cmd)
-        self.command(_SOAR_RULES)
-        self.input = self.agent.GetInputLink()
-        self.version = self.kernel.GetSoarKernelVersion()
-
-    def command(self, cmd: str) -> str:
-        """Run a Soar command line; raise if it failed."""
-        out = self.agent.ExecuteCommandLine(cmd)
-        if not self.agent.GetLastCommandLineResult():
-            raise RuntimeError(f"soar: {cmd!r}: {out.strip()}")
-        return out
-
-    def _graph(self, root: Any, e: EventRecord, with_label: bool) -> None:
-        for attr, preds in (("effect", e.effects), ("precondition", e.preconditions)):
-            for name, neg, args in preds:
-                p = root.CreateIdWME(attr)
-                p.CreateStringWME("name", name)
-                p.CreateStringWME("negated", "true" if neg else "false")
-                for i, (obj, cls) in enumerate(args, 1):
-                    a = p.CreateIdWME(f"arg{i}")
-                    a.CreateStringWME("object", obj)
-                    a.CreateStringWME("class", cls)
-        for attr, fields in (("start-time", e.start), ("end-time", e.end)):
-            t = root.CreateIdWME(attr)
-            for k, v in fields.items():
-                if isinstance(v, int):
-                    t.CreateIntWME(k, v)
-                else:
-                    t.CreateStringWME(k, v)
-        root.CreateStringWME("start-place", e.start_place)
-        root.CreateStringWME("end-place", e.end_place)
-        if with_label:
-            root.CreateStringWME("label", e.label)
-
-    def store(self, e: EventRecord) -> float:
-        """Record one event as an episode; the wall time it took."""
-        t0 = time.perf_counter()
-        self.command("epmem --set trigger dc")
-        w = self.input.CreateIdWME("event")
-        self._graph(w, e, True)
-        self.agent.Commit()
-        self.agent.RunSelf(1)
-        self.command("epmem --set trigger none")
-        elapsed = time.perf_counter() - t0
-        w.DestroyWME()
-        self.agent.Commit()
-        return elapsed
-
-    def query(self, e: EventRecord) -> tuple[str, float]:
-        """The label of the best episode for the event as a cue; and the wall time."""
-        t0 = time.perf_counter()
-        cue = self.input.CreateIdWME("cue")
-        ev = cue.CreateIdWME("io").CreateIdWME("input-link").CreateIdWME("event")
-        self._graph(ev, e, False)
-        self.agent.Commit()
-        self.agent.RunSelf(1)
-        label = "none"
-        out = self.agent.GetOutputLink()
-        if out is not None:
-            for i in range(out.GetNumberChildren()):
-                w = out.GetChild(i)
-                if w.GetAttribute() == "label":
-                    label = w.GetValueAsString()
-        elapsed = time.perf_counter() - t0
-        cue.DestroyWME()
-        self.agent.Commit()
-        self.agent.RunSelf(1)            # the query and its result retract (nothing stored)
-        return label, elapsed
-
-    def query_seconds(self) -> float:
-        """Soar's own cumulative epmem query time (its timer, 0.1 ms steps)."""
-        return float(self.command("epmem --timers epmem_query").split()[-1])
-
-    def stats(self) -> str:
-        return self.command("epmem --stats")
-
-    def close(self) -> None:
-        self.kernel.Shutdown()
+def describe_event(root: Any, e: EventRecord) -> None:
+    """The event as Soar WMEs under ``root`` (the callback of
+    :class:`pyengine.soar.SoarMemory`; the label is the memory's): an
+    ``^effect`` and a ``^precondition`` per literal with its name, negation
+    and arguments (object and class), the start and end times' fields, and
+    the start and end places."""
+    for attr, preds in (("effect", e.effects), ("precondition", e.preconditions)):
+        for name, neg, args in preds:
+            p = root.CreateIdWME(attr)
+            p.CreateStringWME("name", name)
+            p.CreateStringWME("negated", "true" if neg else "false")
+            for i, (obj, cls) in enumerate(args, 1):
+                a = p.CreateIdWME(f"arg{i}")
+                a.CreateStringWME("object", obj)
+                a.CreateStringWME("class", cls)
+    for attr, fields in (("start-time", e.start), ("end-time", e.end)):
+        t = root.CreateIdWME(attr)
+        for k, v in fields.items():
+            if isinstance(v, int):
+                t.CreateIntWME(k, v)
+            else:
+                t.CreateStringWME(k, v)
+    root.CreateStringWME("start-place", e.start_place)
+    root.CreateStringWME("end-place", e.end_place)
 
 
 def run_soar(records: Sequence[EventRecord], sample: Sequence[int], timeout: float,
@@ -421,7 +320,7 @@ def run_soar(records: Sequence[EventRecord], sample: Sequence[int], timeout: flo
     """Soar on the events: store every one, querying (before storing it, as
     our recall comes before the label) every k-th, so that about
     ``queries`` online queries are made; then query the sample."""
-    soar = Soar()
+    soar: SoarMemory[EventRecord] = SoarMemory(describe_event)
     every = max(1, len(records) // max(1, queries))
     try:
         store, query, hits, hits3 = [], [], [], []
@@ -436,7 +335,7 @@ def run_soar(records: Sequence[EventRecord], sample: Sequence[int], timeout: flo
                 if seen[e.label] >= 3:
                     hits3.append(label == e.label)
             seen[e.label] += 1
-            store.append(soar.store(e))
+            store.append(soar.store(e, e.label))
             done += 1
             if done % 1000 == 0:
                 log.info("soar: %d events in %.0f s", done, time.perf_counter() - start)
@@ -449,12 +348,10 @@ def run_soar(records: Sequence[EventRecord], sample: Sequence[int], timeout: flo
                 before = soar.query_seconds()
                 end_q.append(soar.query(records[i])[1])
                 end_internal.append(soar.query_seconds() - before)
-        episodes = next((int(line.split()[-1]) for line in soar.stats().splitlines()
-                         if line.startswith("Time:")), None)
-        return {"version": soar.version, "settings": list(_SOAR_SETUP), "events_done": done,
+        return {"version": soar.version, "settings": list(SETUP), "events_done": done,
                 "complete": done == len(records), "online_query_every": every,
                 "seconds": round(time.perf_counter() - start, 2),
-                "episodes": None if episodes is None else episodes - 1,
+                "episodes": soar.episodes(),
                 "store_ms": summary(store), "query_ms_online": summary(query),
                 "query_ms_stored_sample": summary(end_q),
                 "query_ms_stored_sample_soar_timer": summary(end_internal, digits=1),
