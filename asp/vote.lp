@@ -1,36 +1,39 @@
 % Noise-robust generalisation by voting over stored observations (thesis
-% 5.2.4, which it leaves to future work): which items of a multivalued slot
-% the generic frame of an event type keeps.
+% 5.2.4, which it leaves to future work): which items of each slot the
+% generic frame of an event type keeps.
 %
 % Input facts:
-%   obs(O).      an observation (a stored event of the type)
-%   has(O, I).   item I was observed in the slot in observation O
+%   obs(O).         an observation (a stored event of the type)
+%   has(S, O, I).   item I was observed in slot S in observation O
 % Constants (percent and weights):
 %   min_share    an item kept must be seen in at least this share of the
 %                observations (a false positive seen once is not kept)
-%   miss_cost    the cost of an observation none of whose items is kept
+%   miss_cost    the cost of an observation none of whose items in a slot
+%                is kept
 %   keep_cost    the cost of keeping an item
-% Output: keep(I), the items kept, as alternatives (a multivalued slot).
+% Output: keep(S, I), the items kept in slot S (as alternatives).  The
+% slots are independent: one solve votes on all of them.
 
 #const min_share = 20.
 #const miss_cost = 3.
 #const keep_cost = 1.
 
-item(I) :- has(_, I).
+slot(S) :- has(S, _, _).
+item(S, I) :- has(S, _, I).
 total(T) :- T = #count { O : obs(O) }.
-support(I, N) :- item(I), N = #count { O : has(O, I) }.
+support(S, I, N) :- item(S, I), N = #count { O : has(S, O, I) }.
 
-% choose any set of items ...
-{ keep(I) } :- item(I).
+% choose any set of items in each slot ...
+{ keep(S, I) } :- item(S, I).
 
 % ... but only items seen often enough
-:- keep(I), support(I, N), total(T), N * 100 < T * min_share.
+:- keep(S, I), support(S, I, N), total(T), N * 100 < T * min_share.
 
-% an observation is explained when one of its items is kept
-covered(O) :- has(O, I), keep(I).
+% an observation is explained in a slot when one of its items there is kept
+covered(S, O) :- has(S, O, I), keep(S, I).
 
 % explain as many observations as possible with as few items as possible
-:~ obs(O), not covered(O). [miss_cost@1, O]
-:~ keep(I). [keep_cost@1, I]
+:~ slot(S), obs(O), not covered(S, O). [miss_cost@1, S, O]
+:~ keep(S, I). [keep_cost@1, S, I]
 
-#show keep/1.
+#show keep/2.

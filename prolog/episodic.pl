@@ -7,6 +7,7 @@
             memory_type/3,              % ?Type, ?Generic, ?Count
             memory_rules/2,             % +Type, -Lines
             frame_rules/3,              % +Generic, +Title, -Lines
+            generic_frames/2,           % +Generic, -Frames
             memory_label/2,             % ?Event, ?Label
             memory_forget_type/1,       % +Type
             memory_forget_about/2,      % +Object, -Count
@@ -244,8 +245,12 @@ memory_forget_type(T) :-
         )),
     induction_forget(Fs).
 
-% The generic frames of a type: its own and those nested in it (through
-% slot values and the lists in them), parents before their parts.
+%!  generic_frames(+Generic, -Frames) is det.
+%
+%   Frames are Generic and the generic frames nested in it (through slot
+%   values and the lists in them), parents before their parts: what
+%   deleting a type deletes.
+
 generic_frames(G, Fs) :-
     generic_frames([G], [G], Fs).
 

@@ -4,7 +4,9 @@
             training_ask/3,             % +Type, +Frame, -Conclusion
             training_ask_list/3,        % +Type, +Frames, -Conclusions
             training_rules/2,           % +Type, -Lines
-            training_mode/1             % ?Mode
+            training_mode/1,            % ?Mode
+            training_restart/2,         % +Type, +Exemplar
+            training_leaf_values/2      % +Frames, -PathValues
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
@@ -14,7 +16,7 @@
 :- use_module(rdr).
 :- use_module(matching).
 :- use_module(induction).
-:- use_module(episodic, [frame_rules/3]).
+:- use_module(episodic, [frame_rules/3, generic_frames/2]).
 
 /** <module> Training a recall policy on frames, without a timeline
 
@@ -73,6 +75,43 @@ training_start(Exemplar, Type) :-
         ( frame_subclass(Exemplar, Type, G),
           rdr_new(G, no_match, 'no policy of its own yet'),
           journal_assert(training:type_(G)) )).
+
+%!  training_restart(+Type, +Exemplar) is det.
+%
+%   Start Type again from the instance frame Exemplar: its generic frames
+%   and their policies are deleted and it is made as training_start/2
+%   makes it, in one transaction.  Training by vote (pyengine.training)
+%   restarts a type when the vote changes which observations it trusts.
+%
+%   @error existence_error(training_type, Type) unless training_start/2
+%   made Type.
+
+training_restart(Type, Exemplar) :-
+    must_be_type(Type),
+    must_be(atom, Exemplar),
+    generic_frames(Type, Fs),
+    journal_transaction(
+        ( journal_retract(training:type_(Type)),
+          forall(( member(F, Fs), rdr_exists(F) ), rdr_delete(F)),
+          forall(member(F, Fs), frame_delete(F)),
+          training_start(Exemplar, Type) )),
+    induction_forget(Fs).
+
+%!  training_leaf_values(+Frames, -PathValues) is det.
+%
+%   PathValues lists Path-ValueLists for every leaf path (leaf_paths/3)
+%   of any of Frames, ValueLists holding each frame's sorted values at
+%   Path (path_values/3; [] where it has none), in the order of Frames:
+%   what a vote over the frames counts.
+
+training_leaf_values(Frames, PVs) :-
+    must_be(list(atom), Frames),
+    findall(P, ( member(F, Frames), leaf_paths(F, [], FPVs), member(P-_, FPVs) ), Ps0),
+    sort(Ps0, Ps),
+    findall(P-VLs, ( member(P, Ps), maplist(frame_path_values(P), Frames, VLs) ), PVs).
+
+frame_path_values(P, F, Vs) :-
+    path_values(F, P, Vs).
 
 %!  training_ask(+Type, +Frame, -Conclusion) is det.
 %

@@ -10,6 +10,7 @@
 :- use_module(frames).
 :- use_module(rdr).
 :- use_module(training).
+:- use_module(episodic, [generic_frames/2]).
 
 tr_fresh :-
     kb_open_memory([]).
@@ -107,6 +108,32 @@ test(ask_a_list_of_no_frames, [setup(tr_fresh), cleanup(kb_close),
                                error(type_error(list(atom), foo))]) :-
     tr_mornings(project),
     training_ask_list(monday_mornings, foo, _).
+
+% a restarted type is the type started from the new exemplar: nothing of
+% its training is left, and no frame of the old one
+test(restart_starts_again, [setup(tr_fresh), cleanup(kb_close)]) :-
+    tr_mornings(project),
+    tr_ask(monday, morning, 11, match),
+    generic_frames(monday_mornings, Old),
+    tr_time(friday, evening, 20, E),
+    training_restart(monday_mornings, E),
+    tr_ask(monday, morning, 11, no_match),
+    tr_ask(friday, evening, 20, no_match),
+    frame_own_values(monday_mornings, weekday, [friday]),
+    findall(Id, rdr_rule(monday_mornings, Id, _, _, _), [_]),
+    generic_frames(monday_mornings, New),
+    length(Old, N), length(New, N).
+
+test(restart_a_type_never_started, [setup(tr_fresh), cleanup(kb_close),
+                                    error(existence_error(training_type, nothing))]) :-
+    tr_time(friday, evening, 20, E),
+    training_restart(nothing, E).
+
+test(leaf_values_in_the_order_of_the_frames, [setup(tr_fresh), cleanup(kb_close)]) :-
+    tr_time(monday, morning, 9, A),
+    frame_new(time, B, [weekday=tuesday, hour=9]),
+    training_leaf_values([A, B], PVs),
+    PVs == [hour-[[9], [9]], part_of_day-[[morning], []], weekday-[[monday], [tuesday]]].
 
 test(only_wrong_conclusions_change_a_thesis_policy, [setup(tr_fresh), cleanup(kb_close)]) :-
     tr_mornings(thesis),

@@ -34,7 +34,9 @@ True
 """
 from __future__ import annotations
 
+import concurrent.futures
 import logging
+import multiprocessing
 import os
 import random
 import statistics
@@ -42,12 +44,12 @@ from dataclasses import asdict, dataclass
 from collections.abc import Iterable, Sequence
 from typing import Any
 
-from .benchmark import EXAMPLE, hand_crafted, load_benchmark, noisy, sequences, synthesise
+from .benchmark import EXAMPLE, hand_crafted, leaves, load_benchmark, noisy, sequences, synthesise
 from .kb import KnowledgeBase
-from .training import MODES, Mode, TypeTrainer
+from .training import Mode, TypeTrainer
 
-__all__ = ["learning_run", "learning_experiment", "stress_sweep", "Stress", "EXAMPLE",
-           "THESIS_TABLE_6_1"]
+__all__ = ["learning_run", "learning_experiment", "seed_runs", "stress_sweep", "summarise",
+           "Stress", "EXAMPLE", "THESIS_TABLE_6_1", "LEARNERS", "DEFAULT_LEARNERS", "CHECKPOINTS"]
 
 THESIS_TABLE_6_1: dict[int, dict[str, float]] = {
     1: {"ansc": 7, "aisc": 1061, "ante": 2.03}, 2: {"ansc": 7, "aisc": 545, "ante": 2.83},
@@ -97,10 +99,27 @@ def _ante(curve: Sequence[dict[str, Any]]) -> int | None:
     return last
 
 
+LEARNERS: tuple[str, ...] = ("project", "thesis", "project+vote", "thesis+vote")
+"""The learners an experiment can train: a training mode, alone or with
+training by vote (:class:`pyengine.training.TypeTrainer`, ``vote=True``)."""
+
+DEFAULT_LEARNERS: tuple[str, ...] = ("project", "thesis", "project+vote")
+
+CHECKPOINTS: tuple[int, ...] = (1, 2, 3, 5, 10, 20, 30)
+"""Training instances a type after which the baselines are scored."""
+
+
+def _learner(name: str) -> tuple[Mode, bool]:
+    if name not in LEARNERS:
+        raise ValueError(f"learner {name!r}: one of {', '.join(LEARNERS)}")
+    mode, _, vote = name.partition("+")
+    return mode, bool(vote)  # type: ignore[return-value]
+
+
 def learning_run(benchmark: str | os.PathLike[str], *, seed: int, per_type: int = 60,
-                 train: int = 30, modes: Sequence[Mode] = MODES,
-                 stress: Stress = Stress()) -> dict[str, Any]:
-    """One seed of the experiment: every type's curve and ANTE, in each mode.
+                 train: int = 30, learners: Sequence[str] = DEFAULT_LEARNERS,
+                 stress: Stress = Stress(), baselines: bool = False) -> dict[str, Any]:
+    """One seed of the experiment: every type's curve and ANTE, for each learner.
 
     Parameters
     ----------
@@ -111,79 +130,173 @@ def learning_run(benchmark: str | os.PathLike[str], *, seed: int, per_type: int 
     per_type, train : int
         Instances synthesised a type, and how many of them are its
         training stream (the rest are test positives).
-    modes : sequence of {"project", "thesis"}
-        The training modes to run, each on the same instances.
+    learners : sequence of str
+        The learners to train (:data:`LEARNERS`), each on the same instances.
     stress : Stress
         What is put on the training streams.
+    baselines : bool
+        Score the baselines too (:mod:`pyengine.baselines`), on the same
+        training streams and test sets, after :data:`CHECKPOINTS`
+        training instances a type.
     """
+    return seed_runs(benchmark, seed=seed, per_type=per_type, train=train, learners=learners,
+                     stresses=[stress], baselines=baselines)[0]
+
+
+def seed_runs(benchmark: str | os.PathLike[str], *, seed: int, per_type: int, train: int,
+              learners: Sequence[str], stresses: Sequence[Stress],
+              baselines: bool = False) -> list[dict[str, Any]]:
+    """:func:`learning_run` at each of ``stresses``, on one synthesis: the
+    instances of a seed are the same at every stress level."""
     if not 1 <= train < per_type:
         raise ValueError(f"train={train}, per_type={per_type}: need 1 <= train < per_type")
-    for mode in modes:
-        if mode not in MODES:
-            raise ValueError(f"mode {mode!r}: one of {', '.join(MODES)}")
+    parsed = [_learner(name) for name in learners]
     rng = random.Random(seed)
-    out: dict[str, Any] = {"seed": seed, "per_type": per_type, "train": train,
-                           "stress": asdict(stress), "types": {}}
+    out = []
     with KnowledgeBase() as kb:
         types = load_benchmark(kb, benchmark)
         if len(types) < 2:
             raise ValueError(f"{benchmark}: {len(types)} event types; the experiment "
                              "needs two or more (the negatives are the other types')")
-        out["sequences"] = sequences(kb)
-        streams: dict[str, list[str]] = {}
+        seqs = sequences(kb)
+        clean: dict[str, list[str]] = {}
         tests: dict[str, list[str]] = {}
         rejected: dict[str, int] = {}
         for k, t in enumerate(types):
             batch = synthesise(kb, t, per_type, others=types, seed=seed * 1000 + k)
             items = list(batch.instances)
             rng.shuffle(items)
-            streams[t], tests[t], rejected[t] = items[:train], items[train:], batch.rejected
-        labels: dict[str, list[str]] = {}
-        for t in types:
-            if stress.missing or stress.distraction:
-                streams[t] = [noisy(kb, f, missing=stress.missing,
-                                    distraction=stress.distraction) for f in streams[t]]
-            labels[t] = ["match"] + ["no_match" if rng.random() < stress.misclassified
-                                     else "match" for _ in streams[t][1:]]
-        for t in types:
-            positives = tests[t]
-            negatives = [f for u in types if u != t for f in tests[u]]
-            expected = {f: hand_crafted(kb, t, f) for f in [*positives, *negatives]}
-            row: dict[str, Any] = {"rejected": rejected[t]}
-            for mode in modes:
-                trainer = TypeTrainer(kb, f"learned_{mode}_{t}", streams[t][0], mode=mode)
-                curve = [_rates(trainer, positives, negatives, expected)]
-                for frame, label in zip(streams[t][1:], labels[t][1:]):
-                    changed = trainer.train(frame, label)  # type: ignore[arg-type]
-                    curve.append(_rates(trainer, positives, negatives, expected)
-                                 if changed else curve[-1])
-                row[mode] = {"curve": curve, "ante": _ante(curve),
-                             "final_error": round(curve[-1]["fp"] + curve[-1]["fn"], 4)}
-            out["types"][t] = row
-            log.info("seed %d: %s done", seed, t)
+            clean[t], tests[t], rejected[t] = items[:train], items[train:], batch.rejected
+        expected = {t: {f: hand_crafted(kb, t, f) for u in types for f in tests[u]}
+                    for t in types}
+        test_cases = ({t: [leaves(kb, f) for f in tests[t]] for t in types}
+                      if baselines else {})
+        for level, stress in enumerate(stresses):
+            srng = random.Random(seed * 7919 + level)
+            streams: dict[str, list[str]] = {}
+            labels: dict[str, list[str]] = {}
+            for t in types:
+                streams[t] = ([noisy(kb, f, missing=stress.missing, distraction=stress.distraction)
+                               for f in clean[t]] if stress.missing or stress.distraction
+                              else list(clean[t]))
+                labels[t] = ["match"] + ["no_match" if srng.random() < stress.misclassified
+                                         else "match" for _ in streams[t][1:]]
+            run: dict[str, Any] = {"seed": seed, "per_type": per_type, "train": train,
+                                   "stress": asdict(stress), "sequences": seqs, "types": {}}
+            for t in types:
+                positives = tests[t]
+                negatives = [f for u in types if u != t for f in tests[u]]
+                row: dict[str, Any] = {"rejected": rejected[t]}
+                for name, (mode, vote) in zip(learners, parsed):
+                    trainer = TypeTrainer(kb, f"learned_{level}_{name.replace('+', '_')}_{t}",
+                                          streams[t][0], mode=mode, vote=vote)
+                    curve = [_rates(trainer, positives, negatives, expected[t])]
+                    for frame, label in zip(streams[t][1:], labels[t][1:]):
+                        changed = trainer.train(frame, label)  # type: ignore[arg-type]
+                        curve.append(_rates(trainer, positives, negatives, expected[t])
+                                     if changed else curve[-1])
+                    row[name] = {"curve": curve, "ante": _ante(curve),
+                                 "final_error": round(curve[-1]["fp"] + curve[-1]["fn"], 4)}
+                run["types"][t] = row
+                log.info("seed %d, %s: %s done", seed, _stress_text(stress), t)
+            if baselines:
+                run["baselines"] = _baselines(kb, seed, streams, labels, test_cases, train)
+            out.append(run)
+    return out
+
+
+def _stress_text(stress: Stress) -> str:
+    parts = [f"{k} {v:g}" for k, v in asdict(stress).items() if v]
+    return ", ".join(parts) or "no stress"
+
+
+def _baselines(kb: KnowledgeBase, seed: int, streams: dict[str, list[str]],
+               labels: dict[str, list[str]], test_cases: dict[str, list[Any]],
+               train: int) -> dict[str, Any]:
+    """Every baseline scored on the run's training streams and test sets."""
+    from .baselines import baselines as make_baselines, evaluate
+
+    cases = {t: [leaves(kb, f) for f in fs] for t, fs in streams.items()}
+    said = {t: [t if label == "match" else None for label in ls] for t, ls in labels.items()}
+    checkpoints = [k for k in CHECKPOINTS if k <= train]
+    out = {}
+    for baseline in make_baselines(seed):
+        with baseline:
+            result = evaluate(baseline, cases, said, test_cases, checkpoints)
+        out[result["baseline"]] = result["checkpoints"]
     return out
 
 
 def learning_experiment(benchmark: str | os.PathLike[str], *, seeds: Sequence[int],
-                        per_type: int = 60, train: int = 30, modes: Sequence[Mode] = MODES,
-                        stress: Stress = Stress()) -> dict[str, Any]:
-    """:func:`learning_run` over ``seeds``, with the mean and standard
-    deviation of each mode's ANTE (over the runs that recreated the policy),
-    how many did not, and the final error's mean and deviation."""
-    runs = []
-    for i, seed in enumerate(seeds, start=1):
-        log.info("run %d/%d (seed %d)", i, len(seeds), seed)
-        runs.append(learning_run(benchmark, seed=seed, per_type=per_type, train=train,
-                                 modes=modes, stress=stress))
+                        per_type: int = 60, train: int = 30,
+                        learners: Sequence[str] = DEFAULT_LEARNERS, stress: Stress = Stress(),
+                        baselines: bool = False, workers: int = 1) -> dict[str, Any]:
+    """:func:`learning_run` over ``seeds`` (in ``workers`` processes), with
+    the summaries of :func:`summarise` and table 6.1 by event-sequence length."""
+    runs = [rs[0] for rs in _over_seeds(benchmark, seeds, per_type, train, learners,
+                                         [stress], baselines, workers)]
+    return {"benchmark": str(benchmark), "seeds": list(seeds), "stress": asdict(stress),
+            "learners": list(learners), "summary": summarise(runs, learners),
+            "by_esl": _by_esl(runs, learners), "runs": runs}
+
+
+def _over_seeds(benchmark: str | os.PathLike[str], seeds: Sequence[int], per_type: int,
+                train: int, learners: Sequence[str], stresses: Sequence[Stress],
+                baselines: bool, workers: int) -> list[list[dict[str, Any]]]:
+    """:func:`seed_runs` for each seed, in order; in ``workers`` processes
+    (each its own Prolog) when more than one."""
+    for name in learners:
+        _learner(name)
+    options = dict(per_type=per_type, train=train, learners=list(learners),
+                   stresses=list(stresses), baselines=baselines)
+    if workers <= 1 or len(seeds) <= 1:
+        results = []
+        for i, seed in enumerate(seeds, start=1):
+            log.info("seed %d (%d of %d)", seed, i, len(seeds))
+            results.append(seed_runs(benchmark, seed=seed, **options))  # type: ignore[arg-type]
+        return results
+    ctx = multiprocessing.get_context("spawn")
+    with concurrent.futures.ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
+        futures = [pool.submit(_seed_runs_job, str(benchmark), seed, options) for seed in seeds]
+        results = []
+        for i, future in enumerate(futures, start=1):
+            results.append(future.result())
+            log.info("seed %d done (%d of %d)", seeds[i - 1], i, len(seeds))
+        return results
+
+
+def _seed_runs_job(benchmark: str, seed: int, options: dict[str, Any]) -> list[dict[str, Any]]:
+    logging.basicConfig(level=logging.getLogger().getEffectiveLevel() or logging.WARNING,
+                        format="%(message)s")
+    return seed_runs(benchmark, seed=seed, **options)
+
+
+def summarise(runs: Sequence[dict[str, Any]], learners: Sequence[str]) -> dict[str, Any]:
+    """Over runs: each learner's ANTE (mean and deviation over the runs that
+    recreated the policy, and how many did not) and final error (false
+    positives plus false negatives, mean and deviation); each baseline's
+    mean error after each checkpoint, and the training instances it needs
+    to reach the project learner's final error."""
     summary: dict[str, Any] = {}
-    for mode in modes:
-        antes = [r["types"][t][mode]["ante"] for r in runs for t in r["types"]]
-        errors = [r["types"][t][mode]["final_error"] for r in runs for t in r["types"]]
-        summary[mode] = {**_antes(antes), "runs": len(antes),
+    for name in learners:
+        antes = [r["types"][t][name]["ante"] for r in runs for t in r["types"]]
+        errors = [r["types"][t][name]["final_error"] for r in runs for t in r["types"]]
+        summary[name] = {**_antes(antes), "runs": len(antes),
                          "final_error_mean": round(statistics.mean(errors), 4),
                          "final_error_sd": round(statistics.pstdev(errors), 4)}
-    return {"benchmark": str(benchmark), "seeds": list(seeds), "stress": asdict(stress),
-            "summary": summary, "by_esl": _by_esl(runs, modes), "runs": runs}
+    if runs and "baselines" in runs[0]:
+        target = summary[learners[0]]["final_error_mean"]
+        for b in runs[0]["baselines"]:
+            by_k: dict[int, list[float]] = {}
+            for r in runs:
+                for point in r["baselines"][b]:
+                    by_k.setdefault(point["k"], []).extend(
+                        v["fp"] + v["fn"] for v in point["types"].values())
+            curve = {k: round(statistics.mean(v), 4) for k, v in sorted(by_k.items())}
+            reach = [k for k in curve if all(curve[j] <= target for j in curve if j >= k)]
+            summary[b] = {"mean_error": curve, "final_error_mean": curve[max(curve)],
+                          f"k_to_reach_{learners[0]}": reach[0] if reach else None}
+    return summary
 
 
 def _antes(antes: Sequence[int | None]) -> dict[str, Any]:
@@ -195,7 +308,7 @@ def _antes(antes: Sequence[int | None]) -> dict[str, Any]:
             "not_recreated": len(antes) - len(reached)}
 
 
-def _by_esl(runs: Sequence[dict[str, Any]], modes: Sequence[Mode]) -> list[dict[str, Any]]:
+def _by_esl(runs: Sequence[dict[str, Any]], learners: Sequence[str]) -> list[dict[str, Any]]:
     """Table 6.1: by event-sequence length, the sequence types, and the ANTE
     of the type that ends each sequence (its policy carries the chain),
     averaged over sequences and seeds; the thesis's figures beside."""
@@ -206,9 +319,9 @@ def _by_esl(runs: Sequence[dict[str, Any]], modes: Sequence[Mode]) -> list[dict[
         row: dict[str, Any] = {"esl": esl, "ansc": len(names),
                                "aisc": runs[0]["per_type"],
                                "thesis_table_6_1": THESIS_TABLE_6_1.get(esl)}
-        for mode in modes:
-            antes = [r["types"][seqs[n][-1]][mode]["ante"] for r in runs for n in names]
-            row[mode] = {k: v for k, v in _antes(antes).items() if k != "ante_sd"}
+        for name in learners:
+            antes = [r["types"][seqs[n][-1]][name]["ante"] for r in runs for n in names]
+            row[name] = {k: v for k, v in _antes(antes).items() if k != "ante_sd"}
         rows.append(row)
     return rows
 
@@ -226,22 +339,26 @@ def _mean_sd(points: Iterable[dict[str, Any]]) -> dict[str, float]:
 
 def stress_sweep(benchmark: str | os.PathLike[str], *, kind: str, levels: Sequence[float],
                  seeds: Sequence[int], per_type: int = 60, train: int = 30,
-                 modes: Sequence[Mode] = MODES) -> dict[str, Any]:
-    """:func:`learning_experiment` at each level of one kind of stress
-    (``missing``, ``distraction`` or ``misclassified``): the summary of each
-    level, and every level's mean curve (false-positive and false-negative
-    rates after each training instance, mean and standard deviation over
-    types and seeds)."""
+                 learners: Sequence[str] = DEFAULT_LEARNERS, baselines: bool = False,
+                 workers: int = 1) -> dict[str, Any]:
+    """:func:`learning_run` at each level of one kind of stress (``missing``,
+    ``distraction`` or ``misclassified``), a seed's instances the same at
+    every level: the summary of each level, and every level's mean curve
+    (false-positive and false-negative rates after each training instance,
+    mean and standard deviation over types and seeds)."""
     if kind not in ("missing", "distraction", "misclassified"):
         raise ValueError(f"kind {kind!r}: missing, distraction or misclassified")
+    stresses = [Stress(**{kind: float(level)}) for level in levels]
+    by_seed = _over_seeds(benchmark, seeds, per_type, train, learners, stresses,
+                          baselines, workers)
     rows = []
-    for level in levels:
-        log.info("%s %.2f", kind, level)
-        result = learning_experiment(benchmark, seeds=seeds, per_type=per_type, train=train,
-                                     modes=modes, stress=Stress(**{kind: float(level)}))
+    for i, level in enumerate(levels):
+        runs = [rs[i] for rs in by_seed]
         curves: dict[str, list[dict[str, float]]] = {}
-        for mode in modes:
-            all_curves = [r["types"][t][mode]["curve"] for r in result["runs"] for t in r["types"]]
-            curves[mode] = [_mean_sd(c[k] for c in all_curves) for k in range(len(all_curves[0]))]
-        rows.append({"level": level, "summary": result["summary"], "mean_curves": curves})
-    return {"benchmark": str(benchmark), "kind": kind, "seeds": list(seeds), "levels": rows}
+        for name in learners:
+            all_curves = [r["types"][t][name]["curve"] for r in runs for t in r["types"]]
+            curves[name] = [_mean_sd(c[k] for c in all_curves) for k in range(len(all_curves[0]))]
+        rows.append({"level": level, "summary": summarise(runs, learners),
+                     "mean_curves": curves})
+    return {"benchmark": str(benchmark), "kind": kind, "seeds": list(seeds),
+            "learners": list(learners), "levels": rows}

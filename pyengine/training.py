@@ -26,8 +26,9 @@ from collections.abc import Sequence
 from typing import Literal
 
 from .bridge import query_once
-from .frames.terms import Compound, to_prolog
+from .frames.terms import Compound, Value, to_prolog
 from .kb import KnowledgeBase
+from .vote import vote_slots
 
 __all__ = ["TypeTrainer", "MODES", "Mode", "Label"]
 
@@ -47,6 +48,10 @@ _Q_ASK_LIST = ("pyterm:py_decode(T0, _T), pyterm:py_decode(F0, _Fs), "
 _Q_TRAIN = ("pyterm:py_decode(T0, _T), pyterm:py_decode(F0, _F), pyterm:py_decode(L0, _L), "
             "pyterm:py_decode(O0, _O), training:training_train(_T, _F, _L, [changed(C)|_O])")
 _Q_RULES = "pyterm:py_decode(T0, _T), training:training_rules(_T, Lines)"
+_Q_RESTART = ("pyterm:py_decode(T0, _T), pyterm:py_decode(E0, _E), "
+              "training:training_restart(_T, _E)")
+_Q_LEAF_VALUES = ("pyterm:py_decode(F0, _Fs), training:training_leaf_values(_Fs, _PVs), "
+                  "pairs_keys_values(_PVs, _Ps, VLs), maplist(term_to_atom, _Ps, Ps)")
 
 
 class TypeTrainer:
@@ -62,6 +67,29 @@ class TypeTrainer:
         An instance frame: the type's first observation.
     mode : {"project", "thesis"}
         How training generalises and specialises (see :data:`MODES`).
+    vote : bool
+        Train by vote over the stored observations (thesis 5.2.4,
+        ``asp/vote.lp``), for noisy data and wrong labels: see below.
+    min_share : float
+        With ``vote``: the share of the observations under which a value
+        counts as noise.  A genuine alternative of a type seen less often
+        than that is taken for noise too (the price of the vote).
+
+    Notes
+    -----
+    Training by vote keeps every frame labelled ``match`` and votes, leaf
+    path by leaf path, on the values they have there
+    (:func:`pyengine.vote.vote_slots`).  Where the vote keeps one value
+    only (every other is seen in less than ``min_share`` of them) and more
+    than half of the observations have it, the path is the type's
+    *consensus*, and an observation without that value is outvoted: the type is trained on the observations no path outvotes,
+    and started again from them (``training_restart/2``) whenever the vote
+    changes which they are, so that a wrong weekday or name seen early is
+    dropped once enough observations disagree with it.  A frame labelled
+    ``no_match`` that has the consensus value at every consensus path is
+    outvoted too (a misclassified label) and changes nothing.  The
+    observations are kept by this object: training by vote lasts as long
+    as it does.
 
     Raises
     ------
@@ -70,14 +98,22 @@ class TypeTrainer:
     """
 
     def __init__(self, kb: KnowledgeBase, type: str, exemplar: str, *,
-                 mode: Mode = "project") -> None:
+                 mode: Mode = "project", vote: bool = False, min_share: float = 0.2) -> None:
         if mode not in MODES:
             raise ValueError(f"mode {mode!r}: one of {', '.join(MODES)}")
+        if not 0.0 < min_share < 0.5:
+            raise ValueError(f"min_share={min_share}: a share between 0 and 0.5")
         self.kb = kb
         self.type = type
         self.mode: Mode = mode
+        self.vote = vote
+        self.min_share = min_share
         self.kb.check_open()
         query_once(_Q_START, E0=exemplar, T0=type)
+        self._positives = [exemplar]      # every frame labelled match
+        self._trusted = [exemplar]        # those the type is trained on, in order
+        self._negatives: list[str] = []   # frames labelled no_match and not outvoted
+        self._consensus: dict[str, list[Value]] = {}
 
     def ask(self, frame: str) -> Label:
         """The policy's conclusion for ``frame``: ``"match"`` or ``"no_match"``."""
@@ -94,10 +130,63 @@ class TypeTrainer:
         return ["match" if str(c) == "match" else "no_match" for c in answer["Cs"]]
 
     def train(self, frame: str, label: Label) -> bool:
-        """Train the policy on ``frame`` labelled ``label`` (one transaction).
+        """Train the policy on ``frame`` labelled ``label``.
 
         Returns whether the step changed anything stored (when it did not,
         every conclusion is what it was)."""
+        if not self.vote or label not in ("match", "no_match"):
+            return self._step(frame, label)      # training_train/4 checks the label
+        if label == "no_match":
+            if self._consensus and self._has_consensus(frame):
+                return False                  # outvoted: a misclassified label
+            self._negatives.append(frame)
+            return self._step(frame, label)
+        self._positives.append(frame)
+        trusted = self._voted()
+        if trusted == self._trusted:
+            return False                      # the frame is outvoted
+        if trusted == [*self._trusted, frame]:
+            self._trusted = trusted
+            return self._step(frame, "match")
+        self._trusted = trusted
+        self.kb.check_open()
+        query_once(_Q_RESTART, T0=self.type, E0=trusted[0])
+        for f in trusted[1:]:
+            self._step(f, "match")
+        for f in self._negatives:
+            self._step(f, "no_match")
+        return True
+
+    def _leaf_values(self, frames: Sequence[str]) -> dict[str, list[list[Value]]]:
+        self.kb.check_open()
+        answer = query_once(_Q_LEAF_VALUES, F0=list(frames))
+        assert answer is not None
+        return dict(zip((str(p) for p in answer["Ps"]), answer["VLs"]))
+
+    def _voted(self) -> list[str]:
+        """The positives no consensus path outvotes (all of them if every
+        one is outvoted somewhere); notes the consensus."""
+        values = self._leaf_values(self._positives)
+        kept = vote_slots(values, min_share=self.min_share)
+        n = len(self._positives)
+        self._consensus = {}
+        outvoted: set[int] = set()
+        for path, keep in kept.items():
+            if len(keep) != 1:
+                continue
+            having = [keep[0] in vs for vs in values[path]]
+            if 2 * sum(having) > n:
+                self._consensus[path] = keep
+                outvoted.update(k for k, has in enumerate(having) if not has)
+        trusted = [f for k, f in enumerate(self._positives) if k not in outvoted]
+        return trusted or list(self._positives)
+
+    def _has_consensus(self, frame: str) -> bool:
+        values = self._leaf_values([frame])
+        return all(keep[0] in values.get(path, [[]])[0] for path, keep in self._consensus.items())
+
+    def _step(self, frame: str, label: Label) -> bool:
+        """One training step in Prolog (one transaction); whether it changed anything."""
         self.kb.check_open()
         options = [Compound("mode", (self.mode,))]
         answer = query_once(_Q_TRAIN, T0=self.type, F0=frame, L0=label, O0=to_prolog(options))

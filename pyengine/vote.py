@@ -15,13 +15,25 @@ Examples
 from __future__ import annotations
 
 import importlib.resources
-from collections.abc import Iterable, Sequence
+import logging
+from collections.abc import Iterable, Mapping, Sequence
+from typing import TypeVar
 
 import clingo
 
 from .frames.terms import Value, format_term
 
-__all__ = ["vote", "vote_slot"]
+K = TypeVar("K")
+
+log = logging.getLogger(__name__)
+
+__all__ = ["vote", "vote_slots", "vote_slot"]
+
+
+def _clingo_message(code: clingo.MessageCode, message: str) -> None:
+    """clingo's informational messages (an empty slot: "no atoms over
+    signature") go to the debug log, not to stderr."""
+    log.debug("clingo: %s", message.strip())
 
 
 def vote(observations: Sequence[Iterable[Value]], *, min_share: float = 0.2,
@@ -39,26 +51,49 @@ def vote(observations: Sequence[Iterable[Value]], *, min_share: float = 0.2,
         The cost of an observation none of whose items is kept, and of
         keeping an item.
     """
+    return vote_slots({0: observations}, min_share=min_share, miss_cost=miss_cost,
+                      keep_cost=keep_cost)[0]
+
+
+def vote_slots(slots: Mapping[K, Sequence[Iterable[Value]]], *, min_share: float = 0.2,
+               miss_cost: int = 3, keep_cost: int = 1) -> dict[K, list[Value]]:
+    """:func:`vote` on several slots in one solve: for each key of
+    ``slots``, the items to keep of its observations (every slot has the
+    same observations, in the same order), sorted by their Prolog text."""
+    if not 0.0 <= min_share <= 1.0:
+        raise ValueError(f"min_share={min_share}: a share between 0 and 1")
+    keys = list(slots)
+    counts = {len(v) for v in slots.values()}
+    if len(counts) > 1:
+        raise ValueError(f"the slots have {sorted(counts)} observations: one number for all")
+    n = counts.pop() if counts else 0
     by_text: dict[str, Value] = {}
     ctl = clingo.Control([f"-c min_share={int(round(100 * min_share))}",
                           f"-c miss_cost={miss_cost}", f"-c keep_cost={keep_cost}",
-                          "--opt-mode=opt"])
+                          "--opt-mode=opt"], logger=_clingo_message)
     ctl.load(str(importlib.resources.files("pyengine.asp") / "vote.lp"))
     with ctl.backend() as backend:
-        for k, items in enumerate(observations):
+        for k in range(n):
             obs = clingo.Function("obs", [clingo.Number(k)])
             backend.add_rule([backend.add_atom(obs)])
-            for item in items:
-                text = format_term(item)
-                by_text[text] = item
-                has = clingo.Function("has", [clingo.Number(k), clingo.String(text)])
-                backend.add_rule([backend.add_atom(has)])
+        for s, key in enumerate(keys):
+            for k, items in enumerate(slots[key]):
+                for item in items:
+                    text = format_term(item)
+                    by_text[text] = item
+                    has = clingo.Function("has", [clingo.Number(s), clingo.Number(k),
+                                                  clingo.String(text)])
+                    backend.add_rule([backend.add_atom(has)])
     ctl.ground([("base", [])])
-    best: list[str] = []
+    best: list[tuple[int, str]] = []
     with ctl.solve(yield_=True) as handle:
         for model in handle:                   # the last model is optimal
-            best = sorted(sym.arguments[0].string for sym in model.symbols(shown=True))
-    return [by_text[t] for t in best]
+            best = [(sym.arguments[0].number, sym.arguments[1].string)
+                    for sym in model.symbols(shown=True)]
+    kept: dict[K, list[Value]] = {key: [] for key in keys}
+    for s, text in sorted(best):
+        kept[keys[s]].append(by_text[text])
+    return kept
 
 
 def vote_slot(kb: object, generic: str, slot: str, instances: Sequence[str], **options: float) -> list[Value]:

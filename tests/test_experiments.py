@@ -62,7 +62,7 @@ def test_bad_arguments() -> None:
     with pytest.raises(ValueError, match="train"):
         learning_run(EXAMPLE, seed=1, per_type=5, train=5)
     with pytest.raises(ValueError, match="greedy"):
-        learning_run(EXAMPLE, seed=1, modes=["greedy"])  # type: ignore[list-item]
+        learning_run(EXAMPLE, seed=1, learners=["greedy"])
 
 
 @pytest.mark.parametrize("module", [pyengine.benchmark, pyengine.experiments])
@@ -78,7 +78,7 @@ def test_the_command_prints_json() -> None:
     assert proc.returncode == 0, proc.stderr
     import json
     out = json.loads(proc.stdout)
-    assert set(out["summary"]) == {"project", "thesis"}
+    assert set(out["summary"]) == {"project", "thesis", "project+vote"}
     assert out["seeds"] == [1, 2]
 
 
@@ -108,7 +108,7 @@ def test_a_sweep_reports_every_level() -> None:
                                                seeds=[1], per_type=12, train=6)
     assert [row["level"] for row in result["levels"]] == [0.0, 0.9]
     for row in result["levels"]:
-        assert set(row["summary"]) == {"project", "thesis"}
+        assert set(row["summary"]) == {"project", "thesis", "project+vote"}
         assert len(row["mean_curves"]["project"]) == 6
     with pytest.raises(ValueError, match="noise"):
         pyengine.experiments.stress_sweep(EXAMPLE, kind="noise", levels=[0.1], seeds=[1])
@@ -155,3 +155,32 @@ def test_the_household_benchmark_has_the_shape_of_table_6_1(kb: KnowledgeBase) -
     for t in types:
         batch = synthesise(kb, t, 1, others=types, seed=1)
         assert len(batch.instances) == 1
+
+
+def test_smoke_sweep_with_baselines_in_two_processes_and_a_plot(tmp_path) -> None:
+    """The full run's commands, small: every learner and baseline is
+    reported at every level, on splits of the asked size, and the plot is a PNG."""
+    png = tmp_path / "sweep.png"
+    proc = subprocess.run([sys.executable, "-m", "pyengine", "experiment", "sweep",
+                           "misclassified", "0,0.05", "--seeds", "2", "--per-type", "12",
+                           "--train", "6", "--baselines", "--workers", "2",
+                           "--plot", str(png), "--json"],
+                          capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stderr
+    import json
+    out = json.loads(proc.stdout)
+    assert [row["level"] for row in out["levels"]] == [0.0, 0.05]
+    for row in out["levels"]:
+        assert set(row["summary"]) == {"project", "thesis", "project+vote", "knn_jaccard",
+                                       "knn_gain_ratio", "decision_tree", "soar_epmem"}
+        assert row["summary"]["project"]["runs"] == 6          # 3 types, 2 seeds
+        assert sorted(row["summary"]["soar_epmem"]["mean_error"]) == ["1", "2", "3", "5"]
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_a_bad_learner_is_one_line() -> None:
+    proc = subprocess.run([sys.executable, "-m", "pyengine", "experiment", "learn",
+                           "--learner", "greedy"], capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 2
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and "greedy" in lines[0], proc.stderr

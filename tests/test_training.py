@@ -83,3 +83,27 @@ def test_ask_all_and_changed(kb: KnowledgeBase) -> None:
     assert trainer.train(tuesday, "no_match") is False
     monday = kb.new("time", values={"weekday": "monday", "part_of_day": "morning", "hour": 7})
     assert trainer.ask_all([monday, tuesday, monday]) == ["match", "no_match", "match"]
+
+
+def test_training_by_vote_outvotes_a_wrong_weekday_and_a_wrong_label(kb: KnowledgeBase) -> None:
+    """Monday mornings, one of them given as a Tuesday: without the vote
+    the weekday is dropped from the type; with it, once the Tuesday is
+    outvoted, the type is started again without it.  A Monday morning
+    labelled no_match is outvoted too."""
+    hours = [9, 10, 11, 8, 9, 10, 11]
+    frames = [time_frame(kb, "monday", "morning", h) for h in hours]
+    frames[1] = time_frame(kb, "tuesday", "morning", 10)
+    plain = TypeTrainer(kb, "plain", frames[0])
+    voted = TypeTrainer(kb, "voted", frames[0], vote=True)
+    for f in frames[1:]:
+        plain.train(f, "match")
+        voted.train(f, "match")
+    wednesday = time_frame(kb, "wednesday", "morning", 9)
+    assert plain.ask(wednesday) == "match"
+    assert voted.ask(wednesday) == "no_match"
+    monday = time_frame(kb, "monday", "morning", 7)
+    assert voted.ask(monday) == "match"
+    assert voted.train(time_frame(kb, "monday", "morning", 12), "no_match") is False
+    assert voted.ask(monday) == "match"
+    with pytest.raises(EngineError, match="maybe"):
+        voted.train(monday, "maybe")  # type: ignore[arg-type]

@@ -4,10 +4,11 @@ from __future__ import annotations
 import importlib.resources
 
 import clingo
+import pytest
 
 from pyengine.bridge import query_once
 from pyengine.kb import KnowledgeBase
-from pyengine.vote import vote, vote_slot
+from pyengine.vote import vote, vote_slot, vote_slots
 
 WEEKS = [["whisky"], ["beer"], ["whisky", "crisps"], ["beer"], ["whisky"]]
 
@@ -15,11 +16,11 @@ WEEKS = [["whisky"], ["beer"], ["whisky", "crisps"], ["beer"], ["whisky"]]
 def test_program_grounds_and_keeps_what_explains_most() -> None:
     ctl = clingo.Control(["--opt-mode=opt"])
     ctl.load(str(importlib.resources.files("pyengine.asp") / "vote.lp"))
-    ctl.add("base", [], "obs(1). obs(2). obs(3). has(1,a). has(2,b). has(3,a). has(3,c).")
+    ctl.add("base", [], "obs(1). obs(2). obs(3). has(s,1,a). has(s,2,b). has(s,3,a). has(s,3,c).")
     ctl.ground([("base", [])])
     shown: list[str] = []
     ctl.solve(on_model=lambda m: shown.__setitem__(slice(None), sorted(map(str, m.symbols(shown=True)))))
-    assert shown == ["keep(a)", "keep(b)"]
+    assert shown == ["keep(s,a)", "keep(s,b)"]
 
 
 def test_whisky_or_beer_both_kept_noise_dropped() -> None:
@@ -43,3 +44,17 @@ def test_intersection_loses_the_drinks_but_voting_keeps_them(kb: KnowledgeBase) 
     assert KnowledgeBase.values_match(True, kb.values(g, "drinks"), ["beer"])
     assert KnowledgeBase.values_match(True, kb.values(g, "drinks"), ["whisky"])
     assert not KnowledgeBase.values_match(True, kb.values(g, "drinks"), ["wine"])
+
+
+def test_slots_are_voted_apart_in_one_solve() -> None:
+    # monday on one visit of five is a share of 20%, kept; of ten, 10%, not
+    weeks = WEEKS + WEEKS
+    kept = vote_slots({"drink": weeks, "day": [["friday"]] * 9 + [["monday"]],
+                       "five": [["friday"]] * 4 + [["monday"]] + [[]] * 5, "nothing": [[]] * 10})
+    assert kept == {"drink": ["beer", "whisky"], "day": ["friday"],
+                    "five": ["friday"], "nothing": []}
+
+
+def test_slots_need_one_number_of_observations() -> None:
+    with pytest.raises(ValueError, match="observations"):
+        vote_slots({"a": [["x"]], "b": [["x"], ["y"]]})

@@ -3,8 +3,9 @@
 ::
 
     episodic experiment learn [--benchmark FILE] [--seeds N] [--per-type N] [--train N]
-                              [--mode project|thesis ...] [--missing P] [--distraction P]
-                              [--misclassified P] [--json]
+                              [--learner L ...] [--baselines] [--workers N]
+                              [--missing P] [--distraction P] [--misclassified P]
+                              [--json] [--plot PNG]
     episodic experiment sweep KIND LEVEL,LEVEL,... [the options of learn but stress]
 """
 from __future__ import annotations
@@ -33,16 +34,22 @@ def _experiment(args: argparse.Namespace, run: Callable[..., dict[str, Any]],
                 **options: Any) -> tuple[Path, list[str], dict[str, Any]]:
     """Run ``run`` (learning_experiment or stress_sweep) with the common
     options; a protocol the experiment refuses is a usage error."""
+    from ..experiments import DEFAULT_LEARNERS
+
     benchmark = _benchmark(args)
-    modes = args.mode or ["project", "thesis"]
+    learners = args.learner or list(DEFAULT_LEARNERS)
     try:
         result = run(benchmark, seeds=list(range(1, args.seeds + 1)), per_type=args.per_type,
-                     train=args.train, modes=modes, **options)
+                     train=args.train, learners=learners, baselines=args.baselines,
+                     workers=args.workers, **options)
     except ValueError as err:
         raise UsageError(f"episodic experiment: {err}") from None
+    if args.plot:
+        from ..plots import plot
+        plot(result, args.plot)
     if args.json:
         print(json.dumps(result))
-    return benchmark, modes, result
+    return benchmark, learners, result
 
 
 def _cmd_learn(args: argparse.Namespace) -> int:
@@ -50,18 +57,18 @@ def _cmd_learn(args: argparse.Namespace) -> int:
 
     stress = Stress(missing=args.missing, distraction=args.distraction,
                     misclassified=args.misclassified)
-    benchmark, modes, result = _experiment(args, learning_experiment, stress=stress)
+    benchmark, learners, result = _experiment(args, learning_experiment, stress=stress)
     if args.json:
         return 0
     print(f"{benchmark}: {len(result['runs'])} seeds, {args.per_type} instances a type, "
           f"{args.train} of them for training")
     print(_HEADER)
-    for mode, s in result["summary"].items():
-        print(_summary_line(mode, s))
-    print(f"\n{'ESL':>3s} {'ANSC':>5s} " + " ".join(f"{m + ' ANTE':>13s}" for m in modes)
+    for name, s in result["summary"].items():
+        print(_summary_line(name, s))
+    print(f"\n{'ESL':>3s} {'ANSC':>5s} " + " ".join(f"{m + ' ANTE':>18s}" for m in learners)
           + f" {'table 6.1 ANTE':>15s}")
     for row in result["by_esl"]:
-        cells = " ".join(f"{_ante(row[m]):>13s}" for m in modes)
+        cells = " ".join(f"{_ante(row[m]):>18s}" for m in learners)
         paper = row["thesis_table_6_1"]["ante"] if row["thesis_table_6_1"] else "-"
         print(f"{row['esl']:>3d} {row['ansc']:>5d} {cells} {paper:>15}")
     return 0
@@ -76,8 +83,8 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
     print(f"{benchmark}: {args.kind}, {args.seeds} seeds")
     print(f"{'level':>6s} {_HEADER}")
     for row in result["levels"]:
-        for mode, s in row["summary"].items():
-            print(f"{row['level']:6.2f} {_summary_line(mode, s)}")
+        for name, s in row["summary"].items():
+            print(f"{row['level']:6.2f} {_summary_line(name, s)}")
     return 0
 
 
@@ -90,11 +97,13 @@ def _ante(cell: dict[str, Any]) -> str:
     return f"{ante} ({cell['not_recreated']} not)" if cell["not_recreated"] else ante
 
 
-_HEADER = f"{'mode':8s} {'ANTE':>6s} {'not recreated':>14s} {'final error':>12s}"
+_HEADER = f"{'learner':14s} {'ANTE':>6s} {'not recreated':>14s} {'final error':>12s}"
 
 
-def _summary_line(mode: str, s: dict[str, Any]) -> str:
-    return (f"{mode:8s} {_ante_text(s['ante_mean']):>6s} {s['not_recreated']:>7d} of "
+def _summary_line(name: str, s: dict[str, Any]) -> str:
+    if "ante_mean" not in s:                # a baseline: its error only
+        return f"{name:14s} {'-':>6s} {'-':>14s} {s['final_error_mean']:12.4f}"
+    return (f"{name:14s} {_ante_text(s['ante_mean']):>6s} {s['not_recreated']:>7d} of "
             f"{s['runs']:<4d} {s['final_error_mean']:12.4f}")
 
 
@@ -149,6 +158,13 @@ def _add_run_options(p: argparse.ArgumentParser) -> None:
                    help="instances synthesised a type (default 60)")
     p.add_argument("--train", type=_positive, default=30, metavar="N",
                    help="of them, the training stream (default 30)")
-    p.add_argument("--mode", action="append", choices=["project", "thesis"],
-                   help="a training mode (repeatable; default both)")
+    p.add_argument("--learner", action="append", metavar="L",
+                   help="a learner: project, thesis, project+vote or thesis+vote "
+                        "(repeatable; default project, thesis, project+vote)")
+    p.add_argument("--baselines", action="store_true",
+                   help="score Soar's episodic memory, nearest neighbours and a decision "
+                        "tree on the same splits")
+    p.add_argument("--workers", type=_positive, default=1, metavar="N",
+                   help="seeds run in N processes (default 1)")
     p.add_argument("--json", action="store_true", help="print one JSON object")
+    p.add_argument("--plot", type=Path, metavar="PNG", help="write the plot to PNG")
