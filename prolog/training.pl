@@ -11,6 +11,8 @@
 :- use_module(library(error)).
 :- use_module(library(lists)).
 :- use_module(library(option)).
+:- use_module(library(pairs)).
+:- use_module(library(apply)).
 :- use_module(journal).
 :- use_module(frames).
 :- use_module(rdr).
@@ -106,12 +108,20 @@ training_restart(Type, Exemplar) :-
 
 training_leaf_values(Frames, PVs) :-
     must_be(list(atom), Frames),
-    findall(P, ( member(F, Frames), leaf_paths(F, [], FPVs), member(P-_, FPVs) ), Ps0),
+    maplist(frame_leaf_values, Frames, Groups),
+    findall(P, ( member(G, Groups), member(P-_, G) ), Ps0),
     sort(Ps0, Ps),
-    findall(P-VLs, ( member(P, Ps), maplist(frame_path_values(P), Frames, VLs) ), PVs).
+    findall(P-VLs, ( member(P, Ps), maplist(group_values(P), Groups, VLs) ), PVs).
 
-frame_path_values(P, F, Vs) :-
-    path_values(F, P, Vs).
+% frame_leaf_values(+Frame, -Groups): Path-SortedValues of Frame's leaves
+frame_leaf_values(F, Groups) :-
+    leaf_paths(F, [], PVs0),
+    msort(PVs0, PVs),
+    group_pairs_by_key(PVs, Groups0),
+    findall(P-Vs, ( member(P-Vs0, Groups0), sort(Vs0, Vs) ), Groups).
+
+group_values(P, Groups, Vs) :-
+    (   memberchk(P-Vs0, Groups) -> Vs = Vs0 ; Vs = [] ).
 
 %!  training_ask(+Type, +Frame, -Conclusion) is det.
 %

@@ -257,7 +257,9 @@ def _over_seeds(benchmark: str | os.PathLike[str], seeds: Sequence[int], per_typ
         return results
     ctx = multiprocessing.get_context("spawn")
     with concurrent.futures.ProcessPoolExecutor(max_workers=workers, mp_context=ctx) as pool:
-        futures = [pool.submit(_seed_runs_job, str(benchmark), seed, options) for seed in seeds]
+        level = logging.getLogger().getEffectiveLevel()
+        futures = [pool.submit(_seed_runs_job, str(benchmark), seed, options, level)
+                   for seed in seeds]
         results = []
         for i, future in enumerate(futures, start=1):
             results.append(future.result())
@@ -265,9 +267,10 @@ def _over_seeds(benchmark: str | os.PathLike[str], seeds: Sequence[int], per_typ
         return results
 
 
-def _seed_runs_job(benchmark: str, seed: int, options: dict[str, Any]) -> list[dict[str, Any]]:
-    logging.basicConfig(level=logging.getLogger().getEffectiveLevel() or logging.WARNING,
-                        format="%(message)s")
+def _seed_runs_job(benchmark: str, seed: int, options: dict[str, Any],
+                   level: int) -> list[dict[str, Any]]:
+    """A worker process's job: its log at the parent's level, to stderr."""
+    logging.basicConfig(level=level, format="%(message)s")
     return seed_runs(benchmark, seed=seed, **options)
 
 

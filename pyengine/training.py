@@ -22,11 +22,12 @@ Examples
 """
 from __future__ import annotations
 
+from collections import Counter
 from collections.abc import Sequence
 from typing import Literal
 
 from .bridge import query_once
-from .frames.terms import Compound, Value, to_prolog
+from .frames.terms import Compound, Value, format_term, to_prolog
 from .kb import KnowledgeBase
 from .vote import vote_slots
 
@@ -114,6 +115,7 @@ class TypeTrainer:
         self._trusted = [exemplar]        # those the type is trained on, in order
         self._negatives: list[str] = []   # frames labelled no_match and not outvoted
         self._consensus: dict[str, list[Value]] = {}
+        self._leaves: dict[str, dict[str, list[Value]]] = {}
 
     def ask(self, frame: str) -> Label:
         """The policy's conclusion for ``frame``: ``"match"`` or ``"no_match"``."""
@@ -157,24 +159,39 @@ class TypeTrainer:
             self._step(f, "no_match")
         return True
 
-    def _leaf_values(self, frames: Sequence[str]) -> dict[str, list[list[Value]]]:
-        self.kb.check_open()
-        answer = query_once(_Q_LEAF_VALUES, F0=list(frames))
-        assert answer is not None
-        return dict(zip((str(p) for p in answer["Ps"]), answer["VLs"]))
+    def _frame_leaves(self, frame: str) -> dict[str, list[Value]]:
+        """``frame``'s values at each of its leaf paths (kept: an observed
+        frame does not change)."""
+        if frame not in self._leaves:
+            self.kb.check_open()
+            answer = query_once(_Q_LEAF_VALUES, F0=[frame])
+            assert answer is not None
+            self._leaves[frame] = {str(p): vls[0] for p, vls in zip(answer["Ps"], answer["VLs"])}
+        return self._leaves[frame]
 
     def _voted(self) -> list[str]:
         """The positives no consensus path outvotes (all of them if every
-        one is outvoted somewhere); notes the consensus."""
-        values = self._leaf_values(self._positives)
-        kept = vote_slots(values, min_share=self.min_share)
-        n = len(self._positives)
+        one is outvoted somewhere); notes the consensus.  A path where
+        every observation has a value is its consensus without a vote; a
+        path where no value is held by more than half of them cannot be
+        one, and is not voted on."""
+        obs = [self._frame_leaves(f) for f in self._positives]
+        n = len(obs)
         self._consensus = {}
+        contested: dict[str, list[list[Value]]] = {}
+        for path in sorted({p for o in obs for p in o}):
+            values = [o.get(path, []) for o in obs]
+            counts = Counter(t for vs in values for t in {format_term(v) for v in vs})
+            top, held = counts.most_common(1)[0]
+            if held == n and len(counts) == 1:
+                self._consensus[path] = values[0][:1]
+            elif 2 * held > n:
+                contested[path] = values
         outvoted: set[int] = set()
-        for path, keep in kept.items():
+        for path, keep in vote_slots(contested, min_share=self.min_share).items():
             if len(keep) != 1:
                 continue
-            having = [keep[0] in vs for vs in values[path]]
+            having = [keep[0] in vs for vs in contested[path]]
             if 2 * sum(having) > n:
                 self._consensus[path] = keep
                 outvoted.update(k for k, has in enumerate(having) if not has)
@@ -182,8 +199,8 @@ class TypeTrainer:
         return trusted or list(self._positives)
 
     def _has_consensus(self, frame: str) -> bool:
-        values = self._leaf_values([frame])
-        return all(keep[0] in values.get(path, [[]])[0] for path, keep in self._consensus.items())
+        leaves = self._frame_leaves(frame)
+        return all(keep[0] in leaves.get(path, []) for path, keep in self._consensus.items())
 
     def _step(self, frame: str, label: Label) -> bool:
         """One training step in Prolog (one transaction); whether it changed anything."""

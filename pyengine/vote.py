@@ -36,6 +36,11 @@ def _clingo_message(code: clingo.MessageCode, message: str) -> None:
     log.debug("clingo: %s", message.strip())
 
 
+def _asp_string(text: str) -> str:
+    """``text`` inside an ASP string literal."""
+    return text.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n")
+
+
 def vote(observations: Sequence[Iterable[Value]], *, min_share: float = 0.2,
          miss_cost: int = 3, keep_cost: int = 1) -> list[Value]:
     """The items to keep, sorted by their Prolog text.
@@ -70,20 +75,20 @@ def vote_slots(slots: Mapping[K, Sequence[Iterable[Value]]], *, min_share: float
     by_text: dict[str, Value] = {}
     ctl = clingo.Control([f"-c min_share={int(round(100 * min_share))}",
                           f"-c miss_cost={miss_cost}", f"-c keep_cost={keep_cost}",
-                          "--opt-mode=opt"], logger=_clingo_message)
+                          # core-guided optimisation: the slots' costs are
+                          # independent sums, which model-guided branch and
+                          # bound takes minutes to prove optimal over
+                          # hundreds of slots, and usc milliseconds
+                          "--opt-mode=opt", "--opt-strategy=usc"], logger=_clingo_message)
     ctl.load(str(importlib.resources.files("pyengine.asp") / "vote.lp"))
-    with ctl.backend() as backend:
-        for k in range(n):
-            obs = clingo.Function("obs", [clingo.Number(k)])
-            backend.add_rule([backend.add_atom(obs)])
-        for s, key in enumerate(keys):
-            for k, items in enumerate(slots[key]):
-                for item in items:
-                    text = format_term(item)
-                    by_text[text] = item
-                    has = clingo.Function("has", [clingo.Number(s), clingo.Number(k),
-                                                  clingo.String(text)])
-                    backend.add_rule([backend.add_atom(has)])
+    facts = [f"obs({k})." for k in range(n)]
+    for s, key in enumerate(keys):
+        for k, items in enumerate(slots[key]):
+            for item in items:
+                text = format_term(item)
+                by_text[text] = item
+                facts.append(f'has({s},{k},"{_asp_string(text)}").')
+    ctl.add("base", [], "\n".join(facts))
     ctl.ground([("base", [])])
     best: list[tuple[int, str]] = []
     with ctl.solve(yield_=True) as handle:

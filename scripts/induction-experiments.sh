@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# The induction experiments of the README (issue 8), end to end: table 6.1
+# on the household benchmark with the baselines, and the stress sweeps
+# (every learner and baseline, on the same splits).  JSON and PNG files
+# go to docs/experiments/ (or $1); progress on stderr.  About 25 minutes
+# on 2 cores.
+set -euo pipefail
+out=${1:-docs/experiments}
+mkdir -p "$out"
+episodic=${EPISODIC:-.venv/bin/episodic}
+household=ontology/benchmark/household.pl
+workers=${WORKERS:-2}
+run() { local name=$1 start=$SECONDS; shift; echo "# $name: episodic $*" >&2
+        "$episodic" -v "$@" --workers "$workers" --baselines \
+            --json --plot "$out/$name.png" > "$out/$name.json"
+        echo "# $name: $((SECONDS - start)) s" >&2; }
+
+# table 6.1: 40 types, 10 seeds, 40 instances a type (30 for training)
+run table_6_1 experiment learn --benchmark "$household" --seeds 10 --per-type 40 --train 30
+# the sweeps on the example's three types, 10 seeds
+run example_distraction experiment sweep distraction 0,0.3,0.6,0.9 --seeds 10
+run example_missing experiment sweep missing 0,0.05,0.1,0.2,0.4 --seeds 10
+run example_misclassified experiment sweep misclassified 0,0.01,0.05 --seeds 10
+# the household benchmark at the levels of the goals, 2 seeds
+run household_distraction experiment sweep distraction 0.6 --benchmark "$household" --seeds 2 --per-type 40
+run household_missing experiment sweep missing 0.1 --benchmark "$household" --seeds 2 --per-type 40
+run household_misclassified experiment sweep misclassified 0.05 --benchmark "$household" --seeds 2 --per-type 40
+echo "# all: $SECONDS s" >&2
