@@ -25,4 +25,8 @@ run example_misclassified experiment sweep misclassified 0,0.01,0.05 --seeds 10
 run household_distraction experiment sweep distraction 0.6 --benchmark "$household" --seeds 2 --per-type 40
 run household_missing experiment sweep missing 0.1 --benchmark "$household" --seeds 2 --per-type 40
 run household_misclassified experiment sweep misclassified 0.05 --benchmark "$household" --seeds 2 --per-type 40
+# 6.2.3.2: event-sequence lengths with critical states and with every action critical
+scenarios=${SCENARIOS:-../shared/scenarios}
+echo "# critical: episodic experiment critical $scenarios/*.pl" >&2
+"$episodic" experiment critical "$scenarios"/*.pl --json > "$out/critical.json"
 echo "# all: $SECONDS s" >&2

@@ -4,11 +4,13 @@ from __future__ import annotations
 import doctest
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
 import pyengine.benchmark
 import pyengine.experiments
+import pyengine.sequences
 from pyengine.benchmark import EXAMPLE, hand_crafted, load_benchmark, synthesise
 from pyengine.errors import EngineError
 from pyengine.experiments import learning_experiment, learning_run
@@ -65,7 +67,8 @@ def test_bad_arguments() -> None:
         learning_run(EXAMPLE, seed=1, learners=["greedy"])
 
 
-@pytest.mark.parametrize("module", [pyengine.benchmark, pyengine.experiments])
+@pytest.mark.parametrize("module", [pyengine.benchmark, pyengine.experiments,
+                                    pyengine.sequences])
 def test_the_module_examples_run(module: object) -> None:
     result = doctest.testmod(module)  # type: ignore[arg-type]
     assert result.attempted > 0 and result.failed == 0
@@ -184,3 +187,31 @@ def test_a_bad_learner_is_one_line() -> None:
     assert proc.returncode == 2
     lines = proc.stderr.strip().splitlines()
     assert len(lines) == 1 and "greedy" in lines[0], proc.stderr
+
+
+SCENARIOS = Path(__file__).resolve().parents[2] / "shared" / "scenarios"
+
+
+def test_critical_states_shorten_the_sequences() -> None:
+    """6.2.3.2 on falling_glass: with its critical states every event is
+    labelled (a glass breaks, it is swept up: one sequence of two); with
+    every action critical there are more events and longer sequences."""
+    from pyengine.gen import parse_clauses
+    from pyengine.sequences import sequence_lengths
+
+    path = SCENARIOS / "falling_glass.pl"
+    clauses = parse_clauses(path.read_text())
+    labels = [c.term for c in clauses if getattr(c.term, "name", None) == "label"]
+    result = sequence_lengths(path)
+    critical, every = result["critical"], result["every_action"]
+    assert critical["events"] == len(labels)
+    assert critical["by_length"] == {"2": len(labels) // 2}
+    assert every["events"] > critical["events"]
+    assert every["mean_esl"] > critical["mean_esl"] and every["longest"] > 2
+
+
+def test_the_critical_command_names_a_missing_file() -> None:
+    proc = subprocess.run([sys.executable, "-m", "pyengine", "experiment", "critical",
+                           "/nonexistent.pl"], capture_output=True, text=True, timeout=300)
+    assert proc.returncode == 2
+    assert proc.stderr.strip().splitlines() == ["episodic: /nonexistent.pl: no such scenario file"]

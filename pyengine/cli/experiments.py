@@ -7,6 +7,7 @@
                               [--missing P] [--distraction P] [--misclassified P]
                               [--json] [--plot PNG]
     episodic experiment sweep KIND LEVEL,LEVEL,... [the options of learn but stress]
+    episodic experiment critical SCENARIO... [--json]
 """
 from __future__ import annotations
 
@@ -88,6 +89,23 @@ def _cmd_sweep(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_critical(args: argparse.Namespace) -> int:
+    from ..sequences import sequence_lengths
+
+    results = [sequence_lengths(existing_file(p, "scenario file")) for p in args.scenarios]
+    if args.json:
+        print(json.dumps(results))
+        return 0
+    print(f"{'scenario':28s} {'':13s} {'events':>7s} {'sequences':>10s} {'mean ESL':>9s} "
+          f"{'longest':>8s}")
+    for r in results:
+        for key, title in (("critical", "critical"), ("every_action", "every action")):
+            c = r[key]
+            print(f"{Path(r['scenario']).name:28s} {title:13s} {c['events']:7d} "
+                  f"{c['sequences']:10d} {c['mean_esl'] or 0:9.2f} {c['longest']:8d}")
+    return 0
+
+
 def _ante_text(mean: float | None) -> str:
     return "n/a" if mean is None else f"{mean:.2f}"
 
@@ -147,6 +165,12 @@ def register(sub: SubParsers) -> None:
     sweep.add_argument("levels", type=_shares, help="comma-separated shares, e.g. 0,0.3,0.6,0.9")
     _add_run_options(sweep)
     sweep.set_defaults(func=_cmd_sweep)
+
+    critical = esub.add_parser("critical", help="event-sequence lengths with critical states "
+                                                "and with every action critical (6.2.3.2)")
+    critical.add_argument("scenarios", nargs="+", type=Path, metavar="SCENARIO")
+    critical.add_argument("--json", action="store_true", help="print one JSON list")
+    critical.set_defaults(func=_cmd_critical)
 
 
 def _add_run_options(p: argparse.ArgumentParser) -> None:
