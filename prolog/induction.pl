@@ -401,12 +401,16 @@ thesis_slot(G, I, S, GVs) :-
 thesis_value(GV, IV, NV) :-
     is_frame(GV), !,
     is_frame(IV), same_kind(GV, IV),
-    generic_copy(GV, NV),
-    thesis_intersection(NV, IV),
-    (   empty_frame(NV)
-    ->  ( NV \== GV -> frame_delete(NV) ; true ),      % no empty copy is left
-        fail
-    ;   true
+    (   frame_kind(GV, generic)
+    ->  NV = GV,
+        thesis_intersection(NV, IV),
+        \+ empty_frame(NV)
+    ;   % an instance is copied first; a copy that would be left empty is
+        % never made (tried in a snapshot: deleting frames is slow in a
+        % knowledge base of many frames)
+        snapshot(( generic_copy(GV, C), thesis_intersection(C, IV), \+ empty_frame(C) )),
+        generic_copy(GV, NV),
+        thesis_intersection(NV, IV)
     ).
 thesis_value(GV, IV, NV) :-
     is_list(GV), !,

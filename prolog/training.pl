@@ -102,9 +102,11 @@ training_restart(Type, Exemplar) :-
 %!  training_leaf_values(+Frames, -PathValues) is det.
 %
 %   PathValues lists Path-ValueLists for every leaf path (leaf_paths/3)
-%   of any of Frames, ValueLists holding each frame's sorted values at
-%   Path (path_values/3; [] where it has none), in the order of Frames:
-%   what a vote over the frames counts.
+%   of any of Frames outside the slots induction never makes conditions
+%   (unconditioned/1: connected events, other information, calendar
+%   fields, the start), ValueLists holding each frame's sorted values at
+%   Path ([] where it has none), in the order of Frames: what a vote over
+%   the frames counts.
 
 training_leaf_values(Frames, PVs) :-
     must_be(list(atom), Frames),
@@ -115,7 +117,8 @@ training_leaf_values(Frames, PVs) :-
 
 % frame_leaf_values(+Frame, -Groups): Path-SortedValues of Frame's leaves
 frame_leaf_values(F, Groups) :-
-    leaf_paths(F, [], PVs0),
+    findall(S, unconditioned(S), Exclude),
+    leaf_paths(F, Exclude, PVs0),
     msort(PVs0, PVs),
     group_pairs_by_key(PVs, Groups0),
     findall(P-Vs, ( member(P-Vs0, Groups0), sort(Vs0, Vs) ), Groups).

@@ -79,7 +79,8 @@ class TypeTrainer:
     Notes
     -----
     Training by vote keeps every frame labelled ``match`` and votes, leaf
-    path by leaf path, on the values they have there
+    path by leaf path (those induction can make conditions of), on the
+    values they have there
     (:func:`pyengine.vote.vote_slots`).  Where the vote keeps one value
     only (every other is seen in less than ``min_share`` of them) and more
     than half of the observations have it, the path is the type's
@@ -145,11 +146,14 @@ class TypeTrainer:
             return self._step(frame, label)
         self._positives.append(frame)
         trusted = self._voted()
-        if trusted == self._trusted:
-            return False                      # the frame is outvoted
-        if trusted == [*self._trusted, frame]:
-            self._trusted = trusted
-            return self._step(frame, "match")
+        kept = set(trusted)
+        if all(f in kept for f in self._trusted):
+            # nothing trained on is outvoted: train on what the vote adds
+            added = [f for f in trusted if f not in set(self._trusted)]
+            self._trusted += added
+            changed = [self._step(f, "match") for f in added]
+            return any(changed)
+        # an observation trained on is outvoted now: start again without it
         self._trusted = trusted
         self.kb.check_open()
         query_once(_Q_RESTART, T0=self.type, E0=trusted[0])
