@@ -22,7 +22,19 @@ The protocol decisions the thesis leaves open:
 - ANTE counts the training instances after the first until the learned
   policy decides like the hand-crafted one on every test instance and
   stays so to the end of the stream; a run that never gets there counts as
-  not recreated (``None``), and is reported, not averaged.
+  not recreated (``None``), and is reported, not averaged;
+- a *learner* is a training mode, alone or with training by vote
+  (:data:`LEARNERS`); every learner of a run sees the same streams;
+- the baselines (:mod:`pyengine.baselines`) see each frame as its leaves
+  and are given every type's training stream (case 1 of every type, then
+  case 2, ...; a label misclassified as ``no_match`` is "no type"): they
+  learn all types at once, where a learner sees its own type's stream
+  only.  A baseline's false positives for a type are the other types'
+  test instances it recalls as that type, its false negatives the type's
+  own it does not; they are scored after :data:`CHECKPOINTS` training
+  instances a type;
+- a seed's instances are synthesised once and shared by every stress
+  level of a sweep (the noise differs by level, the instances do not).
 
 Examples
 --------

@@ -65,7 +65,7 @@ def _learning(plt: Any, result: dict[str, Any]) -> Any:
             mean, sd = _curve(runs, name, key)
             xs = range(1, len(mean) + 1)
             ax.plot(xs, mean, style, color=colour, label=f"{name} {key}")
-            ax.fill_between(xs, [m - s for m, s in zip(mean, sd)],
+            ax.fill_between(xs, [max(0.0, m - s) for m, s in zip(mean, sd)],
                             [m + s for m, s in zip(mean, sd)], color=colour, alpha=0.12)
     for j, (name, s) in enumerate(_baselines(result["summary"])):
         ks = [int(k) for k in s["mean_error"]]
