@@ -13,8 +13,8 @@ Examples
 ...     first = kb.new("time", values={"weekday": "monday", "part_of_day": "morning", "hour": 9})
 ...     trainer = TypeTrainer(kb, "monday_mornings", first)
 ...     trainer.ask(first)
-...     changed = trainer.train(kb.new("time", values={"weekday": "monday", "part_of_day": "morning",
-...                                          "hour": 10}), "match")
+...     changed = trainer.train(kb.new("time", values={"weekday": "monday",
+...                                                    "part_of_day": "morning", "hour": 10}), "match")
 ...     trainer.ask(kb.new("time", values={"weekday": "monday", "part_of_day": "morning",
 ...                                        "hour": 11}))
 'no_match'
@@ -80,18 +80,18 @@ class TypeTrainer:
     -----
     Training by vote keeps every frame labelled ``match`` and votes, leaf
     path by leaf path (those induction can make conditions of), on the
-    values they have there
-    (:func:`pyengine.vote.vote_slots`).  Where the vote keeps one value
-    only (every other is seen in less than ``min_share`` of them) and more
-    than half of the observations have it, the path is the type's
-    *consensus*, and an observation without that value is outvoted: the type is trained on the observations no path outvotes,
-    and started again from them (``training_restart/2``) whenever the vote
-    changes which they are, so that a wrong weekday or name seen early is
-    dropped once enough observations disagree with it.  A frame labelled
-    ``no_match`` that has the consensus value at every consensus path is
-    outvoted too (a misclassified label) and changes nothing.  The
-    observations are kept by this object: training by vote lasts as long
-    as it does.
+    values they have there (:func:`pyengine.vote.vote_slots`).  Where the
+    vote keeps one value only (every other is seen in less than
+    ``min_share`` of them) and more than half of the observations have it,
+    the path is the type's *consensus*, and an observation without that
+    value is outvoted.  The type is trained on the observations no path
+    outvotes, and started again without one it was trained on
+    (``training_restart/2``) once the vote outvotes it, so that a wrong
+    weekday or name seen early is dropped when enough observations disagree
+    with it.  A frame labelled ``no_match`` that has the consensus value at
+    every consensus path is outvoted too (a misclassified label) and
+    changes nothing.  The observations are kept by this object: training by
+    vote lasts as long as it does.
 
     Raises
     ------
@@ -186,7 +186,7 @@ class TypeTrainer:
         for path in sorted({p for o in obs for p in o}):
             values = [o.get(path, []) for o in obs]
             counts = Counter(t for vs in values for t in {format_term(v) for v in vs})
-            top, held = counts.most_common(1)[0]
+            _, held = counts.most_common(1)[0]
             if held == n and len(counts) == 1:
                 self._consensus[path] = values[0][:1]
             elif 2 * held > n:
