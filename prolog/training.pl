@@ -104,7 +104,7 @@ training_restart(Type, Exemplar) :-
 %   PathValues lists Path-ValueLists for every leaf path (leaf_paths/3)
 %   of any of Frames outside the slots induction never makes conditions
 %   (unconditioned/1: connected events, other information, calendar
-%   fields, the start), ValueLists holding each frame's sorted values at
+%   fields, the start, parameters), ValueLists holding each frame's sorted values at
 %   Path ([] where it has none), in the order of Frames: what a vote over
 %   the frames counts.
 
@@ -167,9 +167,9 @@ training_rules(Type, Lines) :-
 %   Options:
 %
 %     - mode(+Mode): see training_mode/1 (default `project`);
-%     - changed(-Changed): `true` if the step changed a stored fact (the
-%       type's frames, its policy or a cornerstone), `false` if it left
-%       everything as it was, so that every conclusion stays the same.
+%     - changed(-Changed): `false` if the step left every stored fact as
+%       it was, so that every conclusion stays the same; `true` if it may
+%       have changed one (the type's frames, its policy or a cornerstone).
 %
 %   @error existence_error(training_type, Type) unless training_start/2
 %   made Type.

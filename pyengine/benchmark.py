@@ -99,15 +99,18 @@ def synthesise(kb: KnowledgeBase, type: str, n: int, *, others: Sequence[str] = 
 
 
 def noisy(kb: KnowledgeBase, frame: str, *, missing: float = 0.0,
-          distraction: float = 0.0) -> str:
+          distraction: float = 0.0, seed: int | None = None) -> str:
     """A copy of the synthesised ``frame`` with the stress of thesis 6.2.3.1.
 
     ``missing``: the probability that each leaf or list item its policy
     tests is wrong or missing; ``distraction``: irrelevant objects added to
     its other information, as a share of its generic frame's leaves (see
-    ``synth_noisy/3``).  Both between 0 and 1.
+    ``synth_noisy/3``).  Both between 0 and 1.  ``seed`` seeds the draw
+    (otherwise it goes on from Prolog's random state).
     """
     kb.check_open()
+    if seed is not None:
+        query_once(_Q_SEED, S0=int(seed))
     for name, value in (("missing", missing), ("distraction", distraction)):
         if not 0.0 <= value <= 1.0:
             raise ValueError(f"{name}={value}: a share between 0 and 1")

@@ -47,11 +47,13 @@ True
 from __future__ import annotations
 
 import concurrent.futures
+import contextlib
 import logging
 import multiprocessing
 import os
 import random
 import statistics
+import zlib
 from dataclasses import asdict, dataclass
 from collections.abc import Iterable, Sequence
 from typing import Any
@@ -184,13 +186,18 @@ def seed_runs(benchmark: str | os.PathLike[str], *, seed: int, per_type: int, tr
         test_cases = ({t: [leaves(kb, f) for f in tests[t]] for t in types}
                       if baselines else {})
         for level, stress in enumerate(stresses):
-            srng = random.Random(seed * 7919 + level)
+            # the noise of a level depends on the seed and the stress only,
+            # not on the levels before it
+            level_seed = zlib.crc32(f"{seed}:{stress.missing}:{stress.distraction}:"
+                                    f"{stress.misclassified}".encode())
+            srng = random.Random(level_seed)
             streams: dict[str, list[str]] = {}
             labels: dict[str, list[str]] = {}
-            for t in types:
-                streams[t] = ([noisy(kb, f, missing=stress.missing, distraction=stress.distraction)
-                               for f in clean[t]] if stress.missing or stress.distraction
-                              else list(clean[t]))
+            for k, t in enumerate(types):
+                streams[t] = ([noisy(kb, f, missing=stress.missing, distraction=stress.distraction,
+                                     seed=level_seed * 1000 + k * 100 + i)
+                               for i, f in enumerate(clean[t])]
+                              if stress.missing or stress.distraction else list(clean[t]))
                 labels[t] = ["match"] + ["no_match" if srng.random() < stress.misclassified
                                          else "match" for _ in streams[t][1:]]
             run: dict[str, Any] = {"seed": seed, "per_type": per_type, "train": train,
@@ -232,10 +239,10 @@ def _baselines(kb: KnowledgeBase, seed: int, streams: dict[str, list[str]],
     said = {t: [t if label == "match" else None for label in ls] for t, ls in labels.items()}
     checkpoints = [k for k in CHECKPOINTS if k <= train]
     out = {}
-    for baseline in make_baselines(seed):
-        with baseline:
+    with contextlib.ExitStack() as stack:         # Soar's agent closed on any error
+        for baseline in [stack.enter_context(b) for b in make_baselines(seed)]:
             result = evaluate(baseline, cases, said, test_cases, checkpoints)
-        out[result["baseline"]] = result["checkpoints"]
+            out[result["baseline"]] = result["checkpoints"]
     return out
 
 
@@ -273,9 +280,13 @@ def _over_seeds(benchmark: str | os.PathLike[str], seeds: Sequence[int], per_typ
         futures = [pool.submit(_seed_runs_job, str(benchmark), seed, options, level)
                    for seed in seeds]
         results = []
-        for i, future in enumerate(futures, start=1):
-            results.append(future.result())
-            log.info("seed %d done (%d of %d)", seeds[i - 1], i, len(seeds))
+        try:
+            for i, future in enumerate(futures, start=1):
+                results.append(future.result())
+                log.info("seed %d done (%d of %d)", seeds[i - 1], i, len(seeds))
+        except BaseException:
+            pool.shutdown(cancel_futures=True)    # a failed seed: the others are not awaited
+            raise
         return results
 
 
@@ -290,8 +301,9 @@ def summarise(runs: Sequence[dict[str, Any]], learners: Sequence[str]) -> dict[s
     """Over runs: each learner's ANTE (mean and deviation over the runs that
     recreated the policy, and how many did not) and final error (false
     positives plus false negatives, mean and deviation); each baseline's
-    mean error after each checkpoint, and the training instances it needs
-    to reach the project learner's final error."""
+    mean error after each checkpoint, and the training instances a type it
+    needs to reach (and keep) the first learner's final error
+    (``k_to_reach_<learner>``)."""
     summary: dict[str, Any] = {}
     for name in learners:
         antes = [r["types"][t][name]["ante"] for r in runs for t in r["types"]]

@@ -92,7 +92,7 @@ def _replay(path: Path) -> dict[str, Any]:
 
         for e in events:
             for ce in memory.kb.values(e, "connected_events"):
-                other = str(ce).split(":")[1] if str(ce).startswith("connected:") else None
+                other = memory.kb.get(str(ce), "event")
                 if other in parent:
                     parent[find(e)] = find(other)
         sizes = Counter(find(e) for e in events)

@@ -80,9 +80,11 @@ class TypeTrainer:
     -----
     Training by vote keeps every frame labelled ``match`` and votes, leaf
     path by leaf path (those induction can make conditions of), on the
-    values they have there (:func:`pyengine.vote.vote_slots`).  Where the
-    vote keeps one value only (every other is seen in less than
-    ``min_share`` of them) and more than half of the observations have it,
+    values they have there (:func:`pyengine.vote.vote_slots`: a value seen
+    in less than ``min_share`` of them is never kept, and the others are
+    kept while keeping one costs less than the observations it alone
+    explains).  Where the vote keeps one value only and more than half of
+    the observations have it,
     the path is the type's *consensus*, and an observation without that
     value is outvoted.  The type is trained on the observations no path
     outvotes, and started again without one it was trained on
@@ -90,7 +92,9 @@ class TypeTrainer:
     weekday or name seen early is dropped when enough observations disagree
     with it.  A frame labelled ``no_match`` that has the consensus value at
     every consensus path is outvoted too (a misclassified label) and
-    changes nothing.  The observations are kept by this object: training by
+    changes nothing (a negative taken before it is replayed after a
+    restart only while the consensus does not outvote it).  The
+    observations are kept by this object: training by
     vote lasts as long as it does.
 
     Raises
@@ -149,7 +153,8 @@ class TypeTrainer:
         kept = set(trusted)
         if all(f in kept for f in self._trusted):
             # nothing trained on is outvoted: train on what the vote adds
-            added = [f for f in trusted if f not in set(self._trusted)]
+            before = set(self._trusted)
+            added = [f for f in trusted if f not in before]
             self._trusted += added
             changed = [self._step(f, "match") for f in added]
             return any(changed)
@@ -159,6 +164,7 @@ class TypeTrainer:
         query_once(_Q_RESTART, T0=self.type, E0=trusted[0])
         for f in trusted[1:]:
             self._step(f, "match")
+        self._negatives = [f for f in self._negatives if not self._has_consensus(f)]
         for f in self._negatives:
             self._step(f, "no_match")
         return True
@@ -176,9 +182,9 @@ class TypeTrainer:
     def _voted(self) -> list[str]:
         """The positives no consensus path outvotes (all of them if every
         one is outvoted somewhere); notes the consensus.  A path where
-        every observation has a value is its consensus without a vote; a
-        path where no value is held by more than half of them cannot be
-        one, and is not voted on."""
+        every observation has the same one value is its consensus without a
+        vote; a path where no value is held by more than half of them
+        cannot be one, and is not voted on."""
         obs = [self._frame_leaves(f) for f in self._positives]
         n = len(obs)
         self._consensus = {}

@@ -45,7 +45,8 @@ def summary(result: dict[str, Any]) -> list[str]:
             key = next(k for k in s if k.startswith("k_to_reach"))
             fp = _mean(v["fp"] for r in runs for v in r["baselines"][name][-1]["types"].values())
             fn = _mean(v["fn"] for r in runs for v in r["baselines"][name][-1]["types"].values())
-            lines.append(f"| {name} | reaches the project's error after "
+            lines.append(f"| {name} | reaches the {key.removeprefix('k_to_reach_')} "
+                         f"learner's final error after "
                          f"{s[key] if s[key] is not None else 'never'} | - | "
                          f"{s['final_error_mean']:.4f} | {fp:.4f} | {fn:.4f} |")
     return lines

@@ -27,8 +27,10 @@ run example_misclassified experiment sweep misclassified 0,0.01,0.05 --seeds 10
 run household_distraction experiment sweep distraction 0.6 --benchmark "$household" --seeds 2 --per-type 40
 workers=1
 run household_missing experiment sweep missing 0.1 --benchmark "$household" --seeds 1 --per-type 40 &
+missing=$!
 run household_misclassified experiment sweep misclassified 0.05 --benchmark "$household" --seeds 1 --per-type 40 &
-wait
+misclassified=$!
+wait "$missing"; wait "$misclassified"
 # 6.2.3.2: event-sequence lengths with critical states and with every action critical
 scenarios=${SCENARIOS:-../shared/scenarios}
 echo "# critical: episodic experiment critical $scenarios/*.pl" >&2

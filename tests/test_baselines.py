@@ -12,8 +12,8 @@ from pyengine.benchmark import EXAMPLE, leaves, load_benchmark, synthesise
 from pyengine.kb import KnowledgeBase
 from pyengine.soar import SoarMemory
 
-pytest.importorskip("sklearn")
-pytest.importorskip("soar_sml")
+
+
 
 Data = dict[str, list[Case]]
 

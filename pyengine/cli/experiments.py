@@ -12,6 +12,7 @@
 from __future__ import annotations
 
 import argparse
+import importlib.util
 import json
 from collections.abc import Callable
 from pathlib import Path
@@ -39,18 +40,34 @@ def _experiment(args: argparse.Namespace, run: Callable[..., dict[str, Any]],
 
     benchmark = _benchmark(args)
     learners = args.learner or list(DEFAULT_LEARNERS)
+    _check_extras(args)
+    if args.plot and not args.plot.parent.is_dir():
+        raise UsageError(f"episodic: {args.plot.parent}: no such folder for the plot")
     try:
         result = run(benchmark, seeds=list(range(1, args.seeds + 1)), per_type=args.per_type,
                      train=args.train, learners=learners, baselines=args.baselines,
                      workers=args.workers, **options)
     except ValueError as err:
         raise UsageError(f"episodic experiment: {err}") from None
+    if args.json:                       # before the plot: a failed plot loses no result
+        print(json.dumps(result), flush=True)
     if args.plot:
         from ..plots import plot
-        plot(result, args.plot)
-    if args.json:
-        print(json.dumps(result))
+        try:
+            plot(result, args.plot)
+        except OSError as err:
+            raise UsageError(f"episodic: {args.plot}: {err.strerror or err}") from None
     return benchmark, learners, result
+
+
+def _check_extras(args: argparse.Namespace) -> None:
+    """The baselines and the plot need the ``experiments`` extra: say so
+    before anything runs."""
+    needed = (["soar_sml", "sklearn"] if args.baselines else []) + (["matplotlib"] if args.plot else [])
+    for module in needed:
+        if importlib.util.find_spec(module) is None:
+            raise UsageError(f"episodic experiment: {module} is not installed: "
+                             "pip install 'pyengine[experiments]' (make setup does)")
 
 
 def _cmd_learn(args: argparse.Namespace) -> int:
