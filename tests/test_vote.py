@@ -58,3 +58,9 @@ def test_slots_are_voted_apart_in_one_solve() -> None:
 def test_slots_need_one_number_of_observations() -> None:
     with pytest.raises(ValueError, match="observations"):
         vote_slots({"a": [["x"]], "b": [["x"], ["y"]]})
+
+
+def test_values_with_quotes_and_backslashes_come_back_as_they_were() -> None:
+    odd = ['say "hi"', "back\\slash", "it's", "two\nlines"]
+    kept = vote_slots({k: [[value]] * 5 for k, value in enumerate(odd)})
+    assert kept == {k: [value] for k, value in enumerate(odd)}
