@@ -170,6 +170,20 @@ test(thesis_list_items_pair_with_what_they_share, [setup(tr_fresh), cleanup(kb_c
     frame_get(B, class, table),
     \+ frame_own_values(A, name, _).
 
+% An argument that shares nothing with its partner leaves no generic copy
+% behind: the pair is tried before the copy is made.
+test(thesis_leaves_no_empty_copy, [setup(tr_fresh), cleanup(kb_close)]) :-
+    frame_new(object, G1, [name=glass_1, class=glass]),
+    frame_new(predicate, P1, [name=broken, arity=1, arguments=[G1], negated=false]),
+    frame_new(object, C2, [name=cup_2, class=cup]),
+    frame_new(predicate, P2, [name=broken, arity=1, arguments=[C2], negated=false]),
+    training_start(P1, something_broken),
+    findall(F, frame_exists(F), Before),
+    training_train(something_broken, P2, match, [mode(thesis)]),
+    findall(F, frame_exists(F), After),
+    subtract(After, Before, New),
+    forall(member(F, New), \+ sub_atom(F, _, _, _, '_g')).
+
 test(a_type_is_started_once, [setup(tr_fresh), cleanup(kb_close),
                               error(permission_error(create, frame, monday_mornings))]) :-
     tr_mornings(project),
