@@ -167,7 +167,7 @@ def register(sub: SubParsers) -> None:
     """Add the ``experiment`` command group to the ``episodic`` parser."""
     exp = sub.add_parser("experiment", help="induction experiments on a benchmark (6.2.3)")
     esub = exp.add_subparsers(dest="experiment_command", required=True, parser_class=Parser)
-    learn = esub.add_parser("learn", help="learning curves and ANTE of every type, both modes")
+    learn = esub.add_parser("learn", help="learning curves and ANTE of every type, for each learner")
     _add_run_options(learn)
     learn.add_argument("--missing", type=_share, default=0.0, metavar="P",
                        help="training leaves and items the policies test wrong or missing")
