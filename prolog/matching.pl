@@ -9,14 +9,19 @@
             same_name/2,                % +Frame1, +Frame2
             slot_values/3,              % +Frame, +Slot, -Values
             path_values/3,              % +Frame, +Path, -Values
+            path_steps/2,               % +Path, -Steps
+            selector/4,                 % +Selector, -Name, -Negated, -Position
+            predicate_sign/2,           % +Predicate, -Negated
             path_differs/3,             % +Generic, +Instance, +Path
             path_leaf/2,                % +Path, -Leaf
             leaf_paths/3,               % +Frame, +Exclude, -PathValues
+            leaf_paths/4,               % +Frame, +Exclude, +Options, -PathValues
             leaf_same/3                 % +Leaf, +GenericValue, +InstanceValue
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
+:- use_module(library(option)).
 :- use_module(journal).
 :- use_module(cache).
 :- use_module(frames).
@@ -272,6 +277,11 @@ path_values(F, Path, Vs) :-
         memo_add(V0, memo_path_(F, Path, Vs))
     ).
 
+%!  path_steps(+Path, -Steps) is det.
+%
+%   Steps is the list of the slots and selectors of Path (A/B/C, written
+%   left-associative as leaf_paths/3 gives it): `[A, B, C]`.
+
 path_steps(Path, Steps) :-
     path_steps(Path, [], Steps).
 
@@ -300,12 +310,22 @@ steps_value([S|Rest], F, V) :-
     member(Sub, Vs), is_frame(Sub),
     steps_value(Rest, Sub, V).
 
+%!  selector(+Selector, -Name, -Negated, -Position) is semidet.
+%
+%   Selector is a path step into argument Position of a predicate named
+%   Name, negated (`true`) or not (`false`): `on(2)`, `not(on(2))`.
+
 selector(not(Sel), Name, true, K) :- !,
     selector(Sel, Name, false, K).
 selector(Sel, Name, false, K) :-
     compound(Sel),
     compound_name_arguments(Sel, Name, [K]),
     integer(K).
+
+%!  predicate_sign(+Predicate, -Negated) is det.
+%
+%   Negated is the `negated` value of the predicate frame Predicate,
+%   `false` when it has none.
 
 predicate_sign(P, Neg) :-
     (   slot_values(P, negated, [N0]) -> N0 = Neg ; Neg = false ).
@@ -345,10 +365,31 @@ leaf_same(_, V, V).
 %   per path, so the walk ends on any frame graph.
 
 leaf_paths(F, Exclude, PVs) :-
-    findall(P-V, leaf_path(F, Exclude, [F], P, V), PVs0),
-    list_to_set(PVs0, PVs).
+    leaf_paths(F, Exclude, [], PVs).
 
-leaf_path(F, Exclude, Seen, Path, V) :-
+%!  leaf_paths(+Frame, +Exclude, +Options, -PathValues) is det.
+%
+%   As leaf_paths/3, with Options:
+%
+%     - items(true): a Path-Value reached through several list items (two
+%       `holding` effects of one action) is listed once for each of them,
+%       where leaf_paths/3 lists it once;
+%     - predicate_slots(true): a predicate entered through its arguments
+%       has its own slots other than name, arguments and negated (its
+%       arity) as leaves too, under the selector of its name (`not(Name)`
+%       when negated): `effects/holding/arity`.
+
+leaf_paths(F, Exclude, Options, PVs) :-
+    must_be(list, Exclude),
+    must_be(list, Options),
+    option(predicate_slots(Own), Options, false),
+    findall(P-V, leaf_path(F, Exclude, Own, [F], P, V), PVs0),
+    (   option(items(true), Options)
+    ->  PVs = PVs0
+    ;   list_to_set(PVs0, PVs)
+    ).
+
+leaf_path(F, Exclude, Own, Seen, Path, V) :-
     frame_own_or_inherited(F, S, Vs),
     \+ memberchk(S, Exclude),
     member(X, Vs),
@@ -357,17 +398,27 @@ leaf_path(F, Exclude, Seen, Path, V) :-
         (   slot_values(X, arguments, [Args]), is_list(Args),
             slot_values(X, name, [Name])
         ->  predicate_sign(X, Neg),
-            nth1(K, Args, A), is_frame(A), \+ memberchk(A, Seen),
-            Sel0 =.. [Name, K],
-            ( Neg == true -> Sel = not(Sel0) ; Sel = Sel0 ),
-            leaf_path(A, Exclude, [A, X|Seen], Sub, V),
-            join_path(S/Sel, Sub, Path)
-        ;   leaf_path(X, Exclude, [X|Seen], Sub, V),
+            (   nth1(K, Args, A), is_frame(A), \+ memberchk(A, Seen),
+                Sel0 =.. [Name, K],
+                signed(Neg, Sel0, Sel),
+                leaf_path(A, Exclude, Own, [A, X|Seen], Sub, V),
+                join_path(S/Sel, Sub, Path)
+            ;   Own == true,
+                frame_own_or_inherited(X, PS, PVs),
+                \+ memberchk(PS, [name, arguments, negated|Exclude]),
+                member(V, PVs), \+ is_frame(V), \+ is_list(V),
+                signed(Neg, Name, Sel),
+                Path = S/Sel/PS
+            )
+        ;   leaf_path(X, Exclude, Own, [X|Seen], Sub, V),
             join_path(S, Sub, Path)
         )
     ;   \+ is_list(X),
         Path = S, V = X
     ).
+
+signed(true, Sel, not(Sel)) :- !.
+signed(_, Sel, Sel).
 
 frame_own_or_inherited(F, S, Vs) :-
     frame_slot_names(F, Ss),

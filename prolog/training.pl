@@ -6,7 +6,8 @@
             training_rules/2,           % +Type, -Lines
             training_mode/1,            % ?Mode
             training_restart/2,         % +Type, +Exemplar
-            training_leaf_values/2      % +Frames, -PathValues
+            training_leaf_values/2,     % +Frames, -PathValues
+            training_without/3          % +Frame, +Paths, -Copy
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
@@ -104,9 +105,15 @@ training_restart(Type, Exemplar) :-
 %   PathValues lists Path-ValueLists for every leaf path (leaf_paths/3)
 %   of any of Frames outside the slots induction never makes conditions
 %   (unconditioned/1: connected events, other information, calendar
-%   fields, the start, parameters), ValueLists holding each frame's sorted values at
-%   Path ([] where it has none), in the order of Frames: what a vote over
-%   the frames counts.
+%   fields, the start, parameters), Path as the list of its slots and
+%   selectors from the frame down (`[action, effects, on(1), class]`) and
+%   ValueLists holding each frame's sorted values at Path ([] where it
+%   has none), in the order of Frames: what a vote over the frames counts.
+%   The leaves are those of leaf_paths/4 with a predicate's arity and
+%   with a value once for each list item that has it (two `holding`
+%   effects give `[robot, robot]` at `[action, effects, holding(1),
+%   class]`), so that an observation that lost one of two like items
+%   differs from the others.
 
 training_leaf_values(Frames, PVs) :-
     must_be(list(atom), Frames),
@@ -115,16 +122,91 @@ training_leaf_values(Frames, PVs) :-
     sort(Ps0, Ps),
     findall(P-VLs, ( member(P, Ps), maplist(group_values(P), Groups, VLs) ), PVs).
 
-% frame_leaf_values(+Frame, -Groups): Path-SortedValues of Frame's leaves
+% frame_leaf_values(+Frame, -Groups): Steps-Values of Frame's leaves,
+% Values sorted with their duplicates
 frame_leaf_values(F, Groups) :-
     findall(S, unconditioned(S), Exclude),
-    leaf_paths(F, Exclude, PVs0),
-    msort(PVs0, PVs),
-    group_pairs_by_key(PVs, Groups0),
-    findall(P-Vs, ( member(P-Vs0, Groups0), sort(Vs0, Vs) ), Groups).
+    leaf_paths(F, Exclude, [items(true), predicate_slots(true)], PVs0),
+    findall(Steps-V, ( member(P-V, PVs0), path_steps(P, Steps) ), PVs1),
+    msort(PVs1, PVs),
+    group_pairs_by_key(PVs, Groups).
 
 group_values(P, Groups, Vs) :-
     (   memberchk(P-Vs0, Groups) -> Vs = Vs0 ; Vs = [] ).
+
+%!  training_without(+Frame, +Paths, -Copy) is det.
+%
+%   Copy is a new instance frame with the values of the instance Frame
+%   but none at Paths, each a leaf path as a list of steps (as
+%   training_leaf_values/2 gives them; a step into a predicate's own slot
+%   is its name, `[effects, holding, arity]`).  The nested frames a path
+%   goes into are copied, the others shared.  Training by vote trains a
+%   type on such a copy to drop what the vote found irrelevant though
+%   every observation it trusts has it.
+%
+%   @error domain_error(instance_frame, Frame) unless Frame is an instance.
+
+training_without(F, Paths, C) :-
+    must_be(atom, F),
+    must_be(list(list), Paths),
+    (   frame_kind(F, instance)
+    ->  true
+    ;   domain_error(instance_frame, F)
+    ),
+    journal_transaction(copy_without(F, Paths, C)).
+
+copy_without(F, Paths, C) :-
+    frame_parents(F, [P|_]),
+    findall(S=V, ( frame_own_values(F, S, Vs),
+                   slot_without(F, S, Vs, Paths, V) ), Pairs),
+    frame_new(P, C, Pairs).
+
+% slot_without(+Frame, +Slot, +Values, +Paths, -Value): the value of Slot
+% in the copy (a list for a multivalued slot); fails when it has none
+slot_without(F, S, Vs, Paths, V) :-
+    \+ memberchk([S], Paths),
+    findall(Rest, member([S|Rest], Paths), Subs),
+    maplist(item_without(Subs), Vs, Vs1),
+    (   slot_multivalued(F, S) -> V = Vs1 ; Vs1 = [V] ).
+
+item_without([], X, X) :- !.
+item_without(Subs, X, Y) :-
+    is_frame(X),
+    !,
+    (   slot_values(X, arguments, [Args]), is_list(Args),
+        slot_values(X, name, [Name])
+    ->  predicate_without(X, Name, Args, Subs, Y)
+    ;   copy_without(X, Subs, Y)
+    ).
+item_without(_, X, X).
+
+% A predicate is reached through the selectors of its arguments (`on(2)`)
+% and of its own slots (`on`), both signed as it is.
+predicate_without(X, Name, Args, Subs, Y) :-
+    predicate_sign(X, Neg),
+    findall(PS, ( member([Sel, PS], Subs), own_selector(Sel, Name, Neg) ), Own),
+    findall(K-Rest, ( member([Sel|Rest], Subs), Rest \== [],
+                      selector(Sel, Name, Neg, K) ), ArgSubs),
+    (   Own == [], ArgSubs == []
+    ->  Y = X
+    ;   frame_parents(X, [P|_]),
+        findall(S=V, ( frame_own_values(X, S, Vs), \+ memberchk(S, Own),
+                       (   S == arguments
+                       ->  foldl(argument_without(ArgSubs), Args, As, 1, _),
+                           V = As
+                       ;   slot_multivalued(X, S) -> V = Vs
+                       ;   Vs = [V]
+                       ) ), Pairs),
+        frame_new(P, Y, Pairs)
+    ).
+
+own_selector(not(Name), Name, true) :- !.
+own_selector(Name, Name, false) :- atom(Name).
+
+argument_without(ArgSubs, A, A1, K, K1) :-
+    K1 is K + 1,
+    findall(Rest, member(K-Rest, ArgSubs), Subs),
+    item_without(Subs, A, A1).
 
 %!  training_ask(+Type, +Frame, -Conclusion) is det.
 %

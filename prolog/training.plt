@@ -133,7 +133,55 @@ test(leaf_values_in_the_order_of_the_frames, [setup(tr_fresh), cleanup(kb_close)
     tr_time(monday, morning, 9, A),
     frame_new(time, B, [weekday=tuesday, hour=9]),
     training_leaf_values([A, B], PVs),
-    PVs == [hour-[[9], [9]], part_of_day-[[morning], []], weekday-[[monday], [tuesday]]].
+    PVs == [[hour]-[[9], [9]], [part_of_day]-[[morning], []], [weekday]-[[monday], [tuesday]]].
+
+test(leaf_paths_as_segments, [setup(tr_fresh), cleanup(kb_close)]) :-
+    frame_new(object, O, [name=glass_1, class=glass]),
+    frame_new(predicate, P, [name=broken, arity=1, arguments=[O], negated=false]),
+    frame_new(action, A, [name=breaks, effects=[P]]),
+    frame_new(event, E, [action=A]),
+    training_leaf_values([E], PVs),
+    memberchk([action, effects, broken(1), class]-[[glass]], PVs),
+    memberchk([action, effects, broken, arity]-[[1]], PVs),
+    memberchk([action, name]-[[breaks]], PVs).
+
+test(leaf_values_once_for_each_item, [setup(tr_fresh), cleanup(kb_close)]) :-
+    frame_new(object, R, [name=robbie, class=robot]),
+    frame_new(object, B1, [name=beer_1, class=beer]),
+    frame_new(object, B2, [name=beer_4, class=beer]),
+    frame_new(predicate, H1, [name=holding, arity=2, arguments=[R, B1], negated=false]),
+    frame_new(predicate, H2, [name=holding, arity=2, arguments=[R, B2], negated=false]),
+    frame_new(predicate, H3, [name=holding, arguments=[R, B2], negated=false]),
+    frame_new(action, A1, [name=fetches, effects=[H1, H2]]),
+    frame_new(action, A2, [name=fetches, effects=[H1, H3]]),
+    training_leaf_values([A1, A2], PVs),
+    memberchk([effects, holding(2), class]-[[beer, beer], [beer, beer]], PVs),
+    memberchk([effects, holding, arity]-[[2, 2], [2]], PVs).
+
+test(a_copy_without_paths, [setup(tr_fresh), cleanup(kb_close)]) :-
+    frame_new(object, R, [name=robbie, class=robot]),
+    frame_new(object, B, [name=beer_1, class=beer]),
+    frame_new(predicate, H, [name=holding, arity=2, arguments=[R, B], negated=false]),
+    frame_new(action, A, [name=fetches, effects=[H]]),
+    frame_new(time, T, [weekday=friday, part_of_day=evening, hour=19]),
+    frame_new(event, E, [action=A, end_time=T]),
+    training_without(E, [[end_time, part_of_day], [action, effects, holding(2), name],
+                         [action, effects, holding, arity]], C),
+    training_leaf_values([E, C], PVs),
+    memberchk([end_time, part_of_day]-[[evening], []], PVs),
+    memberchk([end_time, weekday]-[[friday], [friday]], PVs),
+    memberchk([action, effects, holding(2), name]-[[beer_1], []], PVs),
+    memberchk([action, effects, holding(2), class]-[[beer], [beer]], PVs),
+    memberchk([action, effects, holding(1), name]-[[robbie], [robbie]], PVs),
+    memberchk([action, effects, holding, arity]-[[2], []], PVs),
+    % the frames a path does not go into are shared, the instance is as it was
+    frame_get(C, action, CA), frame_get(CA, effects, CH), CH \== H,
+    frame_get(CH, arguments, [R, _]),
+    frame_get(T, part_of_day, evening).
+
+test(a_copy_of_a_generic, [setup(tr_fresh), cleanup(kb_close),
+                           error(domain_error(instance_frame, time))]) :-
+    training_without(time, [], _).
 
 test(only_wrong_conclusions_change_a_thesis_policy, [setup(tr_fresh), cleanup(kb_close)]) :-
     tr_mornings(thesis),

@@ -22,6 +22,7 @@ Examples
 """
 from __future__ import annotations
 
+import math
 from collections import Counter
 from collections.abc import Sequence
 from typing import Literal
@@ -35,6 +36,7 @@ __all__ = ["TypeTrainer", "MODES", "Mode", "Label"]
 
 Mode = Literal["project", "thesis"]
 Label = Literal["match", "no_match"]
+Path = tuple[str, ...]        # a leaf path: slots and selectors from the frame down
 
 MODES: tuple[Mode, ...] = ("project", "thesis")
 """``project``: what the memory does with a labelled occurrence (the README's
@@ -49,10 +51,36 @@ _Q_ASK_LIST = ("pyterm:py_decode(T0, _T), pyterm:py_decode(F0, _Fs), "
 _Q_TRAIN = ("pyterm:py_decode(T0, _T), pyterm:py_decode(F0, _F), pyterm:py_decode(L0, _L), "
             "pyterm:py_decode(O0, _O), training:training_train(_T, _F, _L, [changed(C)|_O])")
 _Q_RULES = "pyterm:py_decode(T0, _T), training:training_rules(_T, Lines)"
+_Q_WITHOUT = ("pyterm:py_decode(F0, _F), pyterm:py_decode(P0, _Ps0), "
+              "maplist(maplist(term_to_atom), _Ps, _Ps0), training:training_without(_F, _Ps, C)")
 _Q_RESTART = ("pyterm:py_decode(T0, _T), pyterm:py_decode(E0, _E), "
               "training:training_restart(_T, _E)")
 _Q_LEAF_VALUES = ("pyterm:py_decode(F0, _Fs), training:training_leaf_values(_Fs, _PVs), "
-                  "pairs_keys_values(_PVs, _Ps, VLs), maplist(term_to_atom, _Ps, Ps)")
+                  "pairs_keys_values(_PVs, _Ps, VLs), maplist(maplist(term_to_atom), _Ps, Ps)")
+
+
+def _occurrences(values: Sequence[Value]) -> list[str]:
+    """The Prolog texts of ``values``, the second and later occurrences of
+    one value numbered (``beer``, ``beer#2``): a value at a leaf path once
+    for each list item that has it, so that a vote counts the items too."""
+    seen: Counter[str] = Counter()
+    out = []
+    for v in values:
+        text = format_term(v)
+        seen[text] += 1
+        out.append(text if seen[text] == 1 else f"{text}#{seen[text]}")
+    return out
+
+
+_ALTERNATIVE_P = 0.01
+"""How unlikely by chance the agreement of the observations without a
+consensus value must be for them to be taken as a genuine alternative
+(:meth:`TypeTrainer._alternatives`)."""
+
+
+def _tail(k: int, n: int, p: float) -> float:
+    """The chance of ``k`` or more successes in ``n`` trials of chance ``p``."""
+    return sum(math.comb(n, j) * p ** j * (1 - p) ** (n - j) for j in range(k, n + 1))
 
 
 class TypeTrainer:
@@ -83,19 +111,21 @@ class TypeTrainer:
     values they have there (:func:`pyengine.vote.vote_slots`: a value seen
     in less than ``min_share`` of them is never kept, and the others are
     kept while keeping one costs less than the observations it alone
-    explains).  Where the vote keeps one value only and more than half of
-    the observations have it,
-    the path is the type's *consensus*, and an observation without that
-    value is outvoted.  The type is trained on the observations no path
-    outvotes, and started again without one it was trained on
-    (``training_restart/2``) once the vote outvotes it, so that a wrong
-    weekday or name seen early is dropped when enough observations disagree
-    with it.  A frame labelled ``no_match`` that has the consensus value at
-    every consensus path is outvoted too (a misclassified label) and
-    changes nothing (a negative taken before it is replayed after a
-    restart only while the consensus does not outvote it).  The
-    observations are kept by this object: training by
-    vote lasts as long as it does.
+    explains).  The values the vote keeps at a path, when each is held by
+    more than half of the observations that reach it, are the type's
+    *consensus* there, and an observation without them is outvoted, unless
+    it is one of a genuine alternative (:meth:`_voted`,
+    :meth:`_alternatives`).  The type is trained on the observations that
+    lack the fewest consensus values, and started again without one it was
+    trained on (``training_restart/2``) once the vote outvotes it, so that
+    a wrong weekday or name seen early is dropped when enough observations
+    disagree with it; a value those observations share at a path the vote
+    finds without a consensus is dropped by training on a copy without it
+    (:meth:`_generalise`).  A frame labelled ``no_match`` that has every
+    consensus value is outvoted too (a misclassified label) and changes
+    nothing (a negative taken before it is replayed after a restart only
+    while the consensus does not outvote it).  The observations are kept
+    by this object: training by vote lasts as long as it does.
 
     Raises
     ------
@@ -119,8 +149,10 @@ class TypeTrainer:
         self._positives = [exemplar]      # every frame labelled match
         self._trusted = [exemplar]        # those the type is trained on, in order
         self._negatives: list[str] = []   # frames labelled no_match and not outvoted
-        self._consensus: dict[str, list[Value]] = {}
-        self._leaves: dict[str, dict[str, list[Value]]] = {}
+        self._consensus: dict[Path, list[str]] = {}
+        self._irrelevant: set[Path] = set()   # reached paths without a consensus
+        self._dropped: set[Path] = set()      # those the type was generalised at
+        self._leaves: dict[str, dict[Path, list[str]]] = {}
 
     def ask(self, frame: str) -> Label:
         """The policy's conclusion for ``frame``: ``"match"`` or ``"no_match"``."""
@@ -157,60 +189,147 @@ class TypeTrainer:
             added = [f for f in trusted if f not in before]
             self._trusted += added
             changed = [self._step(f, "match") for f in added]
-            return any(changed)
+            return self._generalise() or any(changed)
         # an observation trained on is outvoted now: start again without it
         self._trusted = trusted
+        self._dropped = set()
         self.kb.check_open()
         query_once(_Q_RESTART, T0=self.type, E0=trusted[0])
         for f in trusted[1:]:
             self._step(f, "match")
+        self._generalise()
         self._negatives = [f for f in self._negatives if not self._has_consensus(f)]
         for f in self._negatives:
             self._step(f, "no_match")
         return True
 
-    def _frame_leaves(self, frame: str) -> dict[str, list[Value]]:
-        """``frame``'s values at each of its leaf paths (kept: an observed
-        frame does not change)."""
+    def _generalise(self) -> bool:
+        """Train on a copy of the first trusted observation without its
+        values at the paths the vote found irrelevant (no consensus) that
+        are not dropped yet: a few trusted observations may share a value
+        the others show to vary.  Returns whether it trained."""
+        first = self._frame_leaves(self._trusted[0])
+        paths = sorted(p for p in self._irrelevant - self._dropped if p in first)
+        if not paths:
+            return False
+        self._dropped.update(paths)
+        self.kb.check_open()
+        answer = query_once(_Q_WITHOUT, F0=self._trusted[0], P0=[list(p) for p in paths])
+        assert answer is not None
+        return self._step(str(answer["C"]), "match")
+
+    def _frame_leaves(self, frame: str) -> dict[Path, list[str]]:
+        """``frame``'s values at each of its leaf paths, as
+        :func:`_occurrences` (kept: an observed frame does not change)."""
         if frame not in self._leaves:
             self.kb.check_open()
             answer = query_once(_Q_LEAF_VALUES, F0=[frame])
             assert answer is not None
-            self._leaves[frame] = {str(p): vls[0] for p, vls in zip(answer["Ps"], answer["VLs"])}
+            self._leaves[frame] = {tuple(str(x) for x in p): _occurrences(vls[0])
+                                   for p, vls in zip(answer["Ps"], answer["VLs"])}
         return self._leaves[frame]
 
     def _voted(self) -> list[str]:
-        """The positives no consensus path outvotes (all of them if every
-        one is outvoted somewhere); notes the consensus.  A path where
-        every observation has the same one value is its consensus without a
-        vote; a path where no value is held by more than half of them
-        cannot be one, and is not voted on."""
+        """The positives that lack the fewest consensus values (those that
+        lack none, when there are such); notes the consensus and the paths
+        without one.
+
+        A path is voted on among the observations that reach it, those
+        with a leaf under its parent (a nested frame or list item that
+        noise removed or changed in one observation does not count against
+        every leaf below it), and only while each step down to it is
+        reached by more than half of the observations reaching the step
+        above.  Where every such observation has the same values, they are
+        the path's consensus without a vote; where no value is held by
+        more than half of them, it cannot have one; elsewhere its consensus
+        is the values the vote keeps, when each of them is held by more
+        than half of them (a list's items, or one value).  A value is
+        counted once for each list item that has it (:func:`_occurrences`).
+        An observation without a consensus value, whether it reaches the
+        path or not, is outvoted."""
         obs = [self._frame_leaves(f) for f in self._positives]
         n = len(obs)
+        reaching: dict[Path, list[int]] = {(): list(range(n))}
+        for k, o in enumerate(obs):
+            for path in o:
+                for depth in range(1, len(path)):
+                    reaching.setdefault(path[:depth], []).append(k)
+        reaching = {q: sorted(set(ks)) for q, ks in reaching.items()}
+
+        def reached(path: Path) -> bool:
+            return all(2 * len(reaching[path[:d]]) > len(reaching[path[:d - 1]])
+                       for d in range(1, len(path)))
+
         self._consensus = {}
-        contested: dict[str, list[list[Value]]] = {}
+        contested: dict[Path, list[list[str]]] = {}
         for path in sorted({p for o in obs for p in o}):
-            values = [o.get(path, []) for o in obs]
-            counts = Counter(t for vs in values for t in {format_term(v) for v in vs})
-            _, held = counts.most_common(1)[0]
-            if held == n and len(counts) == 1:
-                self._consensus[path] = values[0][:1]
-            elif 2 * held > n:
-                contested[path] = values
-        outvoted: set[int] = set()
-        for path, keep in vote_slots(contested, min_share=self.min_share).items():
-            if len(keep) != 1:
+            if not reached(path):
                 continue
-            having = [keep[0] in vs for vs in contested[path]]
-            if 2 * sum(having) > n:
+            group = reaching[path[:-1]]
+            values = [obs[k].get(path, []) for k in group]
+            counts = Counter(t for vs in values for t in vs)
+            if all(held == len(group) for held in counts.values()):
+                self._consensus[path] = list(values[0])
+            elif any(2 * held > len(group) for held in counts.values()):
+                contested[path] = values
+        for path, keep in vote_slots(contested, min_share=self.min_share).items():
+            having = [sum(v in vs for vs in contested[path]) for v in keep]
+            if keep and all(2 * held > len(contested[path]) for held in having):
                 self._consensus[path] = keep
-                outvoted.update(k for k, has in enumerate(having) if not has)
-        trusted = [f for k, f in enumerate(self._positives) if k not in outvoted]
-        return trusted or list(self._positives)
+        self._irrelevant = {p for o in obs for p in o
+                            if reached(p) and p not in self._consensus}
+        misses = [self._missed(o) for o in obs]
+        for path, ks in self._alternatives(obs, misses).items():
+            for k in ks:
+                misses[k].discard(path)        # an alternative, not noise, there
+        fewest = min(len(m) for m in misses)
+        return [f for f, m in zip(self._positives, misses) if len(m) == fewest]
+
+    def _alternatives(self, obs: list[dict[Path, list[str]]],
+                      misses: list[set[Path]]) -> dict[Path, list[int]]:
+        """For a consensus path, the observations with another value there
+        that are a genuine alternative of the type rather than noise (an
+        observation without a value there is not one): three or more of
+        them that agree on a value at a path without a consensus,
+        which most of the others reach too, more often than chance would
+        have them (a binomial tail, the chance the share of that value
+        among the others gives, Laplace-smoothed, under
+        :data:`_ALTERNATIVE_P`).  A friend
+        who comes on Friday evenings, or at seven on another evening: the
+        other evenings lack the weekday, and share the hour."""
+        found: dict[Path, list[int]] = {}
+        for path in sorted(self._consensus):
+            keep = self._consensus[path]
+            group = [k for k, m in enumerate(misses)
+                     if path in m and any(t not in keep for t in obs[k].get(path, []))]
+            if len(group) < 3:
+                continue
+            others = [o for k, o in enumerate(obs) if path not in misses[k]]
+            for q in sorted(self._irrelevant):
+                reach = [o for o in others if q in o]
+                if 2 * len(reach) <= len(others):
+                    continue        # a path noise makes (a predicate without its name)
+                for v in sorted({t for k in group for t in obs[k].get(q, [])}):
+                    having = [k for k in group if v in obs[k].get(q, [])]
+                    if len(having) < 3:
+                        continue
+                    # the share among the others, as if each value had been
+                    # seen once more (one that none of a few has is not rare)
+                    share = (sum(v in o[q] for o in reach) + 1) / (len(reach) + 2)
+                    if _tail(len(having), len(group), share) < _ALTERNATIVE_P:
+                        found.setdefault(path, []).extend(having)
+        return found
+
+    def _lacks(self, leaves: dict[Path, list[str]], path: Path) -> bool:
+        """Whether an observation lacks a consensus value at ``path``."""
+        return any(v not in leaves.get(path, []) for v in self._consensus[path])
+
+    def _missed(self, leaves: dict[Path, list[str]]) -> set[Path]:
+        """The consensus paths where an observation lacks a consensus value."""
+        return {path for path in self._consensus if self._lacks(leaves, path)}
 
     def _has_consensus(self, frame: str) -> bool:
-        leaves = self._frame_leaves(frame)
-        return all(keep[0] in leaves.get(path, []) for path, keep in self._consensus.items())
+        return not self._missed(self._frame_leaves(frame))
 
     def _step(self, frame: str, label: Label) -> bool:
         """One training step in Prolog (one transaction); whether it changed anything."""

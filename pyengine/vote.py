@@ -63,15 +63,12 @@ def vote(observations: Sequence[Iterable[Value]], *, min_share: float = 0.2,
 def vote_slots(slots: Mapping[K, Sequence[Iterable[Value]]], *, min_share: float = 0.2,
                miss_cost: int = 3, keep_cost: int = 1) -> dict[K, list[Value]]:
     """:func:`vote` on several slots in one solve: for each key of
-    ``slots``, the items to keep of its observations (every slot has the
-    same observations, in the same order), sorted by their Prolog text."""
+    ``slots``, the items to keep of its observations (a list of the items
+    of each observation that counts in the slot, in any number), sorted by
+    their Prolog text."""
     if not 0.0 <= min_share <= 1.0:
         raise ValueError(f"min_share={min_share}: a share between 0 and 1")
     keys = list(slots)
-    counts = {len(v) for v in slots.values()}
-    if len(counts) > 1:
-        raise ValueError(f"the slots have {sorted(counts)} observations: one number for all")
-    n = counts.pop() if counts else 0
     by_text: dict[str, Value] = {}
     ctl = clingo.Control([f"-c min_share={int(round(100 * min_share))}",
                           f"-c miss_cost={miss_cost}", f"-c keep_cost={keep_cost}",
@@ -81,9 +78,10 @@ def vote_slots(slots: Mapping[K, Sequence[Iterable[Value]]], *, min_share: float
                           # hundreds of slots, and usc milliseconds
                           "--opt-mode=opt", "--opt-strategy=usc"], logger=_clingo_message)
     ctl.load(str(importlib.resources.files("pyengine.asp") / "vote.lp"))
-    facts = [f"obs({k})." for k in range(n)]
+    facts = []
     for s, key in enumerate(keys):
         for k, items in enumerate(slots[key]):
+            facts.append(f"obs({s},{k}).")
             for item in items:
                 text = format_term(item)
                 by_text[text] = item

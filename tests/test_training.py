@@ -107,3 +107,39 @@ def test_training_by_vote_outvotes_a_wrong_weekday_and_a_wrong_label(kb: Knowled
     assert voted.ask(monday) == "match"
     with pytest.raises(EngineError, match="maybe"):
         voted.train(monday, "maybe")  # type: ignore[arg-type]
+
+
+def test_training_by_vote_keeps_an_alternative_that_agrees_with_itself(kb: KnowledgeBase) -> None:
+    """Friday evenings at any hour, or seven on another evening: the other
+    evenings lack the consensus weekday, but all four are at seven, where
+    the Friday evenings vary, so they are an alternative of the type, not
+    noise; two of them alone would be outvoted."""
+    fridays = [time_frame(kb, "friday", "evening", h) for h in [17, 18, 20, 21, 22] * 4]
+    others = [time_frame(kb, day, "evening", 19)
+              for day in ["tuesday", "wednesday", "saturday", "sunday"]]
+    tuesday = time_frame(kb, "tuesday", "evening", 19)
+    for name, alternatives, expected in [("four", others, "match"), ("two", others[:2], "no_match")]:
+        trainer = TypeTrainer(kb, name, fridays[0], vote=True)
+        stream = fridays[1:10] + alternatives + fridays[10:]
+        for f in stream:
+            trainer.train(f, "match")
+        assert trainer.ask(tuesday) == expected, name
+        assert trainer.ask(time_frame(kb, "friday", "evening", 23)) == "match"
+        assert trainer.ask(time_frame(kb, "friday", "morning", 9)) == "no_match"
+
+
+def test_training_by_vote_drops_what_the_trusted_share_by_chance(kb: KnowledgeBase) -> None:
+    """Four Monday mornings at nine, and four observations with a wrong
+    weekday or part of day at other hours: the four trusted share the
+    hour, which the vote shows to vary, so the type is trained on a copy
+    without it; a Monday morning at seven matches."""
+    frames = ([time_frame(kb, "monday", "morning", 9) for _ in range(4)]
+              + [time_frame(kb, day, "morning", h)
+                 for day, h in [("tuesday", 10), ("wednesday", 11), ("thursday", 8)]]
+              + [time_frame(kb, "monday", "evening", 12)])
+    trainer = TypeTrainer(kb, "mondays", frames[0], vote=True)
+    for f in frames[1:]:
+        trainer.train(f, "match")
+    assert trainer.ask(time_frame(kb, "monday", "morning", 7)) == "match"
+    assert trainer.ask(time_frame(kb, "tuesday", "morning", 9)) == "no_match"
+    assert trainer.ask(time_frame(kb, "monday", "evening", 9)) == "no_match"

@@ -16,7 +16,7 @@ WEEKS = [["whisky"], ["beer"], ["whisky", "crisps"], ["beer"], ["whisky"]]
 def test_program_grounds_and_keeps_what_explains_most() -> None:
     ctl = clingo.Control(["--opt-mode=opt"])
     ctl.load(str(importlib.resources.files("pyengine.asp") / "vote.lp"))
-    ctl.add("base", [], "obs(1). obs(2). obs(3). has(s,1,a). has(s,2,b). has(s,3,a). has(s,3,c).")
+    ctl.add("base", [], "obs(s,1). obs(s,2). obs(s,3). has(s,1,a). has(s,2,b). has(s,3,a). has(s,3,c).")
     ctl.ground([("base", [])])
     shown: list[str] = []
     ctl.solve(on_model=lambda m: shown.__setitem__(slice(None), sorted(map(str, m.symbols(shown=True)))))
@@ -55,9 +55,10 @@ def test_slots_are_voted_apart_in_one_solve() -> None:
                     "five": ["friday"], "nothing": []}
 
 
-def test_slots_need_one_number_of_observations() -> None:
-    with pytest.raises(ValueError, match="observations"):
-        vote_slots({"a": [["x"]], "b": [["x"], ["y"]]})
+def test_each_slot_counts_its_own_observations() -> None:
+    # y is a third of the observations of one slot, a tenth of the other's
+    kept = vote_slots({"few": [["x"], ["x"], ["y"]], "many": [["x"]] * 9 + [["y"]]})
+    assert kept == {"few": ["x", "y"], "many": ["x"]}
 
 
 def test_values_with_quotes_and_backslashes_come_back_as_they_were() -> None:
