@@ -246,7 +246,8 @@ class TypeTrainer:
         than half of them (a list's items, or one value).  A value is
         counted once for each list item that has it (:func:`_occurrences`).
         An observation without a consensus value, whether it reaches the
-        path or not, is outvoted."""
+        path or not, is outvoted there, unless it is one of an alternative
+        (:meth:`_alternatives`)."""
         obs = [self._frame_leaves(f) for f in self._positives]
         n = len(obs)
         reaching: dict[Path, list[int]] = {(): list(range(n))}
@@ -290,13 +291,13 @@ class TypeTrainer:
         """For a consensus path, the observations with another value there
         that are a genuine alternative of the type rather than noise (an
         observation without a value there is not one): three or more of
-        them that agree on a value at a path without a consensus,
-        which most of the others reach too, more often than chance would
-        have them (a binomial tail, the chance the share of that value
-        among the others gives, Laplace-smoothed, under
-        :data:`_ALTERNATIVE_P`).  A friend
-        who comes on Friday evenings, or at seven on another evening: the
-        other evenings lack the weekday, and share the hour."""
+        them that agree on a value at a path without a consensus, which
+        most of the others reach too, more often than chance would have
+        them (a binomial tail, the chance the share of that value among the
+        others gives, Laplace-smoothed, under :data:`_ALTERNATIVE_P`).  A
+        friend who comes on Friday evenings, or at seven on another
+        evening: the other evenings have another weekday, and share the
+        hour."""
         found: dict[Path, list[int]] = {}
         for path in sorted(self._consensus):
             keep = self._consensus[path]

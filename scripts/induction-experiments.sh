@@ -15,8 +15,11 @@ run() { local name=$1 start=$SECONDS; shift; echo "# $name: episodic $*" >&2
             --json --plot "$out/$name.png" > "$out/$name.json"
         echo "# $name: $((SECONDS - start)) s" >&2; }
 
-# table 6.1: 40 types, 10 seeds, 40 instances a type (30 for training)
-run table_6_1 experiment learn --benchmark "$household" --seeds 10 --per-type 40 --train 30
+# table 6.1: 40 types, 10 seeds, 40 instances a type (30 for training),
+# without stress: the two modes (training by vote, for noise, is in the
+# sweeps, at level 0 too)
+run table_6_1 experiment learn --benchmark "$household" --seeds 10 --per-type 40 --train 30 \
+    --learner project --learner thesis
 # the sweeps on the example's three types, 10 seeds
 run example_distraction experiment sweep distraction 0,0.3,0.6,0.9 --seeds 10
 run example_missing experiment sweep missing 0,0.05,0.1,0.2,0.4 --seeds 10

@@ -215,3 +215,27 @@ def test_the_critical_command_names_a_missing_file() -> None:
                            "/nonexistent.pl"], capture_output=True, text=True, timeout=300)
     assert proc.returncode == 2
     assert proc.stderr.strip().splitlines() == ["episodic: /nonexistent.pl: no such scenario file"]
+
+
+def test_k_to_reach_is_the_first_checkpoint_from_which_a_baseline_stays_there() -> None:
+    def run(errors: dict[int, float]) -> dict:
+        return {"types": {"a": {"project": {"ante": 1, "final_error": 0.1}}},
+                "baselines": {"knn": [{"k": k, "types": {"a": {"fp": e, "fn": 0.0}}}
+                                      for k, e in errors.items()],
+                              "tree": [{"k": k, "types": {"a": {"fp": 0.0, "fn": 0.3}}}
+                                       for k in errors]}}
+    # at 0.1 after 2 instances, above it after 3: it reaches it for good after 5
+    summary = pyengine.experiments.summarise([run({1: 0.5, 2: 0.05, 3: 0.2, 5: 0.1})],
+                                             ["project"])
+    assert summary["knn"]["k_to_reach_project"] == 5
+    assert summary["knn"]["mean_error"] == {1: 0.5, 2: 0.05, 3: 0.2, 5: 0.1}
+    assert summary["tree"]["k_to_reach_project"] is None
+
+
+def test_seeds_in_worker_processes_give_the_serial_result() -> None:
+    options = {"seeds": [1, 2], "per_type": 12, "train": 6,
+               "learners": ["project", "thesis+vote"]}
+    serial = learning_experiment(EXAMPLE, workers=1, **options)
+    parallel = learning_experiment(EXAMPLE, workers=2, **options)
+    assert parallel == serial
+    assert serial["summary"]["thesis+vote"]["runs"] == 6
