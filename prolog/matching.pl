@@ -375,16 +375,26 @@ leaf_paths(F, Exclude, PVs) :-
 %       `holding` effects of one action) is listed once for each of them,
 %       where leaf_paths/3 lists it once;
 %     - predicate_slots(true): a predicate entered through its arguments
-%       has its own slots other than name, arguments and negated (its
-%       arity) as leaves too, under the selector of its name (`not(Name)`
-%       when negated): `effects/holding/arity`.
+%       has its other slots (own or inherited) but name, arguments and
+%       negated (its arity) as leaves too, under the selector of its name
+%       (`not(Name)` when negated): `effects/holding/arity`, a path for
+%       counting leaves that path_values/3 does not read.
+%
+%   A predicate frame without a name or arguments is walked as any other
+%   frame (its `negated` a leaf, its arguments not entered).
+%
+%   @error type_error(boolean, V) for an option value other than true or
+%   false.
 
 leaf_paths(F, Exclude, Options, PVs) :-
     must_be(list, Exclude),
     must_be(list, Options),
+    option(items(Items), Options, false),
+    must_be(boolean, Items),
     option(predicate_slots(Own), Options, false),
+    must_be(boolean, Own),
     findall(P-V, leaf_path(F, Exclude, Own, [F], P, V), PVs0),
-    (   option(items(true), Options)
+    (   Items == true
     ->  PVs = PVs0
     ;   list_to_set(PVs0, PVs)
     ).

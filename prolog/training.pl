@@ -136,19 +136,22 @@ group_values(P, Groups, Vs) :-
 
 %!  training_without(+Frame, +Paths, -Copy) is det.
 %
-%   Copy is a new instance frame with the values of the instance Frame
-%   but none at Paths, each a leaf path as a list of steps (as
-%   training_leaf_values/2 gives them; a step into a predicate's own slot
-%   is its name, `[effects, holding, arity]`).  The nested frames a path
-%   goes into are copied, the others shared.  Training by vote trains a
-%   type on such a copy to drop what the vote found irrelevant though
-%   every observation it trusts has it.
+%   Copy is a new instance frame, of Frame's first parent, with the own
+%   values of the instance Frame but none at Paths, each a leaf path as a
+%   list of steps (as training_leaf_values/2 gives them; a step into a
+%   predicate's own slot is its name, `[effects, holding, arity]`).  The
+%   nested frames a path goes into are copied, the others shared; a frame
+%   reached by two such paths is copied once for each.  A value the copy
+%   inherits or computes is not removed, and a path that leads nowhere in
+%   Frame removes nothing.  Training by vote trains a type on such a copy
+%   to drop what the vote found irrelevant though every observation it
+%   trusts has it.
 %
 %   @error domain_error(instance_frame, Frame) unless Frame is an instance.
 
 training_without(F, Paths, C) :-
     must_be(atom, F),
-    must_be(list(list), Paths),
+    must_be(list(list(callable)), Paths),
     (   frame_kind(F, instance)
     ->  true
     ;   domain_error(instance_frame, F)

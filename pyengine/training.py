@@ -207,7 +207,9 @@ class TypeTrainer:
         """Train on a copy of the first trusted observation without its
         values at the paths the vote found irrelevant (no consensus) that
         are not dropped yet: a few trusted observations may share a value
-        the others show to vary.  Returns whether it trained."""
+        the others show to vary (where they differ, intersection dropped it
+        already).  The copy stays, as an observation the type may keep as a
+        cornerstone.  Returns whether the step changed anything."""
         first = self._frame_leaves(self._trusted[0])
         paths = sorted(p for p in self._irrelevant - self._dropped if p in first)
         if not paths:
@@ -241,13 +243,18 @@ class TypeTrainer:
         reached by more than half of the observations reaching the step
         above.  Where every such observation has the same values, they are
         the path's consensus without a vote; where no value is held by
-        more than half of them, it cannot have one; elsewhere its consensus
-        is the values the vote keeps, when each of them is held by more
-        than half of them (a list's items, or one value).  A value is
+        more than half of them, it cannot have one; elsewhere, when every
+        value the vote keeps is held by more than half of them, its
+        consensus is every value held by more than half of them (one value,
+        or a list's items: the vote keeps what covers the observations,
+        ``robot`` of ``robot, robot#2``, and the majority is both).  A value is
         counted once for each list item that has it (:func:`_occurrences`).
         An observation without a consensus value, whether it reaches the
         path or not, is outvoted there, unless it is one of an alternative
-        (:meth:`_alternatives`)."""
+        there and at no other consensus path (:meth:`_alternatives`: three
+        frames alike in every way but labelled wrongly are not one).
+        Observations are ranked by the consensus paths they lack, each
+        counted once."""
         obs = [self._frame_leaves(f) for f in self._positives]
         n = len(obs)
         reaching: dict[Path, list[int]] = {(): list(range(n))}
@@ -274,15 +281,20 @@ class TypeTrainer:
             elif any(2 * held > len(group) for held in counts.values()):
                 contested[path] = values
         for path, keep in vote_slots(contested, min_share=self.min_share).items():
-            having = [sum(v in vs for vs in contested[path]) for v in keep]
-            if keep and all(2 * held > len(contested[path]) for held in having):
-                self._consensus[path] = keep
+            values = contested[path]
+            counts = Counter(t for vs in values for t in vs)
+            majority = sorted(t for t, held in counts.items() if 2 * held > len(values))
+            if keep and set(keep) <= set(majority):
+                self._consensus[path] = majority
         self._irrelevant = {p for o in obs for p in o
                             if reached(p) and p not in self._consensus}
         misses = [self._missed(o) for o in obs]
-        for path, ks in self._alternatives(obs, misses).items():
+        found = self._alternatives(obs, misses)
+        at = Counter(k for ks in found.values() for k in set(ks))
+        for path, ks in found.items():
             for k in ks:
-                misses[k].discard(path)        # an alternative, not noise, there
+                if at[k] == 1:          # an alternative varies at one place
+                    misses[k].discard(path)
         fewest = min(len(m) for m in misses)
         return [f for f, m in zip(self._positives, misses) if len(m) == fewest]
 

@@ -143,3 +143,43 @@ def test_training_by_vote_drops_what_the_trusted_share_by_chance(kb: KnowledgeBa
     assert trainer.ask(time_frame(kb, "monday", "morning", 7)) == "match"
     assert trainer.ask(time_frame(kb, "tuesday", "morning", 9)) == "no_match"
     assert trainer.ask(time_frame(kb, "monday", "evening", 9)) == "no_match"
+
+
+def test_training_by_vote_outvotes_three_frames_alike_but_wrongly_labelled(kb: KnowledgeBase) -> None:
+    """Three Saturday nights at eleven labelled match among Monday
+    mornings: they agree with each other, but differ from the type at two
+    consensus paths, so they are no alternative of it, and are outvoted."""
+    mondays = [time_frame(kb, "monday", "morning", h) for h in [7, 8, 9, 10, 11] * 4]
+    wrong = [time_frame(kb, "saturday", "night", 23) for _ in range(3)]
+    trainer = TypeTrainer(kb, "mm", mondays[0], vote=True)
+    for f in mondays[1:10] + wrong + mondays[10:]:
+        trainer.train(f, "match")
+    assert trainer.ask(time_frame(kb, "monday", "morning", 9)) == "match"
+    assert trainer.ask(time_frame(kb, "saturday", "night", 23)) == "no_match"
+
+
+def fetch(kb: KnowledgeBase, beers: tuple[str, str], second: tuple[str, str] = ("robbie", "robot")) -> str:
+    def obj(name: str, cls: str) -> str:
+        return kb.new("object", values={"name": name, "class": cls})
+
+    def holding(holder: str, beer: str) -> str:
+        return kb.new("predicate", values={"name": "holding", "arity": 2, "negated": "false",
+                                           "arguments": [holder, obj(beer, "beer")]})
+    return kb.new("action", values={"name": "fetches", "effects": [
+        holding(obj("robbie", "robot"), beers[0]), holding(obj(*second), beers[1])]})
+
+
+def test_training_by_vote_counts_look_alike_list_items(kb: KnowledgeBase) -> None:
+    """Two `holding` effects a fetch: in three observations the second is
+    held by an animal.  Counted once for each item, the robot is the
+    holder in both (robot, robot#2), so those three are outvoted, where a
+    vote by path alone sees the robot in all."""
+    beers = [(f"beer_{k}", f"beer_{k + 3}") for k in (1, 2, 3)] * 3
+    clean = [fetch(kb, b) for b in beers]
+    noisy = [fetch(kb, b, animal) for b, animal in
+             zip(beers, [("tom", "cat"), ("rex", "dog"), ("nemo", "fish")])]
+    trainer = TypeTrainer(kb, "fetch", clean[0], vote=True)
+    for f in clean[1:5] + noisy + clean[5:]:
+        trainer.train(f, "match")
+    assert set(noisy).isdisjoint(trainer._trusted)
+    assert trainer.ask(fetch(kb, ("beer_2", "beer_6"))) == "match"
