@@ -12,6 +12,8 @@
             path_steps/2,               % +Path, -Steps
             selector/4,                 % +Selector, -Name, -Negated, -Position
             predicate_sign/2,           % +Predicate, -Negated
+            predicate_parts/3,          % +Frame, -Name, -Arguments
+            signed/3,                   % +Negated, +Selector0, -Selector
             path_differs/3,             % +Generic, +Instance, +Path
             path_leaf/2,                % +Path, -Leaf
             leaf_paths/3,               % +Frame, +Exclude, -PathValues
@@ -405,8 +407,7 @@ leaf_path(F, Exclude, Own, Seen, Path, V) :-
     member(X, Vs),
     (   is_frame(X)
     ->  \+ memberchk(X, Seen),
-        (   slot_values(X, arguments, [Args]), is_list(Args),
-            slot_values(X, name, [Name])
+        (   predicate_parts(X, Name, Args)
         ->  predicate_sign(X, Neg),
             (   nth1(K, Args, A), is_frame(A), \+ memberchk(A, Seen),
                 Sel0 =.. [Name, K],
@@ -427,8 +428,22 @@ leaf_path(F, Exclude, Own, Seen, Path, V) :-
         Path = S, V = X
     ).
 
+%!  signed(+Negated, +Selector0, -Selector) is det.
+%
+%   Selector is the path step Selector0 into a predicate negated
+%   (`true`: `not(Selector0)`) or not.
+
 signed(true, Sel, not(Sel)) :- !.
 signed(_, Sel, Sel).
+
+%!  predicate_parts(+Frame, -Name, -Arguments) is semidet.
+%
+%   Frame is a predicate frame with a name and a list of arguments, the
+%   kind leaf paths enter through its arguments' selectors.
+
+predicate_parts(X, Name, Args) :-
+    slot_values(X, arguments, [Args]), is_list(Args),
+    slot_values(X, name, [Name]).
 
 frame_own_or_inherited(F, S, Vs) :-
     frame_slot_names(F, Ss),

@@ -176,8 +176,7 @@ item_without([], X, X) :- !.
 item_without(Subs, X, Y) :-
     is_frame(X),
     !,
-    (   slot_values(X, arguments, [Args]), is_list(Args),
-        slot_values(X, name, [Name])
+    (   predicate_parts(X, Name, Args)
     ->  predicate_without(X, Name, Args, Subs, Y)
     ;   copy_without(X, Subs, Y)
     ).
@@ -187,7 +186,8 @@ item_without(_, X, X).
 % and of its own slots (`on`), both signed as it is.
 predicate_without(X, Name, Args, Subs, Y) :-
     predicate_sign(X, Neg),
-    findall(PS, ( member([Sel, PS], Subs), own_selector(Sel, Name, Neg) ), Own),
+    signed(Neg, Name, OwnSel),
+    findall(PS, ( member([Sel, PS], Subs), Sel == OwnSel ), Own),
     findall(K-Rest, ( member([Sel|Rest], Subs), Rest \== [],
                       selector(Sel, Name, Neg, K) ), ArgSubs),
     (   Own == [], ArgSubs == []
@@ -202,9 +202,6 @@ predicate_without(X, Name, Args, Subs, Y) :-
                        ) ), Pairs),
         frame_new(P, Y, Pairs)
     ).
-
-own_selector(not(Name), Name, true) :- !.
-own_selector(Name, Name, false) :- atom(Name).
 
 argument_without(ArgSubs, A, A1, K, K1) :-
     K1 is K + 1,
