@@ -111,9 +111,10 @@ class TypeTrainer:
     values they have there (:func:`pyengine.vote.vote_slots`: a value seen
     in less than ``min_share`` of them is never kept, and the others are
     kept while keeping one costs less than the observations it alone
-    explains).  The values the vote keeps at a path, when each is held by
-    more than half of the observations that reach it, are the type's
-    *consensus* there, and an observation without them is outvoted, unless
+    explains).  When every value the vote keeps at a path is held by more
+    than half of the observations that reach it, the values so held are
+    the type's *consensus* there, and an observation without them is
+    outvoted, unless
     it is one of a genuine alternative (:meth:`_voted`,
     :meth:`_alternatives`).  The type is trained on the observations that
     lack the fewest consensus values, and started again without one it was
