@@ -102,18 +102,18 @@ training_restart(Type, Exemplar) :-
 
 %!  training_leaf_values(+Frames, -PathValues) is det.
 %
-%   PathValues lists Path-ValueLists for every leaf path (leaf_paths/3)
-%   of any of Frames outside the slots induction never makes conditions
-%   (unconditioned/1: connected events, other information, calendar
-%   fields, the start, parameters), Path as the list of its slots and
-%   selectors from the frame down (`[action, effects, on(1), class]`) and
-%   ValueLists holding each frame's sorted values at Path ([] where it
-%   has none), in the order of Frames: what a vote over the frames counts.
-%   The leaves are those of leaf_paths/4 with a predicate's arity and
-%   with a value once for each list item that has it (two `holding`
-%   effects give `[robot, robot]` at `[action, effects, holding(1),
-%   class]`), so that an observation that lost one of two like items
-%   differs from the others.
+%   PathValues lists Path-ValueLists for every leaf path (leaf_paths/4,
+%   see below) of any of Frames outside the slots induction never makes
+%   conditions (unconditioned/1: connected events, other information,
+%   calendar fields, the start, parameters), Path as the list of its
+%   slots and selectors from the frame down (`[action, effects, on(1),
+%   class]`) and ValueLists holding each frame's sorted values at Path
+%   ([] where it has none), in the order of Frames: what a vote over the
+%   frames counts.  The leaves include a predicate's arity
+%   (`predicate_slots(true)`) and a value once for each list item that
+%   has it (`items(true)`: two `holding` effects give `[robot, robot]` at
+%   `[action, effects, holding(1), class]`), so that an observation that
+%   lost one of two like items differs from the others.
 
 training_leaf_values(Frames, PVs) :-
     must_be(list(atom), Frames),

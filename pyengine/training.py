@@ -258,23 +258,18 @@ class TypeTrainer:
         counted once."""
         obs = [self._frame_leaves(f) for f in self._positives]
         n = len(obs)
-        reaching: dict[Path, list[int]] = {(): list(range(n))}
+        reaching: dict[Path, set[int]] = {(): set(range(n))}
         for k, o in enumerate(obs):
             for path in o:
                 for depth in range(1, len(path)):
-                    reaching.setdefault(path[:depth], []).append(k)
-        reaching = {q: sorted(set(ks)) for q, ks in reaching.items()}
-
-        def reached(path: Path) -> bool:
-            return all(2 * len(reaching[path[:d]]) > len(reaching[path[:d - 1]])
-                       for d in range(1, len(path)))
-
+                    reaching.setdefault(path[:depth], set()).add(k)
+        voted = [path for path in sorted({p for o in obs for p in o})
+                 if all(2 * len(reaching[path[:d]]) > len(reaching[path[:d - 1]])
+                        for d in range(1, len(path)))]
         self._consensus = {}
         contested: dict[Path, list[list[str]]] = {}
-        for path in sorted({p for o in obs for p in o}):
-            if not reached(path):
-                continue
-            group = reaching[path[:-1]]
+        for path in voted:
+            group = sorted(reaching[path[:-1]])
             values = [obs[k].get(path, []) for k in group]
             counts = Counter(t for vs in values for t in vs)
             if all(held == len(group) for held in counts.values()):
@@ -287,8 +282,7 @@ class TypeTrainer:
             majority = sorted(t for t, held in counts.items() if 2 * held > len(values))
             if keep and set(keep) <= set(majority):
                 self._consensus[path] = majority
-        self._irrelevant = {p for o in obs for p in o
-                            if reached(p) and p not in self._consensus}
+        self._irrelevant = {p for p in voted if p not in self._consensus}
         misses = [self._missed(o) for o in obs]
         found = self._alternatives(obs, misses)
         at = Counter(k for ks in found.values() for k in set(ks))
