@@ -247,16 +247,25 @@ synth_instance(G, Options, I) :-
 % Source's parent, its slots made from Source's by
 % call(Step, Slot-Values, Pairs0, Pairs); made from Generic.
 new_frame(F, G, Step, I) :-
-    frame_parents(F, [Parent|_]),
     findall(S-Vs, frame_own_values(F, S, Vs), SVs),
     foldl(Step, SVs, Pairs, []),
+    made_frame(F, G, Pairs, I).
+
+made_frame(F, G, Pairs, I) :-
+    frame_parents(F, [Parent|_]),
     frame_new(Parent, I, Pairs),
-    assertz(origin_(I, G)).
+    assertz(origin_(I, G)),
+    (   origin_generic_(G)
+    ->  true
+    ;   assertz(origin_generic_(G))
+    ).
 
 % origin_(Instance, Generic): the generic frame a synthesised frame was
-% made from (undone with a rejected instance's transaction; synth_reset/0
-% forgets them, kb.pl calls it when the knowledge base is closed).
-:- dynamic origin_/2.
+% made from; origin_generic_(Generic): one that has such a frame (found
+% without a scan of every synthesised frame).  Both are undone with a
+% rejected instance's transaction; synth_reset/0 forgets them, kb.pl calls
+% it when the knowledge base is closed.
+:- dynamic origin_/2, origin_generic_/1.
 
 %!  synth_leaves(+Frame, -Leaves) is det.
 %
@@ -277,7 +286,8 @@ synth_leaves(F, Leaves) :-
 %   Forget which generic frame each synthesised frame was made from.
 
 synth_reset :-
-    retractall(origin_(_, _)).
+    retractall(origin_(_, _)),
+    retractall(origin_generic_(_)).
 
 % slot_value(+Generic, +Conds, +Slot-Values)// : Slot=Value pairs; Conds
 % `none` is no rule at all, every slot random (random_item/2)
@@ -387,17 +397,20 @@ spec_values(between(L, H), Vs) :- numlist(L, H, Vs).
 %!  synth_noisy(+Instance, +Options, -Copy) is det.
 %
 %   Copy is a synthesised Instance with the stress of 6.2.3.1 (the
-%   instance is left as it was).  Options:
+%   instance is left as it was; a nested frame the noise leaves as it was
+%   is shared, not copied).  Options:
 %
 %     - missing(P): each leaf value and list item the policy of its frame
 %       tests (match(S) or mismatch(S) in any rule) is, with probability
 %       P, wrong (another legal value) or, for a list item or a value with
 %       no other legal one, missing;
-%     - distraction(D): round(D * L) objects, L the leaves of Instance's
-%       generic frame (leaf_paths/3), each made with every slot random from
-%       a generic object frame that synthesis has made instances of, are
-%       added to the copy's other_information: correct observations that
-%       are not relevant.
+%     - distraction(D): objects, each made with every slot random from a
+%       generic object frame that synthesis has made instances of, are
+%       added to the copy's other_information until they add round(D * L)
+%       leaves or more (an object without leaves counts as one), L the
+%       leaves of Instance's generic frame (leaf_paths/3): correct
+%       observations that are not relevant, D the information added over
+%       the generic's (6.2.3.1).
 
 synth_noisy(I, Options, C) :-
     must_be(list, Options),
@@ -415,9 +428,30 @@ synth_noisy(I, Options, C) :-
     K is round(D * L),
     distract(C0, K, C).
 
+% noisy(+Frame, +P, -Copy): Frame's copy with the noise; noisy_part(+Frame,
+% +P, -Part): a nested frame's, which is Frame itself when the noise changed
+% nothing in it (a copy of the event need not copy what it shares with the
+% instance: most of a long chain of connected events)
 noisy(F, M, C) :-
     origin_(F, G),
     new_frame(F, G, noisy_slot(G, M), C).
+
+noisy_part(F, M, C) :-
+    origin_(F, G),
+    findall(S-Vs, frame_own_values(F, S, Vs), SVs),
+    foldl(noisy_slot(G, M), SVs, Pairs, []),
+    (   unchanged(SVs, Pairs)
+    ->  C = F
+    ;   made_frame(F, G, Pairs, C)
+    ).
+
+unchanged([], []).
+unchanged([S-Vs|SVs], [S=V|Pairs]) :-
+    (   is_list(V), V == Vs
+    ->  true
+    ;   Vs == [V]
+    ),
+    unchanged(SVs, Pairs).
 
 noisy_slot(G, M, S-Vs, Pairs0, Pairs) :-
     (   slot_multivalued(G, S)
@@ -441,7 +475,7 @@ missing_item(G, S, M, _) :-
 % `missing`
 noisy_value(G, S, M, V, Out) :-
     (   atom(V), origin_(V, _)
-    ->  noisy(V, M, V1), Out = value(V1)
+    ->  noisy_part(V, M, V1), Out = value(V1)
     ;   is_list(V)
     ->  maplist(noisy_element(M), V, V1), Out = value(V1)
     ;   tested(G, S), random_float < M
@@ -454,7 +488,7 @@ noisy_value(G, S, M, V, Out) :-
 
 noisy_element(M, V, V1) :-
     (   atom(V), origin_(V, _)
-    ->  noisy(V, M, V1)
+    ->  noisy_part(V, M, V1)
     ;   V1 = V
     ).
 
@@ -465,21 +499,31 @@ tested(G, S) :-
 
 distract(C, 0, C) :- !.
 distract(C0, K, C) :-
-    findall(O, ( origin_(_, O), frame_isa(O, object) ), Os0),
+    findall(O, ( origin_generic_(O), frame_isa(O, object) ), Os0),
     sort(Os0, Os),
     (   Os == []
     ->  C = C0
-    ;   length(Extra, K),
-        maplist(random_object(Os), Extra),
+    ;   random_objects(Os, K, Extra),
         frame_values(C0, other_information, Old),
         append(Old, Extra, New),
         frame_set(C0, other_information, New),
         C = C0
     ).
 
-random_object(Generics, X) :-
+% random_objects(+Generics, +K, -Objects): random objects of Generics
+% until they have K leaves or more
+random_objects(_, K, []) :-
+    K =< 0, !.
+random_objects(Generics, K, [X|Xs]) :-
     random_member(O, Generics),
-    random_item(O, X).
+    random_item(O, X),
+    (   atom(X), frame_exists(X)
+    ->  leaf_paths(X, [], Leaves),
+        length(Leaves, N0)
+    ;   N0 = 1
+    ),
+    K1 is K - max(N0, 1),
+    random_objects(Generics, K1, Xs).
 
 %!  synth_instances(+Generic, +N, +Options, -Instances, -Rejected) is det.
 %

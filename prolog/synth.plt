@@ -9,10 +9,11 @@
 :- use_module(library(apply)).
 :- use_module(library(random)).
 :- use_module(library(pairs)).
+:- use_module(library(yall)).
 :- use_module(kb).
 :- use_module(frames).
 :- use_module(rdr).
-:- use_module(matching, [frames_match/4]).
+:- use_module(matching, [frames_match/4, leaf_paths/3]).
 :- use_module(ontology, [ontology_core_file/1]).
 :- use_module(synth).
 
@@ -156,6 +157,30 @@ test(distraction_adds_irrelevant_objects, [setup(sy_fresh), cleanup(kb_close)]) 
     length(Os, N), N > 0,
     forall(member(O, Os), frame_isa(O, object)),
     frames_match(glass_breaks, C, match, _).
+
+% D of distraction adds D times the generic's leaves, in whole objects:
+% the objects have that many leaves, and would have too few without the
+% last one
+test(distraction_adds_a_share_of_the_generics_leaves, [setup(sy_fresh), cleanup(kb_close)]) :-
+    set_random(seed(3)),
+    synth_instance(jack_visits_monday_morning, [], I),
+    leaf_paths(jack_visits_monday_morning, [], GLs), length(GLs, L),
+    K is round(0.9 * L), K > 0,
+    synth_noisy(I, [distraction(0.9)], C),
+    frame_values(C, other_information, Os),
+    maplist([O, N]>>( leaf_paths(O, [], OLs), length(OLs, N0), N is max(N0, 1) ), Os, Ns),
+    sum_list(Ns, Added),
+    once(append(Firsts, [_], Ns)), sum_list(Firsts, Before),
+    Added >= K, Before < K.
+
+% a nested frame the noise leaves as it was is shared with the instance
+test(a_noisy_copy_shares_what_it_does_not_change, [setup(sy_fresh), cleanup(kb_close)]) :-
+    set_random(seed(2)),
+    synth_instance(jack_visits_monday_morning, [], I),
+    synth_noisy(I, [distraction(0.5)], C),
+    frame_get(I, end_time, T), frame_get(C, end_time, T),
+    synth_noisy(I, [missing(1.0)], C1),
+    frame_get(C1, end_time, T1), T1 \== T.
 
 % the leaves name the weekday through the end time, and a noisy copy with
 % distraction has every leaf of the instance and more
