@@ -3,6 +3,7 @@
             journal_open/2,             % +Directory, +Options
             journal_close/0,
             journal_directory/1,        % -Directory
+            journal_read_only/0,
             journal_assert/1,           % +Module:Fact
             journal_retract/1,          % +Module:Fact
             journal_transaction/1,      % :Goal
@@ -17,36 +18,30 @@
 :- use_module(library(error)).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
-:- use_module(library(readutil)).
-:- use_module(library(filesex)).
-:- autoload(library(janus), [py_call/2]).
+:- use_module(library(option)).
+:- use_module(library(janus), [py_call/2, py_iter/3, py_add_lib_dir/1]).
+:- use_module(legacy_journal, [legacy_memory/1, legacy_load/2, legacy_retire/1]).
 
-/** <module> A journal of facts that survives its process
+/** <module> Facts that survive their process, in a memory's store
 
 Persistent facts are dynamic predicates declared with journal_persistent/1.
 They change only through journal_assert/1 and journal_retract/1, grouped by
-journal_transaction/1 into transactions.  A transaction is one line of the
-journal, written and flushed (and by default fsync'ed) before the call that
-made it returns, so a process killed after that keeps it.
+journal_transaction/1 into transactions.  A transaction is one transaction
+of the memory's store (`pyengine/store.py`: one SQLite file, `memory.db`,
+in WAL mode with synchronous=FULL, every record checksummed), written
+before the call that made it returns; when the write fails (a full disk, a
+failed sync), the call raises and the transaction is undone in memory too.
 
-A directory holds two files:
-
-  - `snapshot.bin`: the facts as of the last journal_compact/0, in
-    SWI-Prolog's fast binary term format (fast_write/2, read back about
-    twice as fast as text), ending in the term `end`; written to a
-    temporary file, synced and renamed into place (a `snapshot.pl` of
-    earlier versions, the same terms as text, is still read);
-  - `journal.pl`: a header term `journal(Id)` and one term
-    `tx(Operations)` per committed transaction.
-
-On journal_open/2 the snapshot is loaded and the journal replayed.  A journal
-whose last line was torn (the process died in the middle of a write) opens
-with every transaction before the tear; the torn tail is cut off.  A bad
-term followed by further lines is corruption, not a tear: opening refuses
-with a syntax error naming the file and line, and nothing is changed.
-
-Unlike library(persistency), a torn tail does not prevent opening and each
-transaction is synced before it returns.
+On journal_open/2 the store's snapshot is loaded and its transactions
+after the snapshot are replayed; a damaged store is refused with its file,
+the damaged record and what to do, and nothing of it is loaded.  One
+process writes to a memory (an exclusive lock on its directory, which
+deleting no file defeats); readers (option read_only(true)) take no lock,
+see the memory as of their open, and write nothing.  What is loaded at
+open without the journal (journal_suspended/1: the ontology, the default
+policies) is never written to the store.  A directory of the earlier
+format (`journal.pl` and `snapshot.bin`, legacy_journal.pl) is converted
+by its first writer.
 
 ```
 ?- journal_persistent([user:likes/2]),
@@ -63,11 +58,10 @@ transaction is synced before it returns.
     persistent_/2,                  % Module, Name/Arity
     watch_/2,                       % Source (Module:Name/Arity or watch(W)), Watch
     watch_key_/1,                   % Watch (also its global variable)
-    state_/4,                       % Directory, Stream, Sync, JournalId
-    size_/3,                        % Transactions, JournalBytes0, SnapshotBytes
+    state_/3,                       % Directory, Sync, Mode (write or read)
+    size_/3,                        % Transactions, TransactionChars, SnapshotChars
     base_/2,                        % Hash, Module:Fact loaded at open, never written
-    gone_/1,                        % Module:Fact loaded at open, since retracted
-    lock_/2.                        % Directory, FileDescriptor
+    gone_/1.                        % Module:Fact loaded at open, since retracted
 
 :- thread_local
     pending_/1,                     % an operation of the transaction, in order
@@ -95,47 +89,131 @@ declare_persistent(PI) :-
 
 %!  journal_open(+Directory, +Options) is det.
 %
-%   Open (creating if needed) the journal in Directory and load its facts
-%   on top of what the persistent predicates already hold.  Options:
+%   Open the memory in Directory and load its facts on top of what the
+%   persistent predicates already hold.  Options:
 %
-%     - sync(+How): `fsync` (default) flushes and fsyncs every transaction;
-%       `flush` only flushes (survives a killed process, not a power cut);
-%       `none` leaves it to the stream buffer.
+%     - sync(+How): `fsync` (default): every transaction survives a power
+%       cut; `flush`: a killed process; `none`: leaves it to the system;
+%     - read_only(+Bool): `true` opens to read: no lock, nothing created
+%       or written (a transaction that changes a persistent fact raises a
+%       permission error); default `false`, which creates Directory and
+%       its store when missing.
 %
-%   Throws permission_error(open, journal, Dir) if a journal is open already.
+%   @error permission_error(open, journal, Open) if a journal is open
+%   already; permission_error(open, memory, Dir) if another process
+%   writes to it; existence_error(memory, Dir) for a reader of a
+%   directory without a memory; domain_error(intact_memory, Dir) if its
+%   store is damaged.
 
 journal_open(Dir0, Options) :-
     must_be(atom, Dir0),
     must_be(list, Options),
     option_sync(Options, Sync),
-    (   state_(Open, _, _, _)
+    option(read_only(ReadOnly), Options, false),
+    must_be(boolean, ReadOnly),
+    (   state_(Open, _, _)
     ->  permission_error(open, journal, Open)
     ;   true
     ),
     absolute_file_name(Dir0, Dir),
-    (   exists_directory(Dir) -> true ; make_directory_path(Dir) ),
-    lock_directory(Dir),
-    catch(open_locked(Dir, Sync), E, ( unlock_directory(Dir), throw(E) )).
-
-open_locked(Dir, Sync) :-
-    directory_file_path(Dir, 'snapshot.bin', Snapshot),
-    directory_file_path(Dir, 'journal.pl', Journal),
-    load_snapshot(Dir, Covers),
-    replay_journal(Journal, Covers, Id, Count),
-    file_bytes(Journal, JBytes),
-    file_bytes(Snapshot, SBytes),
-    open(Journal, append, Out, [encoding(utf8)]),
-    assertz(state_(Dir, Out, Sync, Id)),
-    retractall(size_(_, _, _)),
-    assertz(size_(Count, JBytes, SBytes)),
-    (   Id == new
-    ->  new_journal_id(NewId),
-        retract(state_(Dir, Out, Sync, _)),
-        assertz(state_(Dir, Out, Sync, NewId)),
-        write_line(Out, journal(NewId)),
-        sync_stream(Out, Sync)
-    ;   true
+    (   ReadOnly == true
+    ->  open_store(Dir, Sync, read),
+        load_store(Dir)
+    ;   legacy_memory(Dir)
+    ->  convert_legacy(Dir, Sync)
+    ;   open_store(Dir, Sync, write),
+        load_store(Dir)
     ).
+
+open_store(Dir, Sync, Mode) :-
+    (   Mode == write -> Writer = true ; Writer = false ),
+    store_call(Dir, open_store(Dir, @(Writer), Sync), [N, C, S]),
+    assertz(state_(Dir, Sync, Mode)),
+    retractall(size_(_, _, _)),
+    assertz(size_(N, C, S)).
+
+% The earlier format, loaded as it was and written as the store's snapshot
+% (which replaces whatever a conversion cut short had written), then its
+% files retired.
+convert_legacy(Dir, Sync) :-
+    catch(transaction(legacy_load(Dir, loaded_fact)), E, ( changed, throw(E) )),
+    open_store(Dir, Sync, write),
+    catch(compact_store(Dir), E, ( journal_close_store, throw(E) )),
+    legacy_retire(Dir).
+
+% loaded_fact(+Term): a fact(M:H) or gone(M:H) of a snapshot
+loaded_fact(fact(M:H)) :- !,
+    persistent_check(M:H),
+    assertz(M:H).
+loaded_fact(retracted(M:H)) :- !,            % the earlier format's journal
+    persistent_check(M:H),
+    (   retract(M:H) -> note_retracted(M:H) ; true ).
+loaded_fact(gone(M:H)) :- !,                 % loaded at open, retracted since
+    persistent_check(M:H),
+    (   retract(M:H) -> true ; true ),
+    term_hash(M:H, Hash),
+    (   base_(Hash, F), F =@= M:H -> retract(base_(Hash, F)) ; true ),
+    assertz(gone_(M:H)).
+loaded_fact(T) :-
+    domain_error(snapshot_term, T).
+
+loaded_op(Op) :-
+    changed,
+    apply_op_(Op).
+
+apply_op_(+(M:H)) :- !, persistent_check(M:H), assertz(M:H).
+apply_op_(-(M:H)) :- !, persistent_check(M:H), ( retract(M:H) -> note_retracted(M:H) ; true ).
+apply_op_(Op) :- domain_error(journal_operation, Op).
+
+% All or nothing: a store refused part-way leaves no fact of it loaded,
+% and is closed.
+load_store(Dir) :-
+    catch(transaction(forall(store_records(Dir, R), load_record(Dir, R))),
+          E, ( journal_close_store, changed, throw(E) )).
+
+store_records(Dir, R) :-
+    catch(py_iter('pyengine.store':records(Dir), R, [py_string_as(string)]), E,
+          store_error(Dir, E)).
+
+load_record(Dir, -("facts", Text)) :- !,
+    setup_call_cleanup(open_string(Text, In),
+                       load_facts(In, Dir),
+                       close(In)).
+load_record(Dir, -("tx", Seq, Text)) :- !,
+    catch(( term_string(Ops, Text), must_be(list, Ops), maplist(loaded_op, Ops) ),
+          E, record_error(Dir, transaction(Seq), E)).
+load_record(Dir, -("error", Class, Msg)) :- !,
+    store_formal(Class, Dir, Formal),
+    throw(error(Formal, context(_, Msg))).
+load_record(Dir, R) :-
+    record_error(Dir, record, error(domain_error(store_record, R), _)).
+
+load_facts(In, Dir) :-
+    catch(read_term(In, T, []), E, record_error(Dir, snapshot, E)),
+    (   T == end_of_file
+    ->  true
+    ;   catch(loaded_fact(T), E, record_error(Dir, snapshot, E)),
+        load_facts(In, Dir)
+    ).
+
+% a record that passed its checksum but cannot be loaded: written by
+% another program, or by a version with other persistent predicates
+record_error(Dir, Where, error(Formal, _)) :-
+    !,
+    error_line(error(Formal, _), Line),
+    format(string(Msg), "~w/memory.db: ~w: ~w; the memory cannot be opened by this version",
+           [Dir, Where, Line]),
+    throw(error(domain_error(intact_memory, Dir), context(_, Msg))).
+record_error(_, _, E) :-
+    throw(E).
+
+error_line(E, Line) :-
+    (   catch('$messages':translate_message(E, Lines, []), _, fail)
+    ->  with_output_to(string(S), print_message_lines(current_output, '', Lines))
+    ;   format(string(S), "~q", [E])
+    ),
+    split_string(S, "\n", " ", Parts),
+    atomic_list_concat(Parts, ' ', Line).
 
 option_sync(Options, Sync) :-
     (   memberchk(sync(Sync), Options)
@@ -147,44 +225,69 @@ option_sync(Options, Sync) :-
     ;   Sync = fsync
     ).
 
-new_journal_id(Id) :-
-    get_time(T),
-    random_between(0, 1 000 000 000, R),
-    format(atom(Id), '~0f-~d', [T*1000, R]).
+%   The store is pyengine.store (Python's sqlite3), reached through janus.
+%   In a plain swipl the Python package is found beside the Prolog files
+%   (a source tree) or above them (an installed package).
+
+store_call(Dir, Call, Result) :-
+    ensure_store_module,
+    catch(py_call('pyengine.store':Call, Result), E, store_error(Dir, E)).
+
+:- dynamic store_module_found_/0.
+
+ensure_store_module :-
+    store_module_found_, !.
+ensure_store_module :-
+    (   catch(py_call(importlib:import_module('pyengine.store'), _), _, fail)
+    ->  true
+    ;   module_property(journal, file(File)),
+        file_directory_name(File, PrologDir),          % .../prolog or .../pyengine/prolog
+        file_directory_name(PrologDir, Up),
+        file_directory_name(Up, UpUp),
+        (   member(Root, [Up, UpUp]),
+            directory_file_path(Root, 'pyengine/store.py', Py),
+            exists_file(Py)
+        ->  py_add_lib_dir(Root)
+        ;   true
+        ),
+        py_call(importlib:import_module('pyengine.store'), _)
+    ),
+    assertz(store_module_found_).
+
+%   A Python error of the store, as an ISO error with its one-line message.
+store_error(Dir, error(python_error(Class, Value), _)) :-
+    !,
+    py_call(str(Value), Msg0),
+    atom_string(Msg0, Msg),
+    store_formal(Class, Dir, Formal),
+    throw(error(Formal, context(_, Msg))).
+store_error(_, E) :-
+    throw(E).
+
+store_formal(Class, Dir, Formal) :-
+    string(Class), !,
+    atom_string(A, Class),
+    store_formal(A, Dir, Formal).
+store_formal('StoreInUse', Dir, permission_error(open, memory, Dir)) :- !.
+store_formal('NoStore', Dir, existence_error(memory, Dir)) :- !.
+store_formal('StoreDamaged', Dir, domain_error(intact_memory, Dir)) :- !.
+store_formal(_, Dir, resource_error(memory_store(Dir))).
 
 %!  journal_close is det.
 %
-%   Close the open journal, if any.  The facts stay in memory.
+%   Close the open journal, if any (compacting it first when it holds
+%   more than 1 MB of transactions).  The facts stay in memory.
 
 journal_close :-
-    (   journal_bytes(J, _, Written), J > 1 000 000, Written > 0   % a reader never writes
+    (   state_(_, _, write), size_(_, TxChars, _), TxChars > 1 000 000
     ->  catch(journal_compact, E, print_message(warning, E))   % the next open is faster
     ;   true
     ),
-    (   retract(state_(Dir, Out, Sync, _))
-    ->  sync_stream(Out, Sync),
-        close(Out),
-        unlock_directory(Dir)
-    ;   true
-    ).
+    journal_close_store.
 
-%   One process at a time may hold a journal: an exclusive flock(2) on the
-%   file `lock` in the directory, which the kernel releases when the
-%   process ends, however it ends.  Taken through Python's fcntl (janus is
-%   a dependency; SWI-Prolog has no flock).
-
-lock_directory(Dir) :-
-    directory_file_path(Dir, lock, File),
-    py_call(os:open(File, 66, 0o644), Fd),                  % O_RDWR | O_CREAT
-    catch(py_call(fcntl:flock(Fd, 6)), _,                     % LOCK_EX | LOCK_NB
-          ( py_call(os:close(Fd)),
-            throw(error(permission_error(open, memory, Dir),
-                        context(_, "it is in use by another process"))) )),
-    assertz(lock_(Dir, Fd)).
-
-unlock_directory(Dir) :-
-    (   retract(lock_(Dir, Fd))
-    ->  catch(py_call(os:close(Fd)), _, true)
+journal_close_store :-
+    (   retract(state_(Dir, _, _))
+    ->  store_call(Dir, close_store(Dir), _)
     ;   true
     ).
 
@@ -193,7 +296,14 @@ unlock_directory(Dir) :-
 %   True when a journal is open on Directory.
 
 journal_directory(Dir) :-
-    state_(Dir, _, _, _).
+    state_(Dir, _, _).
+
+%!  journal_read_only is semidet.
+%
+%   True when the open journal was opened to read only.
+
+journal_read_only :-
+    state_(_, _, read).
 
 %!  journal_reset is det.
 %
@@ -353,10 +463,14 @@ persistent_check(M:T) :-
     ;   permission_error(modify, non_persistent_predicate, M:Name/Arity)
     ).
 
+% An operation is recorded for the store; with no store open (a knowledge
+% base in memory only) there is nothing to write it to.
 record(Op) :-
     (   suspended_
     ->  true
-    ;   assertz(pending_(Op))
+    ;   state_(_, _, _)
+    ->  assertz(pending_(Op))
+    ;   true
     ).
 
 %!  journal_transaction(:Goal) is semidet.
@@ -382,17 +496,25 @@ journal_transaction(Goal) :-
 b_setval_depth(D) :-
     nb_setval(journal_depth, D).
 
+% The transaction's operations, written to the store inside the Prolog
+% transaction: when the write fails, it raises and the transaction is undone.
 commit_pending :-
     findall(Op, retract(pending_(Op)), Ops),
-    (   Ops \== []
-    ->  (   state_(_, Out, Sync, _)
-        ->  write_line(Out, tx(Ops)),
-            sync_stream(Out, Sync),
-            retract(size_(N0, J, S)),
-            N is N0 + 1,
-            assertz(size_(N, J, S))
+    (   Ops == []
+    ->  true
+    ;   state_(Dir, _, Mode)
+    ->  (   Mode == read
+        ->  throw(error(permission_error(modify, memory, Dir),
+                        context(_, "the memory was opened to read only")))
         ;   true
-        )
+        ),
+        format(string(Text), "~k", [Ops]),
+        store_call(Dir, append(Dir, Text), _),
+        retract(size_(N0, C0, S)),
+        N is N0 + 1,
+        string_length(Text, L),
+        C is C0 + L,
+        assertz(size_(N, C, S))
     ;   true
     ).
 
@@ -410,80 +532,69 @@ journal_suspended(Goal) :-
                            retractall(suspended_))
     ).
 
-write_line(Out, Term) :-
-    with_output_to(string(S),
-                   write_term(Term, [ quoted(true), fullstop(true), nl(true) ])),
-    write(Out, S).
-
-sync_stream(Out, Sync) :-
-    (   Sync == none
-    ->  true
-    ;   flush_output(Out),
-        (   Sync == fsync
-        ->  fsync(Out)
-        ;   true
-        )
-    ).
-
-% SWI-Prolog has no fsync/1.  Janus is a dependency of this project and
-% shares the interpreter of the Python process that hosts Prolog, so
-% os.fsync/1 does the job at a cost of a few microseconds.
-fsync(Out) :-
-    stream_property(Out, file_no(Fd)),
-    catch(py_call(os:fsync(Fd)), E,
-          ( print_message(warning, E), fail )),
-    !.
-fsync(_).
-
 %!  journal_compact is det.
 %
-%   Write all persistent facts to a new snapshot and start an empty
-%   journal.  The snapshot is written to a temporary file, synced and
-%   renamed; it records which journal it covers, so a crash between the
-%   rename and the new journal never applies a transaction twice.
+%   Write all persistent facts as the store's snapshot, which replaces the
+%   transactions it covers: one transaction of the store, so that a kill
+%   at any point leaves the memory as it was or compacted.  What was loaded
+%   at open without the journal is not written (loaded_at_open/1), so
+%   compacting again changes nothing but the store's size.
+%
+%   @error existence_error(journal, open) when no journal is open;
+%   permission_error(modify, memory, Dir) when it was opened to read only.
 
 journal_compact :-
-    (   state_(Dir, Out, Sync, Id)
+    (   state_(Dir, _, Mode)
     ->  true
     ;   existence_error(journal, open)
     ),
-    directory_file_path(Dir, 'snapshot.bin', Snapshot),
-    directory_file_path(Dir, 'journal.pl', Journal),
-    size_(Count, _, _),
-    atom_concat(Snapshot, '.tmp', Tmp),
-    setup_call_cleanup(
-        open(Tmp, write, S, [type(binary)]),
-        ( fast_write(S, covers(Id, Count)),
-          forall(gone_(F), fast_write(S, gone(F))),
-          forall(( persistent_(M, Name/Arity),
-                   functor(H, Name, Arity),
-                   M:H,
-                   \+ loaded_at_open(M:H) ),
-                 fast_write(S, fact(M:H))),
-          fast_write(S, end),
-          sync_stream(S, fsync)
-        ),
-        close(S)),
-    rename_file(Tmp, Snapshot),
-    directory_file_path(Dir, 'snapshot.pl', Old),
-    (   exists_file(Old) -> delete_file(Old) ; true ),
-    close(Out),
-    new_journal_id(NewId),
-    atom_concat(Journal, '.tmp', JTmp),
-    setup_call_cleanup(open(JTmp, write, J, [encoding(utf8)]),
-                       ( write_line(J, journal(NewId)), sync_stream(J, fsync) ),
-                       close(J)),
-    rename_file(JTmp, Journal),
-    open(Journal, append, Out2, [encoding(utf8)]),
-    retract(state_(Dir, Out, Sync, Id)),
-    assertz(state_(Dir, Out2, Sync, NewId)),
-    file_bytes(Journal, JBytes),
-    file_bytes(Snapshot, SBytes),
-    retractall(size_(_, _, _)),
-    assertz(size_(0, JBytes, SBytes)).
+    (   Mode == read
+    ->  throw(error(permission_error(modify, memory, Dir),
+                    context(_, "the memory was opened to read only")))
+    ;   true
+    ),
+    compact_store(Dir).
 
-file_bytes(File, Bytes) :-
-    (   exists_file(File) -> size_file(File, Bytes) ; Bytes = 0 ).
+compact_store(Dir) :-
+    catch(( write_parts(Dir), store_call(Dir, compact(Dir), _) ),
+          E, ( catch(store_call(Dir, compact_abort(Dir), _), _, true), throw(E) )),
+    store_call(Dir, sizes(Dir), [N, C, S]),
+    retractall(size_(_, _, _)),
+    assertz(size_(N, C, S)).
+
+% The snapshot's text, in parts of about 1 MB, handed to the store.
+write_parts(Dir) :-
+    new_part(P0),
+    findall(gone(F), gone_(F), Gone),
+    foldl(add_term(Dir), Gone, P0, P1),
+    findall(M:Name/Arity, persistent_(M, Name/Arity), PIs),
+    foldl(add_facts(Dir), PIs, P1, P),
+    flush_part(Dir, P).
+
+add_facts(Dir, M:Name/Arity, P0, P) :-
+    functor(H, Name, Arity),
+    findall(fact(M:H), ( M:H, \+ loaded_at_open(M:H) ), Ts),
+    foldl(add_term(Dir), Ts, P0, P).
+
+new_part(part(Lines, Lines, 0)).
+
+add_term(Dir, T, part(Start, Tail0, N0), P) :-
+    format(string(S), "~k.~n", [T]),
+    string_length(S, L),
+    Tail0 = [S|Tail],
+    N is N0 + L,
+    (   N > 1 000 000
+    ->  flush_part(Dir, part(Start, Tail, N)),
+        new_part(P)
+    ;   P = part(Start, Tail, N)
+    ).
+
+flush_part(Dir, part(Start, [], N)) :-
+    (   N =:= 0
+    ->  true
+    ;   atomic_list_concat(Start, Text),
+        store_call(Dir, compact_part(Dir, Text), _)
+    ).
 
 % What was loaded at open without the journal (journal_suspended/1: the
 % ontology, the default policies) is made again at every open, so it is
@@ -492,160 +603,14 @@ loaded_at_open(M:H) :-
     term_hash(M:H, Hash),
     base_(Hash, F), F =@= M:H, !.
 
-% A journal is compacted when it holds more than half the snapshot (and
-% at least 4 MB), and when it is closed holding more than 1 MB: the memory
-% on disk stays within about one and a half times what it holds, opening
-% reads little text, and compacting costs a few times what journaling does.
+% The store is compacted when its transactions hold more than half the
+% snapshot's text (and at least 4 MB), and when it is closed holding more
+% than 1 MB of them: opening reads little besides the snapshot, and
+% compacting costs a few times what writing the transactions did.
 maybe_compact :-
-    (   journal_bytes(J, S, _),
-        J > max(4 000 000, S / 2)
+    (   state_(_, _, write),
+        size_(_, C, S),
+        C > max(4 000 000, S / 2)
     ->  journal_compact
     ;   true
     ).
-
-% journal_bytes(-Journal, -Snapshot, -Written): the bytes of the journal
-% and the snapshot, and those this process wrote to the journal.
-journal_bytes(J, S, Written) :-
-    state_(_, Out, _, _),
-    size_(_, J0, S),
-    stream_property(Out, position(Pos)),
-    stream_position_data(byte_count, Pos, Written),
-    J is J0 + Written.
-
-%   Loading
-
-load_snapshot(Dir, Covers) :-
-    directory_file_path(Dir, 'snapshot.bin', Bin),
-    directory_file_path(Dir, 'snapshot.pl', Text),
-    (   exists_file(Bin)
-    ->  setup_call_cleanup(open(Bin, read, In, [type(binary)]),
-                           load_snapshot_terms(In, Bin, fast_read, none, Covers),
-                           close(In))
-    ;   exists_file(Text)
-    ->  setup_call_cleanup(open(Text, read, In, [encoding(utf8)]),
-                           load_snapshot_terms(In, Text, read, none, Covers),
-                           close(In))
-    ;   Covers = none
-    ).
-
-snapshot_term(fast_read, In, T) :-
-    catch(fast_read(In, T), error(syntax_error(_), _), T = end_of_file).
-snapshot_term(read, In, T) :-
-    read_term(In, T, []).
-
-load_snapshot_terms(In, File, How, C0, C) :-
-    snapshot_term(How, In, T),
-    (   T == end
-    ->  C = C0
-    ;   T == end_of_file
-    ->  (   How == read
-        ->  C = C0
-        ;   throw(error(domain_error(complete_snapshot, File),
-                        context(_, "the snapshot is cut short or damaged: restore the memory from a copy")))
-        )
-    ;   T = covers(Id, N)
-    ->  load_snapshot_terms(In, File, How, covers(Id, N), C)
-    ;   T = fact(M:H)
-    ->  persistent_check(M:H),
-        assertz(M:H),
-        load_snapshot_terms(In, File, How, C0, C)
-    ;   T = gone(M:H)                   % loaded at open, retracted since
-    ->  persistent_check(M:H),
-        (   retract(M:H) -> true ; true ),
-        term_hash(M:H, Hash),
-        (   base_(Hash, F), F =@= M:H -> retract(base_(Hash, F)) ; true ),
-        assertz(gone_(M:H)),
-        load_snapshot_terms(In, File, How, C0, C)
-    ;   domain_error(snapshot_term, T)
-    ).
-
-%   replay_journal(+File, +Covers, -Id)
-%   Id is `new` when there is no journal (or only a torn header).
-
-replay_journal(File, Covers, Id, Count) :-
-    (   exists_file(File)
-    ->  setup_call_cleanup(open(File, read, In, [encoding(utf8)]),
-                           replay(In, File, Covers, new, Id, 0, Count, Tear),
-                           close(In)),
-        (   Tear == none
-        ->  true
-        ;   cut_tail(File, Tear)
-        )
-    ;   Id = new, Count = 0
-    ).
-
-replay(In, File, Covers, Id0, Id, N, Count, Tear) :-
-    stream_property(In, position(Pos)),
-    catch(read_term(In, T, []), E, true),
-    (   nonvar(E)
-    ->  torn_or_corrupt(In, File, Pos, E, Tear),
-        Id = Id0, Count = N
-    ;   T == end_of_file
-    ->  Id = Id0, Count = N, Tear = none
-    ;   T = journal(Id1)
-    ->  replay(In, File, Covers, Id1, Id, N, Count, Tear)
-    ;   T = tx(Ops)
-    ->  N1 is N + 1,
-        (   Covers = covers(Id0, Covered), N1 =< Covered
-        ->  true                        % already in the snapshot
-        ;   maplist(apply_op, Ops)
-        ),
-        replay(In, File, Covers, Id0, Id, N1, Count, Tear)
-    ;   stream_position_data(line_count, Pos, Line),
-        throw(error(domain_error(journal_term, T),
-                    file(File, Line, -1, _)))
-    ).
-
-apply_op(Op) :-
-    changed,
-    apply_op_(Op).
-
-apply_op_(+(M:H)) :- !, persistent_check(M:H), assertz(M:H).
-apply_op_(-(M:H)) :- !, persistent_check(M:H), ( retract(M:H) -> note_retracted(M:H) ; true ).
-apply_op_(assert(M:H)) :- !, persistent_check(M:H), assertz(M:H).      % before 2026-12
-apply_op_(retract(M:H)) :- !, persistent_check(M:H), ( retract(M:H) -> note_retracted(M:H) ; true ).
-apply_op_(Op) :- domain_error(journal_operation, Op).
-
-%   A syntax error is a torn tail when no line ends after it: every line of
-%   the journal is one complete term, so a write cut short is always the
-%   last, unterminated line.  Otherwise the journal is corrupt.  Tear is the
-%   byte offset to cut at: after the layout that ends the last good line.
-
-torn_or_corrupt(In, File, Pos, E, Tear) :-
-    set_stream_position(In, Pos),
-    read_string(In, _, Rest),
-    layout_prefix(Rest, Layout),
-    sub_string(Rest, Layout, _, 0, Term),
-    (   ( Term == "" ; sub_string(Term, _, _, _, "\n") )
-    ->  throw(E)
-    ;   stream_position_data(byte_count, Pos, Start),
-        Tear is Start + Layout,
-        stream_position_data(line_count, Pos, Line0),
-        sub_string(Rest, 0, Layout, _, LayoutText),
-        split_string(LayoutText, "\n", "", Parts),
-        length(Parts, NL),
-        Line is Line0 + NL - 1,
-        print_message(warning, journal_torn_tail(File, Line))
-    ).
-
-layout_prefix(S, N) :-
-    string_codes(S, Cs),
-    layout_count(Cs, 0, N).
-
-layout_count([C|Cs], N0, N) :-
-    code_type(C, space),
-    !,
-    N1 is N0 + 1,
-    layout_count(Cs, N1, N).
-layout_count(_, N, N).
-
-cut_tail(File, Offset) :-
-    setup_call_cleanup(open(File, update, S, [type(binary)]),
-                       ( seek(S, Offset, bof, _), set_end_of_stream(S) ),
-                       close(S)).
-
-:- multifile prolog:message//1.
-
-prolog:message(journal_torn_tail(File, Line)) -->
-    [ '~w:~w: the last transaction was cut short by a crash; \c
-       it is dropped and the journal opens without it'-[File, Line] ].

@@ -2,6 +2,7 @@
 :- use_module(library(readutil)).
 :- use_module(library(filesex)).
 :- use_module(journal).
+:- use_module(library(janus), [py_call/2]).
 
 :- dynamic jt_fact/2, jt_other/1.
 :- journal_persistent([user:jt_fact/2, user:jt_other/1]).
@@ -15,7 +16,7 @@ new_dir(Dir) :-
     assertz(made_dir(Dir)).
 
 remove_dirs :-
-    journal_reset,
+    catch(journal_reset, _, true),
     forall(retract(made_dir(D)),
            catch(delete_directory_and_contents(D), _, true)).
 
@@ -69,39 +70,45 @@ test(transaction_undone_on_failure, [setup(journal_reset), Fs == []]) :-
     reopen(D),
     facts(Fs).
 
-test(torn_tail_opens_without_it, [setup(journal_reset), Fs == [a-1, b-2, c-3]]) :-
+% sql(+Dir, +Statement): change the store behind the journal's back, as
+% damage would
+sql(Dir, Statement) :-
+    directory_file_path(Dir, 'memory.db', Db),
+    py_call(sqlite3:connect(Db), C),
+    py_call(C:execute(Statement), _),
+    py_call(C:commit(), _),
+    py_call(C:close(), _).
+
+% A record whose text changed is refused (its checksum), never loaded.
+test(damaged_transaction_refused, [setup(journal_reset), error(domain_error(intact_memory, _))]) :-
     new_dir(D),
     journal_open(D, []),
     journal_assert(user:jt_fact(a, 1)),
     journal_assert(user:jt_fact(b, 2)),
     journal_close,
-    journal_file(D, F),
-    append_text(F, "tx([assert(user:jt_fact(z,"),
-    reopen(D),
-    facts(Fs0), Fs0 == [a-1, b-2],
-    % the tear is cut off, so what is written next is read back
-    journal_assert(user:jt_fact(c, 3)),
-    reopen(D),
-    facts(Fs).
-
-test(torn_without_full_stop, [setup(journal_reset), Fs == [a-1]]) :-
-    new_dir(D),
-    journal_open(D, []),
-    journal_assert(user:jt_fact(a, 1)),
-    journal_close,
-    journal_file(D, F),
-    append_text(F, "tx([assert(user:jt_fact(z,9))])"),
-    reopen(D),
-    facts(Fs).
-
-test(corrupt_middle_refuses, [setup(journal_reset), error(syntax_error(_))]) :-
-    new_dir(D),
-    journal_open(D, []),
-    journal_assert(user:jt_fact(a, 1)),
-    journal_close,
-    journal_file(D, F),
-    append_text(F, "tx([assert(user:jt_fact(z,\ntx([assert(user:jt_fact(b,2))]).\n"),
+    sql(D, "UPDATE tx SET ops = replace(ops, 'b', 'c') WHERE seq = 2"),
     reopen(D).
+
+% A transaction lost from the middle is refused: the head names more.
+test(missing_transaction_refused, [setup(journal_reset), error(domain_error(intact_memory, _))]) :-
+    new_dir(D),
+    journal_open(D, []),
+    forall(between(1, 3, I), journal_assert(user:jt_fact(I, I))),
+    journal_close,
+    sql(D, "DELETE FROM tx WHERE seq = 2"),
+    reopen(D).
+
+% A refused memory leaves no fact of it loaded.
+test(refused_loads_nothing, [setup(journal_reset), Fs == []]) :-
+    new_dir(D),
+    journal_open(D, []),
+    forall(between(1, 3, I), journal_assert(user:jt_fact(I, I))),
+    journal_close,
+    sql(D, "DELETE FROM tx WHERE seq = 3"),
+    journal_reset,
+    catch(journal_open(D, []), error(domain_error(intact_memory, _), _), true),
+    \+ journal_directory(_),
+    facts(Fs).
 
 test(compact_keeps_facts, [setup(journal_reset), Fs == [a-1, c-3]]) :-
     new_dir(D),
@@ -126,16 +133,9 @@ reopen_with_base(Dir) :-
     load_base,
     journal_open(Dir, [sync(flush)]).
 
-% the number of terms in the snapshot
-snapshot_lines(Dir, N) :-
-    directory_file_path(Dir, 'snapshot.bin', F),
-    setup_call_cleanup(open(F, read, In, [type(binary)]),
-                       count_terms(In, 0, N),
-                       close(In)).
-
-count_terms(In, N0, N) :-
-    fast_read(In, T),
-    (   T == end -> N = N0 ; N1 is N0 + 1, count_terms(In, N1, N) ).
+% the characters of the snapshot
+snapshot_size(Dir, N) :-
+    py_call('pyengine.store':sizes(Dir), [_, _, N]).
 
 test(compaction_writes_nothing_loaded_at_open,
      [setup(journal_reset), Fs == [base-1, base-2, a-1]]) :-
@@ -143,9 +143,9 @@ test(compaction_writes_nothing_loaded_at_open,
     load_base,
     journal_open(D, []),
     journal_assert(user:jt_fact(a, 1)),
-    journal_compact, snapshot_lines(D, N1),
-    reopen_with_base(D), journal_compact, snapshot_lines(D, N2),
-    reopen_with_base(D), journal_compact, snapshot_lines(D, N3),
+    journal_compact, snapshot_size(D, N1),
+    reopen_with_base(D), journal_compact, snapshot_size(D, N2),
+    reopen_with_base(D), journal_compact, snapshot_size(D, N3),
     N1 == N2, N2 == N3,
     reopen_with_base(D),
     facts(Fs).
@@ -163,36 +163,65 @@ test(retracted_base_fact_stays_retracted, [setup(journal_reset), Fs == [base-2]]
     reopen_with_base(D),
     facts(Fs).
 
-% A snapshot cut short is refused, never opened as part of the memory.
-test(truncated_snapshot_refused, [setup(journal_reset), error(domain_error(complete_snapshot, _))]) :-
+% A damaged snapshot part is refused.
+test(damaged_snapshot_refused, [setup(journal_reset), error(domain_error(intact_memory, _))]) :-
     new_dir(D),
     journal_open(D, []),
     forall(between(1, 50, I), journal_assert(user:jt_fact(I, I))),
     journal_compact,
     journal_close,
-    directory_file_path(D, 'snapshot.bin', F),
-    size_file(F, Size),
-    Half is Size // 2,
-    setup_call_cleanup(open(F, update, S, [type(binary)]),
-                       ( seek(S, Half, bof, _), set_end_of_stream(S) ),
-                       close(S)),
+    sql(D, "UPDATE snapshot SET facts = replace(facts, '17', '18')"),
     reopen(D).
 
-% A crash after the snapshot was renamed into place but before the new
-% journal replaced the old one: the old journal is replayed on top of a
-% snapshot that holds it already.  Nothing may be applied twice.
-test(compact_crash_applies_nothing_twice, [setup(journal_reset), Fs == [a-1, b-2]]) :-
+% A reader writes nothing: a change is refused and the store is as it was.
+test(reader_writes_nothing, [setup(journal_reset), Fs == [a-1]]) :-
     new_dir(D),
     journal_open(D, []),
     journal_assert(user:jt_fact(a, 1)),
-    journal_assert(user:jt_fact(b, 2)),
-    journal_file(D, F),
-    read_file_to_string(F, Old, []),
-    journal_compact,
-    journal_close,
-    setup_call_cleanup(open(F, write, S), write(S, Old), close(S)),
+    journal_reset,
+    journal_open(D, [read_only(true)]),
+    assertion(journal_read_only),
+    catch(journal_assert(user:jt_fact(b, 2)), error(permission_error(modify, memory, _), _), true),
+    catch(journal_compact, error(permission_error(modify, memory, _), _), true),
     reopen(D),
     facts(Fs).
+
+% A reader of a directory without a memory creates nothing in it.
+test(reader_of_no_memory, [setup(journal_reset)]) :-
+    new_dir(D),
+    catch(journal_open(D, [read_only(true)]), error(existence_error(memory, _), _), true),
+    directory_files(D, Files),
+    assertion(subtract(Files, ['.', '..'], [])).
+
+% A memory of the earlier format (snapshot.pl and journal.pl) is converted
+% at its first writer's open: its torn last line dropped, its files
+% retired, its facts in the store.
+test(earlier_format_converted, [setup(journal_reset), Fs == [a-1, c-3]]) :-
+    new_dir(D),
+    directory_file_path(D, 'snapshot.pl', S),
+    directory_file_path(D, 'journal.pl', J),
+    write_text(S, "covers('x-1', 1).\nfact(user:jt_fact(a, 1)).\nfact(user:jt_fact(b, 2)).\nend.\n"),
+    write_text(J, "journal('x-1').\ntx([+(user:jt_fact(b, 2))]).\njournal('y-2').\n\c
+                   tx([-(user:jt_fact(b, 2)), +(user:jt_fact(c, 3))]).\ntx([+(user:jt_fact(z,"),
+    journal_open(D, []),
+    facts(Fs0), assertion(Fs0 == [a-1, c-3]),
+    journal_close,
+    directory_file_path(D, 'journal.pl.converted', Retired),
+    assertion(exists_file(Retired)),
+    assertion(\+ exists_file(J)),
+    reopen(D),
+    facts(Fs).
+
+% Damage in the middle of the earlier format's journal is refused with
+% its line, and nothing is converted.
+test(earlier_format_damaged_refused, [setup(journal_reset), error(syntax_error(_))]) :-
+    new_dir(D),
+    directory_file_path(D, 'journal.pl', J),
+    write_text(J, "journal('x-1').\ntx([+(user:jt_fact(z,\ntx([+(user:jt_fact(b,2))]).\n"),
+    journal_open(D, []).
+
+write_text(File, Text) :-
+    setup_call_cleanup(open(File, write, Out), write(Out, Text), close(Out)).
 
 test(non_persistent_refused, [setup(journal_reset), error(permission_error(modify, non_persistent_predicate, _))]) :-
     journal_assert(user:not_declared(1)).

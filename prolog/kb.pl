@@ -38,7 +38,8 @@ knowledge base is open in a Prolog process at a time.
 %   wrote up to date (event_types_reindex/0).  Options:
 %
 %     - ontology(+Files): further ontology files, loaded in order;
-%     - sync(+How): see journal_open/2.
+%     - sync(+How), read_only(+Bool): see journal_open/2 (a reader brings
+%       the index up to date in memory only).
 %
 %   Whatever was open before is closed and forgotten first.
 
@@ -47,7 +48,10 @@ kb_open(Dir, Options) :-
     load_ontologies(Options),
     catch(journal_open(Dir, Options), E, ( frames_reset, throw(E) )),
     derived_reset,          % the journal changed facts behind their backs
-    event_types_reindex.    % the index of a memory an earlier version wrote
+    (   journal_read_only   % the index of a memory an earlier version wrote
+    ->  journal_suspended(event_types_reindex)
+    ;   event_types_reindex
+    ).
 
 %!  kb_open_memory(+Options) is det.
 %

@@ -111,6 +111,10 @@ class KnowledgeBase:
     sync : {"fsync", "flush", "none"}
         How each change is written: ``fsync`` survives a power cut,
         ``flush`` a killed process.
+    read_only : bool
+        Open ``path`` to read: no lock (any number of readers, beside the
+        one writer), nothing created or written; a change raises
+        :class:`EnginePermissionError`.
 
     Notes
     -----
@@ -121,7 +125,7 @@ class KnowledgeBase:
 
     def __init__(self, path: str | os.PathLike[str] | None = None, *,
                  ontology: Iterable[str | os.PathLike[str]] = (),
-                 sync: str = "fsync") -> None:
+                 sync: str = "fsync", read_only: bool = False) -> None:
         global _open_kb
         if _open_kb is not None:
             raise EnginePermissionError("a knowledge base is open in this process already; close it first",
@@ -130,7 +134,8 @@ class KnowledgeBase:
         for f in files:
             if not Path(f).is_file():
                 raise EngineError(f"{f}: no such ontology file", "existence_error", f)
-        options = [Compound("ontology", (files,)), Compound("sync", (sync,))]
+        options = [Compound("ontology", (files,)), Compound("sync", (sync,)),
+                   Compound("read_only", ("true" if read_only else "false",))]
         self.path = Path(path).resolve() if path is not None else None
         if self.path is None:
             query_once(_Q_OPEN_MEMORY, O0=to_prolog(options))

@@ -212,11 +212,16 @@ class Memory:
         Ontology files of your own (see :class:`pyengine.kb.KnowledgeBase`).
     sync : {"fsync", "flush", "none"}
         How each change is written (see :class:`pyengine.kb.KnowledgeBase`).
+    read_only : bool
+        Open ``path`` to read only, beside its one writer (see
+        :class:`pyengine.kb.KnowledgeBase`): queries, recall and rules; a
+        call that would change the memory raises.
     """
 
     def __init__(self, path: str | os.PathLike[str] | None = None, *,
-                 ontology: Sequence[str | os.PathLike[str]] = (), sync: str = "fsync") -> None:
-        self.kb = KnowledgeBase(path, ontology=ontology, sync=sync)
+                 ontology: Sequence[str | os.PathLike[str]] = (), sync: str = "fsync",
+                 read_only: bool = False) -> None:
+        self.kb = KnowledgeBase(path, ontology=ontology, sync=sync, read_only=read_only)
         self.unmatched_labels: list[dict[str, Any]] = []
         """Labels of the last replay that named a snapshot which made no event."""
 

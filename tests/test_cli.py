@@ -7,6 +7,8 @@ from pathlib import Path
 
 import pytest
 
+from pyengine.store import Store
+
 
 def run(*args: str) -> subprocess.CompletedProcess[str]:
     return subprocess.run([sys.executable, "-m", "pyengine", *args],
@@ -35,7 +37,7 @@ def test_frames_show_from_memory_and_ontology(tmp_path: Path) -> None:
     onto = tmp_path / "drinks.pl"
     onto.write_text("generic(drink, [object], [volume-[type(number)]]).\n"
                     "instance(beer, drink, [class=beer, volume=0.5]).\n")
-    (tmp_path / "m").mkdir()
+    Store(tmp_path / "m").close()                     # an empty memory
     proc = run("frames", "show", "beer", "--ontology", str(onto), "--memory", str(tmp_path / "m"))
     assert proc.returncode == 0, proc.stderr
     rows = {line.split()[0]: line.split() for line in proc.stdout.splitlines()[4:]}

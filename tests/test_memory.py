@@ -272,11 +272,15 @@ def test_places_are_the_rooms_of_a_loaded_map(tmp_path: Path) -> None:
         assert answer is not None and answer["N"] == seg.rooms.names[int(seg.rooms.labels[r, c])]
 
 
+@needs_scenarios
 def test_a_memory_has_one_writer_at_a_time(tmp_path: Path) -> None:
     with Memory(tmp_path / "m"):
-        proc = run("rules", "show", "x", "--memory", str(tmp_path / "m"))
+        proc = run("run", str(SCENARIOS / "friend_visits.pl"), "--memory", str(tmp_path / "m"))
+        reader = run("rules", "show", "x", "--memory", str(tmp_path / "m"))
     assert proc.returncode == 2 and "in use by another process" in proc.stderr
     assert len(proc.stderr.strip().splitlines()) == 1
+    # a reader reads beside the writer (here: no such type, and nothing else)
+    assert reader.returncode == 2 and "known types: none" in reader.stderr, reader.stderr
 
 
 def test_read_commands_do_not_create_a_memory(tmp_path: Path) -> None:

@@ -1,4 +1,4 @@
-"""A knowledge base on a directory survives its process, a kill -9 and a torn journal."""
+"""A knowledge base on a directory survives its process, a kill -9, and a failed call."""
 from __future__ import annotations
 
 import os
@@ -8,7 +8,11 @@ import sys
 import textwrap
 from pathlib import Path
 
+import pytest
+
+from pyengine.errors import EngineError
 from pyengine.kb import KnowledgeBase
+from pyengine.store import Store
 
 AWKWARD = ["it's", "a:-b", "X", "ünï"]
 
@@ -54,31 +58,18 @@ def test_survives_kill_9_after_the_call_returned(kb_dir: Path) -> None:
         assert [kb.get(f"t{i}", "hour") for i in range(20)] == list(range(20))
 
 
-def test_torn_journal_opens_with_everything_before_the_tear(kb_dir: Path) -> None:
-    with KnowledgeBase(kb_dir) as kb:
-        kb.new("time", name="kept", values={"hour": 1})
-        kb.new("time", name="torn", values={"hour": 2})
-    journal = kb_dir / "journal.pl"
-    data = journal.read_bytes()
-    last = data.rstrip(b"\n").rfind(b"\n") + 1
-    journal.write_bytes(data[: last + (len(data) - last) // 2])   # cut the last line in half
-    with KnowledgeBase(kb_dir) as kb:
-        assert kb.get("kept", "hour") == 1
-        assert not kb.exists("torn")
-        kb.new("time", name="after", values={"hour": 3})
-    with KnowledgeBase(kb_dir) as kb:
-        assert kb.get("after", "hour") == 3 and kb.get("kept", "hour") == 1
+def _transactions(directory: Path) -> int:
+    with Store(directory, writer=False) as store:
+        return sum(1 for r in store.records() if r[0] == "tx")
 
 
 def test_failed_call_writes_nothing(kb_dir: Path) -> None:
     with KnowledgeBase(kb_dir) as kb:
         kb.new("time", name="t", values={"hour": 1})
-        size = (kb_dir / "journal.pl").stat().st_size
-        try:
+        before = _transactions(kb_dir)
+        with pytest.raises(EngineError):       # a time is no action: the whole call is undone
             kb.new("event", values={"start_time": kb.nested("time", {"hour": 5}), "action": "t"})
-        except Exception:
-            pass
-        assert (kb_dir / "journal.pl").stat().st_size == size
+        assert _transactions(kb_dir) == before
     with KnowledgeBase(kb_dir) as kb:
         assert sorted(f for f, k in kb.frames().items() if k == "instance") == ["t"]
 

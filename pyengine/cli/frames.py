@@ -19,7 +19,8 @@ def _cmd_show(args: argparse.Namespace) -> int:
     from ..kb import KnowledgeBase
 
     existing_memory(args)
-    with KnowledgeBase(args.memory, ontology=args.ontology) as kb:
+    with KnowledgeBase(args.memory, ontology=args.ontology,
+                       read_only=args.memory is not None) as kb:
         try:
             view = kb.frame(args.name)
         except EngineError as err:

@@ -6,6 +6,8 @@
     episodic rules show TYPE [--memory DIR]
     episodic train EVENT TYPE --memory DIR [--answers FILE]
     episodic memory forget (--type T | --about OBJECT | --before TIME) --memory DIR
+    episodic memory check DIR [--json]
+    episodic memory recover DIR --out NEW
 """
 from __future__ import annotations
 
@@ -60,7 +62,8 @@ def _cmd_rules_show(args: argparse.Namespace) -> int:
     from ..memory import Memory
 
     existing_memory(args)
-    with Memory(args.memory, ontology=args.ontology) as memory:
+    with Memory(args.memory, ontology=args.ontology,
+                read_only=args.memory is not None) as memory:
         try:
             print(memory.rules(args.type))
         except EngineError as err:
@@ -115,6 +118,38 @@ def _cmd_memory_forget(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_memory_check(args: argparse.Namespace) -> int:
+    from ..store import check
+
+    report = check(args.directory)
+    if args.json:
+        print(json.dumps(report))
+    elif report["intact"]:
+        print(f"{args.directory}: intact: a snapshot of {report['snapshot_parts']} parts and "
+              f"{report['transactions']} transactions after it")
+    else:
+        for problem in report["problems"]:
+            print(problem)
+        print(f"{args.directory}: damaged; `episodic memory recover {args.directory} --out NEW` "
+              "salvages what is intact into a new memory")
+    return 0 if report["intact"] else 1
+
+
+def _cmd_memory_recover(args: argparse.Namespace) -> int:
+    from ..store import StoreError, recover
+
+    try:
+        report = recover(args.directory, args.out)
+    except StoreError as err:
+        raise UsageError(f"episodic: {err}") from None
+    lost = report["snapshot_parts_lost"]
+    print(f"{args.out}: {report['snapshot_parts_kept']} snapshot parts and "
+          f"{report['transactions_kept']} transactions recovered from {args.directory}"
+          + (f"; snapshot parts lost: {', '.join(map(str, lost))}" if lost else "")
+          + (f"; stopped where {report['stopped_at']}" if report["stopped_at"] else ""))
+    return 0
+
+
 def register(sub: SubParsers) -> None:
     """Add ``run``, ``rules``, ``train`` and ``memory`` to the ``episodic`` parser."""
 
@@ -154,3 +189,16 @@ def register(sub: SubParsers) -> None:
                            "the types keep what they learned")
     add_memory_options(forget)
     forget.set_defaults(func=_cmd_memory_forget)
+
+    check = msub.add_parser("check", help="check a stored memory for damage, changing nothing "
+                                          "(exit 1 when damaged)")
+    check.add_argument("directory", type=Path, metavar="DIR", help="the memory's directory")
+    check.add_argument("--json", action="store_true", help="the report as one JSON object")
+    check.set_defaults(func=_cmd_memory_check)
+
+    recover = msub.add_parser("recover", help="salvage every intact record of a damaged memory "
+                                              "into a new one")
+    recover.add_argument("directory", type=Path, metavar="DIR", help="the damaged memory")
+    recover.add_argument("--out", type=Path, required=True, metavar="NEW",
+                         help="a new directory for what is intact")
+    recover.set_defaults(func=_cmd_memory_recover)
