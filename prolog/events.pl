@@ -13,6 +13,7 @@
 :- use_module(library(ordsets)).
 :- use_module(library(pairs)).
 :- use_module(journal).
+:- use_module(scenario, [observed_atom/1]).
 :- use_module(frames).
 :- use_module(ontology).
 :- use_module(world).
@@ -112,9 +113,11 @@ memory_observe(Iso, Secs, Region0, Atoms, Result) :-
     journal_transaction(observe(Iso, Secs, Region, Atoms, Result)).
 
 check_observed(A) :-
-    must_be(ground, A),
-    (   A = not(P) -> must_be(callable, P) ; must_be(callable, A) ),
-    (   atom(A) ; compound(A) ), !.
+    (   observed_atom(A)
+    ->  true
+    ;   must_be(ground, A),
+        type_error(observed_atom, A)
+    ).
 
 observe(Iso, Secs, Region, Atoms, Result) :-
     % a snapshot earlier than the intermediate actions held (a new replay

@@ -9,6 +9,9 @@
             journal_transaction/1,      % :Goal
             journal_suspended/1,        % :Goal
             journal_compact/0,
+            journal_run_begin/0,
+            journal_run_end/0,
+            journal_run_rollback/1,     % -Undone
             journal_reset/0,
             journal_generation/1,       % -Generation
             journal_watch/2,            % +Watch, +Sources
@@ -61,7 +64,8 @@ by its first writer.
     state_/3,                       % Directory, Sync, Mode (write or read)
     size_/3,                        % Transactions, TransactionChars, SnapshotChars
     base_/2,                        % Hash, Module:Fact loaded at open, never written
-    gone_/1.                        % Module:Fact loaded at open, since retracted
+    gone_/1,                        % Module:Fact loaded at open, since retracted
+    run_/0.                         % a run is under way
 
 :- thread_local
     pending_/1,                     % an operation of the transaction, in order
@@ -279,16 +283,54 @@ store_formal(_, Dir, resource_error(memory_store(Dir))).
 %   more than 1 MB of transactions).  The facts stay in memory.
 
 journal_close :-
-    (   state_(_, _, write), size_(_, TxChars, _), TxChars > 1 000 000
+    (   state_(_, _, write), \+ run_, size_(_, TxChars, _), TxChars > 1 000 000
     ->  catch(journal_compact, E, print_message(warning, E))   % the next open is faster
     ;   true
     ),
     journal_close_store.
 
 journal_close_store :-
+    retractall(run_),
     (   retract(state_(Dir, _, _))
     ->  store_call(Dir, close_store(Dir), _)
     ;   true
+    ).
+
+%!  journal_run_begin is det.
+%!  journal_run_end is det.
+%!  journal_run_rollback(-Undone) is det.
+%
+%   A run is many transactions that stand or fall together (a scenario
+%   replayed): after journal_run_begin/0, journal_run_end/0 keeps them,
+%   journal_run_rollback/1 undoes the Undone transactions made since in
+%   the store, and a process that ends in between has them undone at the
+%   next open.  The facts in memory are not rolled back: open the memory
+%   again after a rollback.  No compaction runs during a run.  Without an
+%   open store (a knowledge base in memory only) these do nothing.
+%
+%   @error permission_error(begin, run, Dir) when a run is under way.
+
+journal_run_begin :-
+    (   state_(Dir, _, write)
+    ->  (   run_
+        ->  permission_error(begin, run, Dir)
+        ;   store_call(Dir, begin_run(Dir), _),
+            assertz(run_)
+        )
+    ;   true
+    ).
+
+journal_run_end :-
+    (   retract(run_), state_(Dir, _, _)
+    ->  store_call(Dir, end_run(Dir), _),
+        maybe_compact
+    ;   true
+    ).
+
+journal_run_rollback(Undone) :-
+    (   retract(run_), state_(Dir, _, _)
+    ->  store_call(Dir, rollback_run(Dir), Undone)
+    ;   Undone = 0
     ).
 
 %!  journal_directory(-Directory) is semidet.
@@ -609,6 +651,7 @@ loaded_at_open(M:H) :-
 % compacting costs a few times what writing the transactions did.
 maybe_compact :-
     (   state_(_, _, write),
+        \+ run_,
         size_(_, C, S),
         C > max(4 000 000, S / 2)
     ->  journal_compact

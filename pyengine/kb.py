@@ -15,9 +15,10 @@ With a directory, what is asserted survives the process::
 """
 from __future__ import annotations
 
+import contextlib
 import logging
 import os
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Iterable, Iterator, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -39,6 +40,9 @@ _open_kb: "KnowledgeBase | None" = None
 # Fixed query texts: inputs are bound to X0 variables and decoded into _X
 # (names with a leading underscore are not returned by janus).
 _Q_OPEN = "pyterm:py_decode(D0, _D), pyterm:py_decode(O0, _O), kb:kb_open(_D, _O)"
+_Q_RUN_BEGIN = "journal:journal_run_begin"
+_Q_RUN_END = "journal:journal_run_end"
+_Q_RUN_ROLLBACK = "journal:journal_run_rollback(N)"
 _Q_OPEN_MEMORY = "pyterm:py_decode(O0, _O), kb:kb_open_memory(_O)"
 _Q_CLOSE = "kb:kb_close"
 _Q_COMPACT = "kb:kb_compact"
@@ -134,15 +138,44 @@ class KnowledgeBase:
         for f in files:
             if not Path(f).is_file():
                 raise EngineError(f"{f}: no such ontology file", "existence_error", f)
-        options = [Compound("ontology", (files,)), Compound("sync", (sync,)),
-                   Compound("read_only", ("true" if read_only else "false",))]
+        self._options = [Compound("ontology", (files,)), Compound("sync", (sync,)),
+                         Compound("read_only", ("true" if read_only else "false",))]
         self.path = Path(path).resolve() if path is not None else None
+        self.read_only = read_only
+        self._open()
+
+    def _open(self) -> None:
+        global _open_kb
         if self.path is None:
-            query_once(_Q_OPEN_MEMORY, O0=to_prolog(options))
+            query_once(_Q_OPEN_MEMORY, O0=to_prolog(self._options))
         else:
-            query_once(_Q_OPEN, D0=str(self.path), O0=to_prolog(options))
+            query_once(_Q_OPEN, D0=str(self.path), O0=to_prolog(self._options))
         _open_kb = self
         log.debug("knowledge base open (%s)", self.path or "in memory")
+
+    @contextlib.contextmanager
+    def run(self) -> Iterator[None]:
+        """A block whose changes to the stored memory stand or fall
+        together: when it raises (or the process dies in it, or a generator
+        in it is closed before its end), the memory is as it was before it,
+        on disk and here (the knowledge base is opened again).  In memory
+        only, the changes stay."""
+        self.check_open()
+        query_once(_Q_RUN_BEGIN)
+        try:
+            yield
+        except BaseException:
+            if _open_kb is self:
+                answer = query_once(_Q_RUN_ROLLBACK)
+                undone = int(answer["N"]) if answer else 0
+                if self.path is not None:
+                    query_once(_Q_CLOSE)
+                    self._open()
+                    log.info("%s: the run failed; its %d transactions are undone",
+                             self.path, undone)
+            raise
+        else:
+            query_once(_Q_RUN_END)
 
     # -- life cycle -----------------------------------------------------
 

@@ -142,6 +142,7 @@ _Q_LABEL_RECALLED = ("pyterm:py_decode(E0, _E), pyterm:py_decode(L0, _L), pyterm
                      "episodic:memory_train(_E, _L, _R)")
 _Q_RULES = ("pyterm:py_decode(T0, _T), episodic:memory_rules(_T, Lines)")
 _Q_TYPES = "episodic:memory_types(_Ts), pyterm:py_encode(_Ts, Ts)"
+_Q_CHECK = "pyterm:py_decode(F0, _F), scenario:scenario_read(_F, _)"
 _Q_OPEN = "pyterm:py_decode(F0, _F), replay:replay_open(_F, N)"
 _Q_TRAIN = ("pyterm:py_decode(G0, _G), pyterm:py_decode(O0, _O), "
             "trainer:train_manual(_G, _O, pyterm:py_ask, _Qs), pyterm:py_encode(_Qs, Qs)")
@@ -387,15 +388,21 @@ class Memory:
         event's label is read, and the memory is trained on the label
         afterwards.  The whole file is checked before anything is fed in:
         a malformed one raises an EngineError naming the file and line and
-        leaves the memory unchanged.
+        leaves the memory unchanged.  The replay is one run
+        (:meth:`pyengine.kb.KnowledgeBase.run`): if it fails part-way, the
+        process dies in it, or the records are not read to the end (the
+        generator closed early), the memory is as it was before it.
         """
-        answer = query_once(_Q_OPEN, F0=str(Path(scenario).resolve()))
-        assert answer is not None
         self.unmatched_labels = []
-        try:
-            yield from self._replay_steps(scenario, int(answer["N"]))
-        finally:
-            query_once("replay:replay_close")
+        path = str(Path(scenario).resolve())
+        query_once(_Q_CHECK, F0=path)        # a refused file changes nothing, not even a run
+        with self.kb.run():
+            answer = query_once(_Q_OPEN, F0=path)
+            assert answer is not None
+            try:
+                yield from self._replay_steps(scenario, int(answer["N"]))
+            finally:
+                query_once("replay:replay_close")
 
     def _replay_steps(self, scenario: str | os.PathLike[str], steps: int) -> Iterator[dict[str, Any]]:
         pending: dict[str, Any] | None = None

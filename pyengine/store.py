@@ -21,7 +21,7 @@ most tested there is; what it does not do, this module adds:
 
 The tables::
 
-    meta(key, value)                 format = 1
+    meta(key, value)                 format = 1; run = SEQ:CRC while a run is under way
     head(one, seq, parts, crc)       the last transaction, the snapshot's parts
     snapshot(part, covers, facts, crc)
     tx(seq, ops, crc)
@@ -61,7 +61,8 @@ from typing import Any, Literal
 
 __all__ = ["Store", "StoreError", "StoreDamaged", "StoreInUse", "NoStore", "DB_NAME",
            "FORMAT", "SYNC_MODES", "open_store", "sizes", "close_store", "append", "records",
-           "compact_part", "compact", "compact_abort", "check", "recover"]
+           "compact_part", "compact", "compact_abort", "begin_run", "end_run", "rollback_run",
+           "check", "recover"]
 
 log = logging.getLogger(__name__)
 
@@ -164,6 +165,10 @@ class Store:
             self._db = self._connect_reader()
         try:
             self._check_format()
+            if writer and self.run() is not None:
+                undone = self.rollback_run()
+                log.warning("%s: a run did not finish (the process ended in it): its %d "
+                            "transactions are undone", self.path, undone)
         except BaseException:
             self.close()
             raise
@@ -333,6 +338,8 @@ class Store:
         db = self._writable()
         try:
             with _transaction(db):
+                if self.run() is not None:
+                    raise StoreError(f"{self.path}: no compaction while a run is under way")
                 seq, _ = self.head()
                 db.execute("DELETE FROM snapshot")
                 n = 0
@@ -346,6 +353,50 @@ class Store:
         except sqlite3.Error as err:
             raise StoreError(f"{self.path}: compaction failed ({err}); the memory is as "
                              "it was") from None
+
+    # -- runs: many transactions undone together ----------------------------
+
+    def run(self) -> int | None:
+        """The transaction a run started after, when one is under way."""
+        row = self._conn.execute("SELECT value FROM meta WHERE key = 'run'").fetchone()
+        if row is None:
+            return None
+        seq, _, crc = str(row[0]).partition(":")
+        if not seq.isdigit() or crc != str(_crc("run", seq)):
+            raise self._damaged("the run under way", "its checksum is wrong")
+        return int(seq)
+
+    def begin_run(self) -> None:
+        """Start a run: the transactions from here on are undone together
+        by :meth:`rollback_run`, or at the next open if the process dies
+        before :meth:`end_run`."""
+        db = self._writable()
+        with _transaction(db):
+            if self.run() is not None:
+                raise StoreError(f"{self.path}: a run is under way already")
+            seq, _ = self.head()
+            db.execute("INSERT INTO meta VALUES ('run', ?)", (f"{seq}:{_crc('run', seq)}",))
+
+    def end_run(self) -> None:
+        """End the run: its transactions stay."""
+        db = self._writable()
+        with _transaction(db):
+            db.execute("DELETE FROM meta WHERE key = 'run'")
+
+    def rollback_run(self) -> int:
+        """Undo every transaction of the run under way (nothing when none
+        is); how many were undone."""
+        db = self._writable()
+        with _transaction(db):
+            start = self.run()
+            if start is None:
+                return 0
+            seq, parts = self.head()
+            db.execute("DELETE FROM tx WHERE seq > ?", (start,))
+            db.execute("UPDATE head SET seq = ?, crc = ? WHERE one = 1",
+                       (start, _crc("head", start, parts)))
+            db.execute("DELETE FROM meta WHERE key = 'run'")
+        return seq - start
 
     def _writable(self) -> sqlite3.Connection:
         if not self.writer:
@@ -497,6 +548,21 @@ def close_store(directory: str) -> None:
 def append(directory: str, ops: str) -> int:
     """:meth:`Store.append` on the journal's store of ``directory``."""
     return _store(directory).append(ops)
+
+
+def begin_run(directory: str) -> None:
+    """:meth:`Store.begin_run` on the journal's store of ``directory``."""
+    _store(directory).begin_run()
+
+
+def end_run(directory: str) -> None:
+    """:meth:`Store.end_run` on the journal's store of ``directory``."""
+    _store(directory).end_run()
+
+
+def rollback_run(directory: str) -> int:
+    """:meth:`Store.rollback_run` on the journal's store of ``directory``."""
+    return _store(directory).rollback_run()
 
 
 def records(directory: str) -> Iterator[tuple[Any, ...]]:

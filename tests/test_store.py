@@ -269,3 +269,48 @@ def test_the_earlier_format_is_converted(kb_dir: Path) -> None:
     with KnowledgeBase(kb_dir) as kb:
         assert kb.get("old", "hour") == 5 and kb.get("new", "hour") == 6
     assert os.path.exists(kb_dir / DB_NAME)
+
+
+def _state(memory: Memory) -> tuple[dict[str, int], int]:
+    return memory.types(), memory.episode_count()
+
+
+def test_a_run_that_fails_part_way_leaves_the_memory_as_it_was(kb_dir: Path) -> None:
+    with Memory(kb_dir) as memory:
+        list(memory.replay(SCENARIOS / "fallen_fruit.pl"))
+        before = _state(memory)
+    with Memory(kb_dir) as memory:
+        with pytest.raises(RuntimeError, match="stop"):
+            for i, _ in enumerate(memory.replay(SCENARIOS / "friend_visits.pl")):
+                if i == 3:
+                    raise RuntimeError("stop")
+        assert _state(memory) == before              # here too, not only on disk
+        list(memory.replay(SCENARIOS / "friend_visits.pl"))
+        after = _state(memory)
+    assert after != before
+    with Memory(kb_dir, read_only=True) as memory:
+        assert _state(memory) == after
+
+
+def test_a_run_killed_part_way_is_undone_at_the_next_open(kb_dir: Path) -> None:
+    with Memory(kb_dir) as memory:
+        list(memory.replay(SCENARIOS / "fallen_fruit.pl"))
+        before = _state(memory)
+    code = f"""
+        import time
+        from pyengine.memory import Memory
+        m = Memory({str(kb_dir)!r})
+        for i, r in enumerate(m.replay({str(SCENARIOS / 'household.pl')!r})):
+            print("record", i, flush=True)
+            if i == 5:
+                time.sleep(600)
+    """
+    proc = subprocess.Popen([sys.executable, "-c", textwrap.dedent(code)], stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+    assert proc.stdout is not None
+    for i in range(6):
+        assert proc.stdout.readline().split() == ["record", str(i)], proc.stderr.read() if proc.stderr else ""
+    proc.kill()
+    proc.wait(timeout=60)
+    with Memory(kb_dir) as memory:
+        assert _state(memory) == before

@@ -20,7 +20,7 @@ import re
 from dataclasses import dataclass
 from typing import Any
 
-__all__ = ["Compound", "Value", "to_prolog", "from_prolog", "format_term"]
+__all__ = ["Compound", "Value", "to_prolog", "from_prolog", "format_term", "MAX_DEPTH"]
 
 Value = Any
 """A Python value that stands for a ground Prolog term."""
@@ -54,6 +54,11 @@ class Compound:
         return format_term(self)
 
 
+MAX_DEPTH = 1000
+"""How deep a term may nest, its leaves counted (``f(a)`` is 2 deep): what a
+scenario file may hold too (``prolog/scenario.pl``)."""
+
+
 def to_prolog(value: Value) -> Any:
     """Encode ``value`` for a janus binding (see ``prolog/pyterm.pl``).
 
@@ -61,16 +66,49 @@ def to_prolog(value: Value) -> Any:
     ------
     TypeError
         For values with no Prolog counterpart (``None``, dicts, sets, ...).
+    EngineError
+        For a term nested deeper than :data:`MAX_DEPTH` (``resource_error``).
     """
-    if isinstance(value, bool):
-        return value
-    if isinstance(value, (str, int, float)):
-        return value
-    if isinstance(value, Compound):
-        return {_COMPOUND_KEY: value.name, "args": [to_prolog(a) for a in value.args]}
-    if isinstance(value, (list, tuple)):
-        return [to_prolog(v) for v in value]
-    raise TypeError(f"no Prolog term for a {type(value).__name__}: {value!r}")
+    # a walk with a stack of what is left, so that no depth reaches
+    # Python's recursion limit: each entry is a value being built and
+    # the arguments still to encode
+    def leaf(v: Value) -> Any:
+        if isinstance(v, (bool, str, int, float)):
+            return v
+        raise TypeError(f"no Prolog term for a {type(v).__name__}: {v!r}")
+
+    def children(v: Value) -> tuple[Value, ...] | None:
+        if isinstance(v, Compound):
+            return v.args
+        if isinstance(v, (list, tuple)):
+            return tuple(v)
+        return None
+
+    def build(v: Value, done: list[Any]) -> Any:
+        return {_COMPOUND_KEY: v.name, "args": done} if isinstance(v, Compound) else done
+
+    top = children(value)
+    if top is None:
+        return leaf(value)
+    stack: list[tuple[Value, tuple[Value, ...], list[Any]]] = [(value, top, [])]
+    while True:
+        v, todo, done = stack[-1]
+        if len(done) == len(todo):
+            stack.pop()
+            built = build(v, done)
+            if not stack:
+                return built
+            stack[-1][2].append(built)
+            continue
+        nxt = todo[len(done)]
+        kids = children(nxt)
+        if kids is None:
+            done.append(leaf(nxt))
+        elif len(stack) + 1 >= MAX_DEPTH:          # with a leaf below it, one deeper
+            from ..errors import EngineError
+            raise EngineError(f"a term nested deeper than {MAX_DEPTH}", "resource_error")
+        else:
+            stack.append((nxt, kids, []))
 
 
 def from_prolog(value: Any) -> Value:
