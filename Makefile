@@ -15,12 +15,13 @@ SWIPL_PATH := $(VENV)/swipl-path
 INSTALLED := $(VENV)/.installed
 PYTEST_ARGS ?=
 
-.PHONY: help setup demo test bench clean
+.PHONY: help setup demo test bench soak clean
 
 help:
 	@echo "make demo    set up, then show the engine at work"
 	@echo "make test    set up, then run the test suite (pytest + plunit)"
 	@echo "make bench   run the benchmarks in bench/ (JSON on stdout)"
+	@echo "make soak    an hour of random faults on memories (JSON on stdout; SOAK_SECONDS=...)"
 	@echo "make clean   remove .venv/ and build output"
 
 setup: $(INSTALLED)
@@ -68,6 +69,10 @@ test: $(INSTALLED)
 bench: $(INSTALLED)
 	$(BIN)/pip install -q -e '.[bench]'
 	@for b in bench/*.py; do echo "# $$b" >&2; $(BIN)/python "$$b"; done
+
+SOAK_SECONDS ?= 3600
+soak: $(INSTALLED)
+	$(BIN)/python scripts/soak.py --seconds $(SOAK_SECONDS)
 
 clean:
 	rm -rf $(VENV) build *.egg-info out

@@ -87,6 +87,10 @@ CREATE TABLE snapshot(part INTEGER PRIMARY KEY, covers INTEGER NOT NULL,
 CREATE TABLE tx(seq INTEGER PRIMARY KEY, ops TEXT NOT NULL, crc INTEGER NOT NULL);
 """
 
+_DAMAGE = (sqlite3.DatabaseError, UnicodeDecodeError)
+"""What reading a damaged file raises: SQLite's errors, and a text column
+(or an error message quoting one) that is no longer UTF-8."""
+
 _ADVICE = ("run `episodic memory check DIR` for the damage and `episodic memory recover "
            "DIR --out NEW` to salvage what is intact")
 
@@ -105,8 +109,16 @@ class StoreDamaged(StoreError):
     """
 
     def __init__(self, problem: str) -> None:
+        problem = _one_line(problem)
         super().__init__(f"{problem}; {_ADVICE}")
         self.problem = problem
+
+
+def _one_line(text: str, limit: int = 300) -> str:
+    """``text`` on one line, cut to ``limit`` characters (SQLite's messages
+    may quote a damaged record whole)."""
+    line = " ".join(text.split())
+    return line if len(line) <= limit else line[:limit - 3] + "..."
 
 
 class StoreInUse(StoreError):
@@ -187,7 +199,7 @@ class Store:
         try:
             self._pragma(db, "PRAGMA journal_mode=WAL")
             self._pragma(db, f"PRAGMA synchronous={SYNC_MODES[sync]}")
-        except sqlite3.DatabaseError as err:
+        except _DAMAGE as err:
             db.close()
             raise StoreDamaged(f"{self.path}: not a memory store ({err})") from None
         except BaseException:
@@ -233,11 +245,11 @@ class Store:
             # the file is read as it is
             if os.access(self.directory, os.W_OK):
                 raise StoreDamaged(f"{self.path}: cannot be read ({err})") from None
-        except sqlite3.DatabaseError as err:
+        except _DAMAGE as err:
             raise StoreDamaged(f"{self.path}: cannot be read ({err})") from None
         try:
             return _read_connection(self.path, "immutable=1")
-        except sqlite3.DatabaseError as err:
+        except _DAMAGE as err:
             raise StoreDamaged(f"{self.path}: cannot be read ({err})") from None
 
     @staticmethod
@@ -247,7 +259,7 @@ class Store:
     def _check_format(self) -> None:
         try:
             row = self._conn.execute("SELECT value FROM meta WHERE key = 'format'").fetchone()
-        except sqlite3.DatabaseError as err:
+        except _DAMAGE as err:
             raise StoreDamaged(f"{self.path}: not a memory store ({err})") from None
         if row is None:
             raise StoreDamaged(f"{self.path}: the store names no format")
@@ -267,7 +279,7 @@ class Store:
         """The last transaction's number and the snapshot's parts, checked."""
         try:
             row = self._conn.execute("SELECT seq, parts, crc FROM head WHERE one = 1").fetchone()
-        except sqlite3.DatabaseError as err:
+        except _DAMAGE as err:
             raise self._damaged("the head", err) from None
         if row is None or row[2] != _crc("head", row[0], row[1]):
             raise self._damaged("the head", "its checksum is wrong" if row else "it is missing")
@@ -304,7 +316,7 @@ class Store:
                 if crc != _crc("tx", s, ops):
                     raise self._damaged(f"transaction {s}", "its checksum is wrong")
                 yield ("tx", s, ops)
-        except sqlite3.DatabaseError as err:
+        except _DAMAGE as err:
             raise self._damaged("a record", err) from None
         if expected != seq:
             raise self._damaged(f"transaction {expected + 1}",
@@ -327,8 +339,8 @@ class Store:
                 db.execute("UPDATE head SET seq = ?, crc = ? WHERE one = 1",
                            (seq, _crc("head", seq, parts)))
         except sqlite3.Error as err:
-            raise StoreError(f"{self.path}: the transaction was not written ({err}); "
-                             "nothing of it is stored") from None
+            raise StoreError(f"{self.path}: the transaction was not written "
+                             f"({_one_line(str(err))}); nothing of it is stored") from None
         return seq
 
     def compact(self, parts: Iterable[str]) -> None:
@@ -351,8 +363,8 @@ class Store:
                            (n, _crc("head", seq, n)))
             self._pragma(db, "PRAGMA wal_checkpoint(TRUNCATE)")
         except sqlite3.Error as err:
-            raise StoreError(f"{self.path}: compaction failed ({err}); the memory is as "
-                             "it was") from None
+            raise StoreError(f"{self.path}: compaction failed ({_one_line(str(err))}); "
+                             "the memory is as it was") from None
 
     # -- runs: many transactions undone together ----------------------------
 
@@ -424,7 +436,7 @@ class Store:
         problems, none when intact."""
         try:
             rows = self._conn.execute("PRAGMA quick_check").fetchall()
-        except sqlite3.DatabaseError as err:
+        except _DAMAGE as err:
             return [str(err)]
         return [] if rows == [("ok",)] else [str(r[0]) for r in rows]
 
@@ -674,7 +686,7 @@ def _row(db: sqlite3.Connection, sql: str, key: int) -> tuple[Any, ...] | None:
     """One row, or None when it is missing or cannot be read."""
     try:
         row = db.execute(sql, (key,)).fetchone()
-    except sqlite3.DatabaseError:
+    except _DAMAGE:
         return None
     return None if row is None else tuple(row)
 
@@ -683,6 +695,6 @@ def _last(db: sqlite3.Connection, sql: str) -> int:
     """A ``max(...)`` query's answer, 0 when none or unreadable."""
     try:
         row = db.execute(sql).fetchone()
-    except sqlite3.DatabaseError:
+    except _DAMAGE:
         return 0
     return 0 if row is None or row[0] is None else int(row[0])
