@@ -10,6 +10,7 @@
 :- use_module(library(apply)).
 :- use_module(frames).
 :- use_module(journal).
+:- use_module(text_input, [text_input_read/2]).
 
 :- meta_predicate ontology_read_terms(+, 1, -).
 
@@ -64,27 +65,17 @@ ontology_load(File) :-
 
 %!  ontology_read_terms(+File, :Known, -Terms) is det.
 %
-%   Read the terms of File (UTF-8, read_term/3, never consulted) as
-%   Line-Term pairs, each checked with call(Known, Term).  A syntax error,
-%   a variable or a term Known refuses raises an error naming the file and
-%   the line (domain_error(ontology_term, Term) for a refused one).
+%   Read the terms of File (text_input_read/2: checked whole, never
+%   consulted) as Line-Term pairs, each checked with call(Known, Term).  A
+%   syntax error, a variable or a term Known refuses raises an error
+%   naming the file and the line (domain_error(ontology_term, Term) for a
+%   refused one).
 
 ontology_read_terms(File0, Known, Terms) :-
     must_be(atom, File0),
     absolute_file_name(File0, File, [access(read), file_errors(error)]),
-    setup_call_cleanup(open(File, read, In, [encoding(utf8)]),
-                       read_terms(In, File, Known, Terms),
-                       close(In)).
-
-read_terms(In, File, Known, Terms) :-
-    read_term(In, T, [term_position(Pos)]),
-    (   T == end_of_file
-    ->  Terms = []
-    ;   stream_position_data(line_count, Pos, Line),
-        check_term(Known, T, File, Line),
-        Terms = [Line-T|Rest],
-        read_terms(In, File, Known, Rest)
-    ).
+    text_input_read(File, Terms),
+    forall(member(Line-T, Terms), check_term(Known, T, File, Line)).
 
 check_term(Known, T, File, Line) :-
     (   var(T)
