@@ -314,3 +314,41 @@ def test_a_run_killed_part_way_is_undone_at_the_next_open(kb_dir: Path) -> None:
     proc.wait(timeout=60)
     with Memory(kb_dir) as memory:
         assert _state(memory) == before
+
+
+def test_a_read_only_memory_is_read(tmp_path: Path) -> None:
+    # a directory the reader cannot write to (as root, a child that drops
+    # to an unprivileged user: root may write anywhere)
+    import shutil
+    import tempfile
+
+    base = Path(tempfile.mkdtemp(prefix="episodic-ro-"))
+    try:
+        memory = base / "memory"
+        with Memory(memory) as m:
+            list(m.replay(SCENARIOS / "friend_visits.pl"))
+            expected = m.rules("jack_visits_monday_morning")
+        for p in [base, memory, *memory.iterdir()]:
+            p.chmod(0o555 if p.is_dir() else 0o444)
+        before = sorted(p.name for p in memory.iterdir())
+        code = textwrap.dedent(f"""
+            import os, sys, sqlite3, logging
+            from pyengine.bridge import query_once
+            from pyengine.memory import Memory
+            import pyengine.store
+            query_once("true")                  # the engine loaded before the user changes
+            if os.geteuid() == 0:
+                os.setgid(65534); os.setuid(65534)
+            assert not os.access({str(memory)!r}, os.W_OK)
+            with Memory({str(memory)!r}, read_only=True) as m:
+                sys.stdout.write(m.rules("jack_visits_monday_morning"))
+        """)
+        proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                              timeout=300, cwd="/")
+        assert proc.returncode == 0, proc.stderr
+        assert proc.stdout.strip() == expected.strip()
+        assert sorted(p.name for p in memory.iterdir()) == before      # nothing created
+    finally:
+        for p in [base, *base.rglob("*")]:
+            p.chmod(0o755 if p.is_dir() else 0o644)
+        shutil.rmtree(base)
