@@ -1,5 +1,7 @@
 :- module(replay,
           [ replay_open/2,              % +File, -Steps
+            replay_read/2,              % +File, -Steps
+            replay_background/0,
             replay_step/2,              % +Index, -Result
             replay_close/0,
             scenario_replay/2           % +File, -Results
@@ -33,16 +35,32 @@ the only state kept between steps; replay_close/0 drops them.
 %   Steps (the number of snapshots and labels).
 
 replay_open(File, N) :-
+    replay_read(File, N),
+    replay_background.
+
+%!  replay_read(+File, -Steps) is det.
+%!  replay_background is det.
+%
+%   replay_open/2 in two: read and check the scenario File (nothing
+%   changes), then add its background, so that a caller can start a run
+%   (journal_run_begin/0) between the two only for a file that passed.
+
+replay_read(File, N) :-
     scenario_read(File, S),
-    memory_background(S),
+    nb_setval(replay_scenario, S),
     nb_setval(replay_steps, S.steps),
     length(S.steps, N).
+
+replay_background :-
+    nb_getval(replay_scenario, S),
+    memory_background(S).
 
 %!  replay_close is det.
 %
 %   Forget the steps of the scenario being replayed.
 
 replay_close :-
+    nb_setval(replay_scenario, []),
     nb_setval(replay_steps, []).
 
 %!  replay_step(+Index, -Result) is det.

@@ -64,7 +64,12 @@ in_file(File, Line, Formal) :-
 % utf8_text(+Octets, +File, -Codes): the octets decoded as UTF-8, or an
 % error naming the line of the first byte that is none
 utf8_text(Octets, File, Codes) :-
-    utf8_text(Octets, File, 1, Codes).
+    (   max_list(Octets, Max), Max < 0x80
+    ->  Codes = Octets                  % ASCII, the usual case
+    ;   Octets == []
+    ->  Codes = []
+    ;   utf8_text(Octets, File, 1, Codes)
+    ).
 
 utf8_text([], _, _, []).
 utf8_text([B|Bs], File, Line, [C|Cs]) :-
@@ -101,7 +106,9 @@ lexically_bounded(Codes, File) :-
 
 scan([], _, _, _).
 scan([C|Cs], File, Line, D) :-
-    (   C =:= 0'\n
+    (   plain(C)
+    ->  scan(Cs, File, Line, D)
+    ;   C =:= 0'\n
     ->  Line1 is Line + 1, scan(Cs, File, Line1, D)
     ;   C =:= 0'%
     ->  skip_line(Cs, Rest),
@@ -126,6 +133,14 @@ scan([C|Cs], File, Line, D) :-
         scan(Cs, File, Line, D1)
     ;   scan(Cs, File, Line, D)
     ).
+
+% a character that opens, closes or starts nothing: letters and most
+% others (the ones that do are \n " % ' ( ) / 0 [ ] ` { })
+plain(C) :- C >= 0'a, !, C =\= 0'{, C =\= 0'}.
+plain(C) :- C >= 0'A, !, C =\= 0'[, C =\= 0'], C =\= 0'`.
+plain(C) :- C >= 0'1, !.
+plain(C) :- C >= 0'*, C =< 0'., !.
+plain(C) :- C =:= 0' .
 
 skip_line([], []).
 skip_line([C|Cs], Rest) :-

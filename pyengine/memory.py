@@ -142,8 +142,8 @@ _Q_LABEL_RECALLED = ("pyterm:py_decode(E0, _E), pyterm:py_decode(L0, _L), pyterm
                      "episodic:memory_train(_E, _L, _R)")
 _Q_RULES = ("pyterm:py_decode(T0, _T), episodic:memory_rules(_T, Lines)")
 _Q_TYPES = "episodic:memory_types(_Ts), pyterm:py_encode(_Ts, Ts)"
-_Q_CHECK = "pyterm:py_decode(F0, _F), scenario:scenario_read(_F, _)"
-_Q_OPEN = "pyterm:py_decode(F0, _F), replay:replay_open(_F, N)"
+_Q_READ = "pyterm:py_decode(F0, _F), replay:replay_read(_F, N)"
+_Q_BACKGROUND_OF_REPLAY = "replay:replay_background"
 _Q_TRAIN = ("pyterm:py_decode(G0, _G), pyterm:py_decode(O0, _O), "
             "trainer:train_manual(_G, _O, pyterm:py_ask, _Qs), pyterm:py_encode(_Qs, Qs)")
 _Q_GENERIC = "pyterm:py_decode(T0, _T), episodic:memory_type(_T, G, _)"
@@ -394,15 +394,14 @@ class Memory:
         generator closed early), the memory is as it was before it.
         """
         self.unmatched_labels = []
-        path = str(Path(scenario).resolve())
-        query_once(_Q_CHECK, F0=path)        # a refused file changes nothing, not even a run
-        with self.kb.run():
-            answer = query_once(_Q_OPEN, F0=path)
-            assert answer is not None
-            try:
+        answer = query_once(_Q_READ, F0=str(Path(scenario).resolve()))
+        assert answer is not None                 # a refused file changes nothing, not even a run
+        try:
+            with self.kb.run():
+                query_once(_Q_BACKGROUND_OF_REPLAY)
                 yield from self._replay_steps(scenario, int(answer["N"]))
-            finally:
-                query_once("replay:replay_close")
+        finally:
+            query_once("replay:replay_close")
 
     def _replay_steps(self, scenario: str | os.PathLike[str], steps: int) -> Iterator[dict[str, Any]]:
         pending: dict[str, Any] | None = None

@@ -165,6 +165,8 @@ class Store:
         self.writer = writer
         self._lock: int | None = None
         self._db: sqlite3.Connection | None = None
+        self._sync = SYNC_MODES[sync]
+        self._head: tuple[int, int] | None = None     # the writer's, known after the first read
         if writer:
             self.directory.mkdir(parents=True, exist_ok=True)
             self._lock = _lock_directory(self.directory)
@@ -214,6 +216,8 @@ class Store:
         tmp.unlink(missing_ok=True)
         db = sqlite3.connect(tmp, isolation_level=None)
         try:
+            # pages a compaction frees go back to the file system
+            self._pragma(db, "PRAGMA auto_vacuum=INCREMENTAL")
             with _transaction(db):
                 for statement in _SCHEMA.strip().split(";"):
                     if statement.strip():
@@ -276,14 +280,25 @@ class Store:
     # -- reading ----------------------------------------------------------
 
     def head(self) -> tuple[int, int]:
-        """The last transaction's number and the snapshot's parts, checked."""
+        """The last transaction's number and the snapshot's parts, checked
+        (a writer, the one process that changes them, reads them once)."""
+        if self._head is not None:
+            return self._head
         try:
             row = self._conn.execute("SELECT seq, parts, crc FROM head WHERE one = 1").fetchone()
         except _DAMAGE as err:
             raise self._damaged("the head", err) from None
         if row is None or row[2] != _crc("head", row[0], row[1]):
             raise self._damaged("the head", "its checksum is wrong" if row else "it is missing")
-        return int(row[0]), int(row[1])
+        head = int(row[0]), int(row[1])
+        if self.writer:
+            self._head = head
+        return head
+
+    def _set_head(self, seq: int, parts: int) -> None:
+        """Write the head (inside the caller's SQLite transaction)."""
+        self._conn.execute("UPDATE head SET seq = ?, parts = ?, crc = ? WHERE one = 1",
+                           (seq, parts, _crc("head", seq, parts)))
 
     def records(self) -> Iterator[tuple[Any, ...]]:
         """Everything stored, checked, in order: ``("facts", text)`` for each
@@ -331,13 +346,13 @@ class Store:
         """Commit one transaction (the text of its operations); its number.
         On disk when this returns; if it raises, nothing of it is."""
         db = self._writable()
+        seq, parts = self.head()
+        seq += 1
         try:
             with _transaction(db):
-                seq, parts = self.head()
-                seq += 1
                 db.execute("INSERT INTO tx VALUES (?, ?, ?)", (seq, ops, _crc("tx", seq, ops)))
-                db.execute("UPDATE head SET seq = ?, crc = ? WHERE one = 1",
-                           (seq, _crc("head", seq, parts)))
+                self._set_head(seq, parts)
+            self._head = (seq, parts)
         except sqlite3.Error as err:
             raise StoreError(f"{self.path}: the transaction was not written "
                              f"({_one_line(str(err))}); nothing of it is stored") from None
@@ -359,8 +374,9 @@ class Store:
                     db.execute("INSERT INTO snapshot VALUES (?, ?, ?, ?)",
                                (n, seq, facts, _crc("snapshot", n, seq, facts)))
                 db.execute("DELETE FROM tx WHERE seq <= ?", (seq,))
-                db.execute("UPDATE head SET parts = ?, crc = ? WHERE one = 1",
-                           (n, _crc("head", seq, n)))
+                self._set_head(seq, n)
+            self._head = (seq, n)
+            db.executescript("PRAGMA incremental_vacuum;")    # stepped to its end
             self._pragma(db, "PRAGMA wal_checkpoint(TRUNCATE)")
         except sqlite3.Error as err:
             raise StoreError(f"{self.path}: compaction failed ({_one_line(str(err))}); "
@@ -381,17 +397,22 @@ class Store:
     def begin_run(self) -> None:
         """Start a run: the transactions from here on are undone together
         by :meth:`rollback_run`, or at the next open if the process dies
-        before :meth:`end_run`."""
+        before :meth:`end_run`.  They need not reach the disk one by one
+        (a power cut in the run undoes it anyway): each is written with
+        ``synchronous=NORMAL``, and :meth:`end_run` syncs them all."""
         db = self._writable()
         with _transaction(db):
             if self.run() is not None:
                 raise StoreError(f"{self.path}: a run is under way already")
             seq, _ = self.head()
             db.execute("INSERT INTO meta VALUES ('run', ?)", (f"{seq}:{_crc('run', seq)}",))
+        if self._sync == "FULL":
+            self._pragma(db, "PRAGMA synchronous=NORMAL")
 
     def end_run(self) -> None:
-        """End the run: its transactions stay."""
+        """End the run: its transactions stay, on disk when this returns."""
         db = self._writable()
+        self._pragma(db, f"PRAGMA synchronous={self._sync}")
         with _transaction(db):
             db.execute("DELETE FROM meta WHERE key = 'run'")
 
@@ -399,15 +420,16 @@ class Store:
         """Undo every transaction of the run under way (nothing when none
         is); how many were undone."""
         db = self._writable()
+        self._pragma(db, f"PRAGMA synchronous={self._sync}")
+        seq, parts = self.head()
         with _transaction(db):
             start = self.run()
             if start is None:
                 return 0
-            seq, parts = self.head()
             db.execute("DELETE FROM tx WHERE seq > ?", (start,))
-            db.execute("UPDATE head SET seq = ?, crc = ? WHERE one = 1",
-                       (start, _crc("head", start, parts)))
+            self._set_head(start, parts)
             db.execute("DELETE FROM meta WHERE key = 'run'")
+        self._head = (start, parts)
         return seq - start
 
     def _writable(self) -> sqlite3.Connection:
