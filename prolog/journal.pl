@@ -145,7 +145,8 @@ convert_legacy(Dir, Sync) :-
     catch(compact_store(Dir), E, ( journal_close_store, throw(E) )),
     legacy_retire(Dir).
 
-% loaded_fact(+Term): a fact(M:H) or gone(M:H) of a snapshot
+% loaded_fact(+Term): a fact(M:H) or gone(M:H) of a snapshot, or a
+% retracted(M:H) of the earlier format's journal
 loaded_fact(fact(M:H)) :- !,
     persistent_check(M:H),
     assertz(M:H).

@@ -220,6 +220,15 @@ test(earlier_format_damaged_refused, [setup(journal_reset), error(syntax_error(_
     write_text(J, "journal('x-1').\ntx([+(user:jt_fact(z,\ntx([+(user:jt_fact(b,2))]).\n"),
     journal_open(D, []).
 
+% The earlier format's damage names the line of the damaged term.
+test(earlier_format_names_the_damaged_line,
+     [setup(journal_reset), error(domain_error(journal_operation, oops(_)), file(_, 3, _, _))]) :-
+    new_dir(D),
+    directory_file_path(D, 'journal.pl', J),
+    write_text(J, "journal('x-1').\ntx([+(user:jt_fact(a, 1))]).\ntx([oops(user:jt_fact(b, 2))]).\n\c
+                   tx([+(user:jt_fact(c, 3))]).\n"),
+    journal_open(D, []).
+
 write_text(File, Text) :-
     setup_call_cleanup(open(File, write, Out), write(Out, Text), close(Out)).
 

@@ -106,7 +106,7 @@ replay_journal(File, OnFact, Covers) :-
 
 replay(In, File, OnFact, Covers, Id0, N) :-
     stream_property(In, position(Pos)),
-    catch(read_term(In, T, []), E, true),
+    catch(read_term(In, T, [term_position(Start)]), E, true),
     (   nonvar(E)
     ->  torn_or_corrupt(In, Pos, E)
     ;   T == end_of_file
@@ -117,10 +117,10 @@ replay(In, File, OnFact, Covers, Id0, N) :-
     ->  N1 is N + 1,
         (   Covers = covers(Id0, Covered), N1 =< Covered
         ->  true                        % already in the snapshot
-        ;   maplist(replay_op(OnFact, File, Pos), Ops)
+        ;   maplist(replay_op(OnFact, File, Start), Ops)
         ),
         replay(In, File, OnFact, Covers, Id0, N1)
-    ;   stream_position_data(line_count, Pos, Line),
+    ;   stream_position_data(line_count, Start, Line),       % the term's own line
         throw(error(domain_error(journal_term, T), file(File, Line, -1, _)))
     ).
 

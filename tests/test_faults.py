@@ -9,6 +9,7 @@ the same faults for an hour (scripts/soak.py).
 from __future__ import annotations
 
 import random
+import shutil
 from pathlib import Path
 
 import pytest
@@ -46,6 +47,8 @@ def test_full_disk_then_go_on(tmp_path: Path) -> None:
     _check(faultlib.full_disk(tmp_path, 3), "refused")
 
 
+@pytest.mark.skipif(shutil.which("cc") is None,
+                    reason="no C compiler (cc) to build the fsync shim with")
 def test_failed_fsync_is_never_durable(tmp_path: Path) -> None:
     _check(faultlib.failed_fsync(tmp_path, 2), "refused")
 
