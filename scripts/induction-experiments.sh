@@ -2,7 +2,7 @@
 # The induction experiments of the README (issue 8), end to end: table 6.1
 # on the household benchmark with the baselines, and the stress sweeps
 # (every learner and baseline, on the same splits).  JSON and PNG files
-# go to docs/experiments/ (or $1); progress on stderr.  About 45 minutes
+# go to docs/experiments/ (or $1); progress on stderr.  About 35 to 40 minutes
 # on 2 cores.
 set -euo pipefail
 out=${1:-docs/experiments}
@@ -25,7 +25,7 @@ run example_distraction experiment sweep distraction 0,0.3,0.6,0.9 --seeds 10
 run example_missing experiment sweep missing 0,0.05,0.1,0.2,0.4 --seeds 10
 run example_misclassified experiment sweep misclassified 0,0.01,0.05 --seeds 10
 # the household benchmark at the levels of the goals: distraction on 2
-# seeds (16 minutes), missing data and misclassified labels on 1 seed each,
+# seeds (7 minutes), missing data and misclassified labels on 1 seed each,
 # the two side by side
 run household_distraction experiment sweep distraction 0.6 --benchmark "$household" --seeds 2 --per-type 40
 workers=1
