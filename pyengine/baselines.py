@@ -80,14 +80,18 @@ def gain_ratios(cases: Sequence[Case], labels: Sequence[str | None]) -> dict[str
     n = len(cases)
     totals = Counter(labels)
     present: Counter[tuple[str, tuple[str, ...], str | None]] = Counter()
+    # every loop in a fixed order (a case is a set, whose order depends on
+    # the process's hash seed): the sums, and so the ties, are the same in
+    # every run
     for case, label in zip(cases, labels):
         values: dict[str, list[str]] = defaultdict(list)
-        for leaf in case:
+        for leaf in sorted(case):
             values[slot(leaf)].append(leaf)
         for s, vs in values.items():
             present[(s, tuple(sorted(vs)), label)] += 1
     groups: dict[str, dict[tuple[str, ...], Counter[str | None]]] = defaultdict(dict)
-    for (s, value, label), count in present.items():
+    for (s, value, label), count in sorted(present.items(),
+                                          key=lambda kv: (kv[0][0], kv[0][1], str(kv[0][2]))):
         groups[s].setdefault(value, Counter())[label] = count
     h_labels = _entropy(list(totals.values()))
     out: dict[str, float] = {}
@@ -119,7 +123,7 @@ class _Vocabulary:
         """The cases as rows over the vocabulary; leaves not in it are left out."""
         indptr, indices = [0], []
         for case in cases:
-            indices.extend(self.index[x] for x in case if x in self.index)
+            indices.extend(self.index[x] for x in sorted(case) if x in self.index)
             indptr.append(len(indices))
         data = np.ones(len(indices), dtype=np.float64)
         return sp.csr_matrix((data, np.asarray(indices, dtype=np.int64), indptr),
@@ -266,7 +270,8 @@ class NearestNeighbour(Baseline):
     def similarities(self, cases: Sequence[Case]) -> np.ndarray:
         """The similarity of each case (rows) to each stored case (columns)."""
         x = self._vocab.matrix(cases)
-        extra = np.array([sum(self._weight(leaf) for leaf in case if leaf not in self._vocab.index)
+        extra = np.array([sum(self._weight(leaf) for leaf in sorted(case)
+                              if leaf not in self._vocab.index)
                           for case in cases], dtype=float)
         return self._similarity(x, x @ self._w + extra)
 

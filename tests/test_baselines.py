@@ -298,3 +298,24 @@ def test_evaluate_checks_its_arguments() -> None:
         evaluate(lookup, {"A": [case("a=1")]}, {"A": []}, {}, [1])
     with pytest.raises(ValueError, match="at least 1"):
         evaluate(lookup, {"A": [case("a=1")]}, {"A": ["A"]}, {}, [0])
+
+
+def test_baselines_do_not_depend_on_the_hash_seed() -> None:
+    # a case is a set of leaves, whose order follows the process's hash
+    # seed: the scores must not (a seeded experiment reproduces exactly)
+    import subprocess
+    import sys
+
+    code = ("import json\n"
+            "from pyengine.experiments import learning_run, Stress, EXAMPLE\n"
+            "r = learning_run(EXAMPLE, seed=1, per_type=60, train=30, learners=['project'],\n"
+            "                 stress=Stress(missing=0.2), baselines=True)\n"
+            "print(json.dumps({b: [p['types'] for p in r['baselines'][b]]\n"
+            "                  for b in ('knn_jaccard', 'knn_gain_ratio', 'decision_tree')}))\n")
+    outs = set()
+    for seed in ("1", "2"):           # these two gave other scores before the order was fixed
+        proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                              timeout=600, env={**__import__("os").environ, "PYTHONHASHSEED": seed})
+        assert proc.returncode == 0, proc.stderr
+        outs.add(proc.stdout)
+    assert len(outs) == 1
