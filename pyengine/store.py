@@ -171,7 +171,7 @@ class Store:
             self.directory.mkdir(parents=True, exist_ok=True)
             self._lock = _lock_directory(self.directory)
             try:
-                self._db = self._connect_writer(sync)
+                self._db = self._connect_writer()
             except BaseException:
                 self._unlock()
                 raise
@@ -189,7 +189,7 @@ class Store:
 
     # -- opening ----------------------------------------------------------
 
-    def _connect_writer(self, sync: Sync) -> sqlite3.Connection:
+    def _connect_writer(self) -> sqlite3.Connection:
         wal = self.path.with_name(DB_NAME + "-wal")
         if not self.path.exists():
             if wal.exists() and wal.stat().st_size > 0:
@@ -200,7 +200,7 @@ class Store:
         db = sqlite3.connect(self.path, isolation_level=None, check_same_thread=False)
         try:
             self._pragma(db, "PRAGMA journal_mode=WAL")
-            self._pragma(db, f"PRAGMA synchronous={SYNC_MODES[sync]}")
+            self._pragma(db, f"PRAGMA synchronous={self._sync}")
         except _DAMAGE as err:
             db.close()
             raise StoreDamaged(f"{self.path}: not a memory store ({err})") from None
@@ -549,9 +549,14 @@ def _lock_directory(directory: Path) -> int:
 _open: dict[str, Store] = {}
 
 
+def _key(directory: str | os.PathLike[str]) -> str:
+    """The journal's name for the store of ``directory``."""
+    return str(Path(directory).absolute())
+
+
 def open_store(directory: str, writer: bool, sync: str) -> list[int]:
     """Open the store of ``directory`` for the journal: its :func:`sizes`."""
-    key = str(Path(directory).absolute())
+    key = _key(directory)
     if key in _open:
         raise StoreError(f"{key}: the store is open already")
     _open[key] = Store(key, writer=writer, sync=sync)  # type: ignore[arg-type]
@@ -567,14 +572,14 @@ def sizes(directory: str) -> list[int]:
 
 def _store(directory: str) -> Store:
     try:
-        return _open[str(Path(directory).absolute())]
+        return _open[_key(directory)]
     except KeyError:
         raise StoreError(f"{directory}: no store is open there") from None
 
 
 def close_store(directory: str) -> None:
     """Close the journal's store of ``directory`` (nothing when none is open)."""
-    store = _open.pop(str(Path(directory).absolute()), None)
+    store = _open.pop(_key(directory), None)
     if store is not None:
         store.close()
 
@@ -616,19 +621,19 @@ _compacting: dict[str, list[str]] = {}
 
 def compact_part(directory: str, facts: str) -> None:
     """Collect one part of the snapshot the journal is writing."""
-    _compacting.setdefault(str(Path(directory).absolute()), []).append(facts)
+    _compacting.setdefault(_key(directory), []).append(facts)
 
 
 def compact(directory: str) -> None:
     """Write the collected parts as the snapshot (:meth:`Store.compact`)."""
-    key = str(Path(directory).absolute())
+    key = _key(directory)
     parts = _compacting.pop(key, [])
     _store(directory).compact(parts)
 
 
 def compact_abort(directory: str) -> None:
     """Forget the collected parts (the journal's compaction failed)."""
-    _compacting.pop(str(Path(directory).absolute()), None)
+    _compacting.pop(_key(directory), None)
 
 
 def check(directory: str | os.PathLike[str]) -> dict[str, Any]:
