@@ -144,7 +144,14 @@ item_kept(IVs, GV) :-
 
 % pair_score(+GenericItem, +InstanceItem, -Score): the two can be paired,
 % with Score how alike they are.  Predicates pair only with the same name,
-% arity and sign, and arguments that are alike at every position.
+% arity and sign, and arguments that are alike at every position; their
+% Score is t(Alike, Kept), Alike how alike the arguments are (the same
+% frame or name, else a class in common) and Kept how many of the generic
+% arguments' own values the instance's have, so that of two items alike
+% by name the one that keeps the most is the partner: the intersection is
+% the least general one (a robot that noise left without its class does
+% not take the class from the type while another has it).  Other frames
+% score t(Shared, 0), Shared their own values in common.
 pair_score(G, I, Score) :-
     same_kind(G, I),
     same_name(G, I),
@@ -153,12 +160,12 @@ pair_score(G, I, Score) :-
         is_list(GAs), is_list(IAs),
         length(GAs, N), length(IAs, N),
         slot_values(G, negated, GN), slot_values(I, negated, GN),
-        foldl(argument_score, GAs, IAs, 0, ArgScore),
-        Score is ArgScore
-    ;   overlap(G, I, Score)
+        foldl(argument_score, GAs, IAs, t(0, 0), Score)
+    ;   overlap(G, I, Shared),
+        Score = t(Shared, 0)
     ).
 
-argument_score(GA, IA, S0, S) :-
+argument_score(GA, IA, t(S0, K0), t(S, K)) :-
     (   GA == IA
     ->  S is S0 + 3
     ;   is_frame(GA), is_frame(IA), same_name(GA, IA), slot_values(GA, name, [_])
@@ -168,6 +175,11 @@ argument_score(GA, IA, S0, S) :-
         world_lca(GC, IC, L), L \== thing
     ->  (   world_isa(IC, GC) -> S is S0 + 2 ; S is S0 + 1 )
     ;   fail                        % nothing in common at this position
+    ),
+    (   is_frame(GA), is_frame(IA)
+    ->  overlap(GA, IA, Kept),
+        K is K0 + Kept
+    ;   K = K0
     ).
 
 % A predicate that loses its arguments in the intersection is not the same

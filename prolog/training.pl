@@ -7,7 +7,7 @@
             training_mode/1,            % ?Mode
             training_restart/2,         % +Type, +Exemplar
             training_leaf_values/2,     % +Frames, -PathValues
-            training_without/3          % +Frame, +Paths, -Copy
+            training_with/3             % +Frame, +Edits, -Copy
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
@@ -134,79 +134,108 @@ frame_leaf_values(F, Groups) :-
 group_values(P, Groups, Vs) :-
     (   memberchk(P-Vs0, Groups) -> Vs = Vs0 ; Vs = [] ).
 
-%!  training_without(+Frame, +Paths, -Copy) is det.
+%!  training_with(+Frame, +Edits, -Copy) is det.
 %
 %   Copy is a new instance frame, of Frame's first parent, with the own
-%   values of the instance Frame but none at Paths, each a leaf path as a
-%   list of steps (as training_leaf_values/2 gives them; a step into a
-%   predicate's own slot is its name, `[effects, holding, arity]`).  The
-%   nested frames a path goes into are copied, the others shared; a frame
-%   reached by two such paths is copied once for each.  A value the copy
-%   inherits or computes is not removed, and a path that leads nowhere in
-%   Frame removes nothing.  Training by vote trains a type on such a copy
-%   to drop what the vote found irrelevant though every observation it
-%   trusts has it.
+%   values of the instance Frame except at the leaf paths Edits names.
+%   Edits is a list of Path-Values, Path a leaf path as a list of steps
+%   (as training_leaf_values/2 gives them; a step into a predicate's own
+%   slot is its name, `[effects, holding, arity]`) and Values the values
+%   the copy has there: none (`[]`) removes the path's values, a list of
+%   one or more replaces them (all of them, for a multivalued slot; a
+%   slot Frame does not have is added).  The nested frames a path goes
+%   into are copied, the others shared; a frame reached by two such
+%   paths is copied once for each.  A value the copy inherits or
+%   computes is not removed, and a path that leads nowhere in Frame
+%   changes nothing.  Training by vote trains a type on such copies: one
+%   without what the vote found irrelevant though every observation it
+%   trusts has it, and one standing in for an observation of a genuine
+%   alternative that noise changed elsewhere.
 %
 %   @error domain_error(instance_frame, Frame) unless Frame is an instance.
+%   @error domain_error(values_of_one, Path-Values) when Values has more
+%   than one value for a slot that holds one.
 
-training_without(F, Paths, C) :-
+training_with(F, Edits, C) :-
     must_be(atom, F),
-    must_be(list(list(callable)), Paths),
+    must_be(list, Edits),
+    maplist(must_be_edit, Edits),
     (   frame_kind(F, instance)
     ->  true
     ;   domain_error(instance_frame, F)
     ),
-    journal_transaction(copy_without(F, Paths, C)).
+    journal_transaction(copy_with(F, Edits, C)).
 
-copy_without(F, Paths, C) :-
+must_be_edit(Edit) :-
+    (   Edit = Path-Values
+    ->  must_be(list(callable), Path),
+        must_be(list, Values)
+    ;   type_error(pair, Edit)
+    ).
+
+copy_with(F, Edits, C) :-
     frame_parents(F, [P|_]),
     findall(S=V, ( frame_own_values(F, S, Vs),
-                   slot_without(F, S, Vs, Paths, V) ), Pairs),
+                   slot_with(F, S, Vs, Edits, V) ), Pairs0),
+    findall(S=V, ( member([S]-New, Edits), New \== [],
+                   \+ frame_own_values(F, S, _),
+                   slot_value(F, S, New, V) ), Added),
+    append(Pairs0, Added, Pairs),
     frame_new(P, C, Pairs).
 
-% slot_without(+Frame, +Slot, +Values, +Paths, -Value): the value of Slot
-% in the copy (a list for a multivalued slot); fails when it has none
-slot_without(F, S, Vs, Paths, V) :-
-    \+ memberchk([S], Paths),
-    findall(Rest, member([S|Rest], Paths), Subs),
-    maplist(item_without(Subs), Vs, Vs1),
-    (   slot_multivalued(F, S) -> V = Vs1 ; Vs1 = [V] ).
+% slot_with(+Frame, +Slot, +Values, +Edits, -Value): the value of Slot in
+% the copy (a list for a multivalued slot); fails when it has none
+slot_with(F, S, Vs, Edits, V) :-
+    (   memberchk([S]-New, Edits)
+    ->  New \== [],
+        slot_value(F, S, New, V)
+    ;   findall(Rest-New, member([S|Rest]-New, Edits), Subs),
+        maplist(item_with(Subs), Vs, Vs1),
+        slot_value(F, S, Vs1, V)
+    ).
 
-item_without([], X, X) :- !.
-item_without(Subs, X, Y) :-
+slot_value(F, S, Vs, V) :-
+    (   slot_multivalued(F, S)
+    ->  V = Vs
+    ;   Vs = [V]
+    ->  true
+    ;   domain_error(values_of_one, [S]-Vs)
+    ).
+
+item_with([], X, X) :- !.
+item_with(Subs, X, Y) :-
     is_frame(X),
     !,
     (   predicate_parts(X, Name, Args)
-    ->  predicate_without(X, Name, Args, Subs, Y)
-    ;   copy_without(X, Subs, Y)
+    ->  predicate_with(X, Name, Args, Subs, Y)
+    ;   copy_with(X, Subs, Y)
     ).
-item_without(_, X, X).
+item_with(_, X, X).
 
 % A predicate is reached through the selectors of its arguments (`on(2)`)
 % and of its own slots (`on`), both signed as it is.
-predicate_without(X, Name, Args, Subs, Y) :-
+predicate_with(X, Name, Args, Subs, Y) :-
     predicate_sign(X, Neg),
     signed(Neg, Name, OwnSel),
-    findall(PS, ( member([Sel, PS], Subs), Sel == OwnSel ), Own),
-    findall(K-Rest, ( member([Sel|Rest], Subs), Rest \== [],
-                      selector(Sel, Name, Neg, K) ), ArgSubs),
+    findall([PS]-New, ( member([Sel, PS]-New, Subs), Sel == OwnSel ), Own),
+    findall(K-(Rest-New), ( member([Sel|Rest]-New, Subs), Rest \== [],
+                            selector(Sel, Name, Neg, K) ), ArgSubs),
     (   Own == [], ArgSubs == []
     ->  Y = X
     ;   frame_parents(X, [P|_]),
-        findall(S=V, ( frame_own_values(X, S, Vs), \+ memberchk(S, Own),
+        findall(S=V, ( frame_own_values(X, S, Vs),
                        (   S == arguments
-                       ->  foldl(argument_without(ArgSubs), Args, As, 1, _),
+                       ->  foldl(argument_with(ArgSubs), Args, As, 1, _),
                            V = As
-                       ;   slot_multivalued(X, S) -> V = Vs
-                       ;   Vs = [V]
+                       ;   slot_with(X, S, Vs, Own, V)
                        ) ), Pairs),
         frame_new(P, Y, Pairs)
     ).
 
-argument_without(ArgSubs, A, A1, K, K1) :-
+argument_with(ArgSubs, A, A1, K, K1) :-
     K1 is K + 1,
-    findall(Rest, member(K-Rest, ArgSubs), Subs),
-    item_without(Subs, A, A1).
+    findall(Sub, member(K-Sub, ArgSubs), Subs),
+    item_with(Subs, A, A1).
 
 %!  training_ask(+Type, +Frame, -Conclusion) is det.
 %

@@ -158,30 +158,77 @@ test(leaf_values_once_for_each_item, [setup(tr_fresh), cleanup(kb_close)]) :-
     memberchk([effects, holding(2), class]-[[beer, beer], [beer, beer]], PVs),
     memberchk([effects, holding, arity]-[[2, 2], [2]], PVs).
 
-test(a_copy_without_paths, [setup(tr_fresh), cleanup(kb_close)]) :-
+% Of two like items, the type is intersected with the one that keeps the
+% most: a robot that noise left without its class does not take the class
+% from the type while the other item has it (both are alike by name).
+test(an_item_pairs_with_the_one_that_keeps_most, [setup(tr_fresh), cleanup(kb_close)]) :-
+    forall(member(Type-Items, [ fetch_a-[robbie-none-beer_2, robbie-robot-beer_3],
+                                 fetch_b-[robbie-robot-beer_3, robbie-none-beer_2] ]),
+           ( tr_fetch([robbie-robot-beer_1], E0),
+             training_start(E0, Type),
+             tr_fetch(Items, E1),
+             training_train(Type, E1, match, []),
+             training_leaf_values([Type], PVs),
+             memberchk([action, effects, holding(1), class]-[[robot]], PVs),
+             memberchk([action, effects, holding(1), name]-[[robbie]], PVs),
+             memberchk([action, effects, holding(2), class]-[[beer]], PVs) )).
+
+% An event whose action's effects are holding(Robot, Beer) for each
+% Name-Class-Beer (Class none: the robot has no class)
+tr_fetch(Items, E) :-
+    findall(H, ( member(Name-Class-Beer, Items),
+                 (   Class == none
+                 ->  frame_new(object, R, [name=Name])
+                 ;   frame_new(object, R, [name=Name, class=Class])
+                 ),
+                 frame_new(object, B, [name=Beer, class=beer]),
+                 frame_new(predicate, H, [name=holding, arity=2, arguments=[R, B],
+                                          negated=false]) ), Hs),
+    frame_new(action, A, [name=fetches, effects=Hs]),
+    frame_new(event, E, [action=A]).
+
+test(a_copy_with_paths_removed_and_set, [setup(tr_fresh), cleanup(kb_close)]) :-
     frame_new(object, R, [name=robbie, class=robot]),
     frame_new(object, B, [name=beer_1, class=beer]),
     frame_new(predicate, H, [name=holding, arity=2, arguments=[R, B], negated=false]),
     frame_new(action, A, [name=fetches, effects=[H]]),
-    frame_new(time, T, [weekday=friday, part_of_day=evening, hour=19]),
-    frame_new(event, E, [action=A, end_time=T]),
-    training_without(E, [[end_time, part_of_day], [action, effects, holding(2), name],
-                         [action, effects, holding, arity]], C),
+    frame_new(time, T, [weekday=friday, part_of_day=evening]),
+    frame_new(location, L, [room_name=hallway]),
+    frame_new(event, E, [action=A, end_time=T, end_location=L]),
+    training_with(E, [[end_time, part_of_day]-[], [action, effects, holding(2), name]-[],
+                      [action, effects, holding, arity]-[],
+                      [end_time, weekday]-[tuesday], [end_time, hour]-[19],
+                      [action, effects, holding(1), class]-[person]], C),
     training_leaf_values([E, C], PVs),
     memberchk([end_time, part_of_day]-[[evening], []], PVs),
-    memberchk([end_time, weekday]-[[friday], [friday]], PVs),
+    memberchk([end_time, weekday]-[[friday], [tuesday]], PVs),
+    memberchk([end_time, hour]-[[], [19]], PVs),
     memberchk([action, effects, holding(2), name]-[[beer_1], []], PVs),
     memberchk([action, effects, holding(2), class]-[[beer], [beer]], PVs),
     memberchk([action, effects, holding(1), name]-[[robbie], [robbie]], PVs),
+    memberchk([action, effects, holding(1), class]-[[robot], [person]], PVs),
     memberchk([action, effects, holding, arity]-[[2], []], PVs),
     % the frames a path does not go into are shared, the instance is as it was
     frame_get(C, action, CA), frame_get(CA, effects, CH), CH \== H,
-    frame_get(CH, arguments, [R, _]),
-    frame_get(T, part_of_day, evening).
+    frame_get(CH, arguments, [CR, CB]), CR \== R, CB \== B,
+    frame_get(C, end_location, L),
+    frame_get(T, part_of_day, evening),
+    frame_get(T, weekday, friday),
+    frame_get(R, class, robot).
+
+test(a_copy_with_two_values_for_one, [setup(tr_fresh), cleanup(kb_close),
+                                      error(domain_error(values_of_one, [hour]-[7, 8]))]) :-
+    frame_new(time, T, [weekday=friday, hour=19]),
+    training_with(T, [[hour]-[7, 8]], _).
+
+test(a_copy_with_an_edit_that_is_no_pair, [setup(tr_fresh), cleanup(kb_close),
+                                           error(type_error(pair, [hour]))]) :-
+    frame_new(time, T, [weekday=friday, hour=19]),
+    training_with(T, [[hour]], _).
 
 test(a_copy_of_a_generic, [setup(tr_fresh), cleanup(kb_close),
                            error(domain_error(instance_frame, time))]) :-
-    training_without(time, [], _).
+    training_with(time, [], _).
 
 test(only_wrong_conclusions_change_a_thesis_policy, [setup(tr_fresh), cleanup(kb_close)]) :-
     tr_mornings(thesis),

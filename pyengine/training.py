@@ -23,6 +23,7 @@ Examples
 from __future__ import annotations
 
 import math
+import re
 from collections import Counter
 from collections.abc import Sequence
 from typing import Literal
@@ -51,12 +52,16 @@ _Q_ASK_LIST = ("pyterm:py_decode(T0, _T), pyterm:py_decode(F0, _Fs), "
 _Q_TRAIN = ("pyterm:py_decode(T0, _T), pyterm:py_decode(F0, _F), pyterm:py_decode(L0, _L), "
             "pyterm:py_decode(O0, _O), training:training_train(_T, _F, _L, [changed(C)|_O])")
 _Q_RULES = "pyterm:py_decode(T0, _T), training:training_rules(_T, Lines)"
-_Q_WITHOUT = ("pyterm:py_decode(F0, _F), pyterm:py_decode(P0, _Ps0), "
-              "maplist(maplist(term_to_atom), _Ps, _Ps0), training:training_without(_F, _Ps, C)")
+_Q_WITH = ("pyterm:py_decode(F0, _F), pyterm:py_decode(P0, _Ps0), pyterm:py_decode(V0, _Vs0), "
+           "maplist(maplist(term_to_atom), _Ps, _Ps0), maplist(maplist(term_to_atom), _Vs, _Vs0), "
+           "pairs_keys_values(_Es, _Ps, _Vs), training:training_with(_F, _Es, C)")
 _Q_RESTART = ("pyterm:py_decode(T0, _T), pyterm:py_decode(E0, _E), "
               "training:training_restart(_T, _E)")
 _Q_LEAF_VALUES = ("pyterm:py_decode(F0, _Fs), training:training_leaf_values(_Fs, _PVs), "
                   "pairs_keys_values(_PVs, _Ps, VLs), maplist(maplist(term_to_atom), _Ps, Ps)")
+
+
+_NUMBERED = re.compile(r"#[0-9]+$")
 
 
 def _occurrences(values: Sequence[Value]) -> list[str]:
@@ -70,6 +75,11 @@ def _occurrences(values: Sequence[Value]) -> list[str]:
         seen[text] += 1
         out.append(text if seen[text] == 1 else f"{text}#{seen[text]}")
     return out
+
+
+def _texts(occurrences: Sequence[str]) -> list[str]:
+    """The values of :func:`_occurrences` as Prolog texts again, numbering dropped."""
+    return [_NUMBERED.sub("", t) for t in occurrences]     # a quoted atom ends in a quote
 
 
 _ALTERNATIVE_P = 0.01
@@ -154,6 +164,7 @@ class TypeTrainer:
         self._irrelevant: set[Path] = set()   # reached paths without a consensus
         self._dropped: set[Path] = set()      # those the type was generalised at
         self._leaves: dict[str, dict[Path, list[str]]] = {}
+        self._stand_ins: dict[tuple[str, Path, tuple[Path, ...]], str] = {}
 
     def ask(self, frame: str) -> Label:
         """The policy's conclusion for ``frame``: ``"match"`` or ``"no_match"``."""
@@ -217,9 +228,17 @@ class TypeTrainer:
             return False
         self._dropped.update(paths)
         self.kb.check_open()
-        answer = query_once(_Q_WITHOUT, F0=self._trusted[0], P0=[list(p) for p in paths])
+        return self._step(self._copy(self._trusted[0], {p: [] for p in paths}), "match")
+
+    def _copy(self, frame: str, edits: dict[Path, list[str]]) -> str:
+        """A new instance like ``frame`` but with the values (Prolog texts)
+        ``edits`` gives at its paths, none removing them (``training_with/3``)."""
+        self.kb.check_open()
+        paths = sorted(edits)
+        answer = query_once(_Q_WITH, F0=frame, P0=[list(p) for p in paths],
+                            V0=[edits[p] for p in paths])
         assert answer is not None
-        return self._step(str(answer["C"]), "match")
+        return str(answer["C"])
 
     def _frame_leaves(self, frame: str) -> dict[Path, list[str]]:
         """``frame``'s values at each of its leaf paths, as
@@ -285,16 +304,40 @@ class TypeTrainer:
         self._irrelevant = {p for p in voted if p not in self._consensus}
         misses = [self._missed(o) for o in obs]
         found = self._alternatives(obs, misses)
-        at = Counter(k for ks in found.values() for k in set(ks))
+        at = Counter(k for ks in found.values() for k in ks)
+        alternative: dict[int, tuple[Path, set[Path]]] = {}
         for path, ks in found.items():
-            for k in ks:
+            for k, shared in ks.items():
                 if at[k] == 1:          # an alternative varies at one place
                     misses[k].discard(path)
+                    alternative[k] = (path, shared)
         fewest = min(len(m) for m in misses)
-        return [f for f, m in zip(self._positives, misses) if len(m) == fewest]
+        trusted = [f for f, m in zip(self._positives, misses) if len(m) == fewest]
+        if fewest == 0:
+            trusted += [c for k, (path, shared) in sorted(alternative.items()) if misses[k]
+                        if (c := self._stand_in(k, obs, trusted, path, shared)) is not None]
+        return trusted
+
+    def _stand_in(self, k: int, obs: list[dict[Path, list[str]]], trusted: list[str],
+                  path: Path, shared: set[Path]) -> str | None:
+        """A frame standing in for the ``k``-th positive, an observation of a
+        genuine alternative that noise changed elsewhere too: the first
+        trusted observation that reaches ``path`` and the ``shared`` paths
+        (where the alternative's observations agree), with the ``k``-th's
+        values there.  ``None`` when no trusted observation reaches them.
+        A stand-in is made once and kept, as an observation of the type."""
+        key = (self._positives[k], path, tuple(sorted(shared)))
+        if key not in self._stand_ins:
+            wanted = [path, *sorted(shared)]
+            base = next((f for f in trusted
+                         if all(q in self._frame_leaves(f) for q in wanted)), None)
+            if base is None:
+                return None
+            self._stand_ins[key] = self._copy(base, {q: _texts(obs[k][q]) for q in wanted})
+        return self._stand_ins[key]
 
     def _alternatives(self, obs: list[dict[Path, list[str]]],
-                      misses: list[set[Path]]) -> dict[Path, list[int]]:
+                      misses: list[set[Path]]) -> dict[Path, dict[int, set[Path]]]:
         """For a consensus path, the observations with another value there
         that are a genuine alternative of the type rather than noise (an
         observation without a value there is not one): three or more of
@@ -304,8 +347,9 @@ class TypeTrainer:
         others gives, Laplace-smoothed, under :data:`_ALTERNATIVE_P`).  A
         friend who comes on Friday evenings, or at seven on another
         evening: the other evenings have another weekday, and share the
-        hour."""
-        found: dict[Path, list[int]] = {}
+        hour.  Returns, for each such consensus path, the alternative's
+        observations, each with the paths where it agrees with the others."""
+        found: dict[Path, dict[int, set[Path]]] = {}
         for path in sorted(self._consensus):
             keep = self._consensus[path]
             group = [k for k, m in enumerate(misses)
@@ -325,7 +369,8 @@ class TypeTrainer:
                     # seen once more (one that none of a few has is not rare)
                     share = (sum(v in o[q] for o in reach) + 1) / (len(reach) + 2)
                     if _tail(len(having), len(group), share) < _ALTERNATIVE_P:
-                        found.setdefault(path, []).extend(having)
+                        for k in having:
+                            found.setdefault(path, {}).setdefault(k, set()).add(q)
         return found
 
     def _lacks(self, leaves: dict[Path, list[str]], path: Path) -> bool:

@@ -128,6 +128,33 @@ def test_training_by_vote_keeps_an_alternative_that_agrees_with_itself(kb: Knowl
         assert trainer.ask(time_frame(kb, "friday", "morning", 9)) == "no_match"
 
 
+def visit(kb: KnowledgeBase, day: str, part: str, hour: int, room: str | None = "hallway") -> str:
+    values = {"end_time": time_frame(kb, day, part, hour)}
+    if room is not None:
+        values["end_location"] = kb.new("location", values={"room_name": room})
+    return kb.new("event", values=values)
+
+
+def test_training_by_vote_keeps_an_alternative_that_noise_changed_elsewhere(
+        kb: KnowledgeBase) -> None:
+    """Visits in the hallway on Friday evenings, or at seven on another
+    evening, where noise changed or removed the room of every observation
+    of the alternative: none of them can be trusted as it is, so the type
+    is trained on stand-ins, trusted Fridays with the alternative's
+    weekday and hour, and the alternative is kept."""
+    fridays = [visit(kb, "friday", "evening", h) for h in [17, 18, 20, 21, 22] * 4]
+    others = [visit(kb, day, "evening", 19, room)
+              for day, room in [("tuesday", "kitchen"), ("wednesday", None),
+                                ("saturday", "bedroom"), ("sunday", None)]]
+    trainer = TypeTrainer(kb, "visits", fridays[0], vote=True)
+    for f in fridays[1:10] + others + fridays[10:]:
+        trainer.train(f, "match")
+    assert set(others).isdisjoint(trainer._trusted)
+    assert trainer.ask(visit(kb, "tuesday", "evening", 19)) == "match"
+    assert trainer.ask(visit(kb, "friday", "evening", 23)) == "match"
+    assert trainer.ask(visit(kb, "friday", "evening", 23, "kitchen")) == "no_match"
+
+
 def test_training_by_vote_drops_what_the_trusted_share_by_chance(kb: KnowledgeBase) -> None:
     """Four Monday mornings at nine, and four observations with a wrong
     weekday or part of day at other hours: the four trusted share the
