@@ -153,8 +153,9 @@ group_values(P, Groups, Vs) :-
 %   alternative that noise changed elsewhere.
 %
 %   @error domain_error(instance_frame, Frame) unless Frame is an instance.
-%   @error domain_error(values_of_one, Path-Values) when Values has more
-%   than one value for a slot that holds one.
+%   @error domain_error(values_of_one, Path-Values) when Values has two
+%   different values for a slot that holds one (the same value repeated, as
+%   training_leaf_values/2 gives it once for each list item, is one).
 
 training_with(F, Edits, C) :-
     must_be(atom, F),
@@ -197,7 +198,7 @@ slot_with(F, S, Vs, Edits, V) :-
 slot_value(F, S, Vs, V) :-
     (   slot_multivalued(F, S)
     ->  V = Vs
-    ;   Vs = [V]
+    ;   sort(Vs, [V])               % one value, maybe once for each list item
     ->  true
     ;   domain_error(values_of_one, [S]-Vs)
     ).

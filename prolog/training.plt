@@ -221,6 +221,11 @@ test(a_copy_with_two_values_for_one, [setup(tr_fresh), cleanup(kb_close),
     frame_new(time, T, [weekday=friday, hour=19]),
     training_with(T, [[hour]-[7, 8]], _).
 
+test(a_copy_with_one_value_once_for_each_item, [setup(tr_fresh), cleanup(kb_close)]) :-
+    frame_new(time, T, [weekday=friday, hour=19]),
+    training_with(T, [[hour]-[7, 7]], C),
+    frame_get(C, hour, 7).
+
 test(a_copy_with_an_edit_that_is_no_pair, [setup(tr_fresh), cleanup(kb_close),
                                            error(type_error(pair, [hour]))]) :-
     frame_new(time, T, [weekday=friday, hour=19]),

@@ -324,11 +324,14 @@ class TypeTrainer:
         genuine alternative that noise changed elsewhere too: the first
         trusted observation that reaches ``path`` and the ``shared`` paths
         (where the alternative's observations agree), with the ``k``-th's
-        values there.  ``None`` when no trusted observation reaches them.
+        values there.  ``None`` when no trusted observation reaches them,
+        or when list items of the ``k``-th differ at one of them.
         A stand-in is made once and kept, as an observation of the type."""
         key = (self._positives[k], path, tuple(sorted(shared)))
         if key not in self._stand_ins:
             wanted = [path, *sorted(shared)]
+            if any(len(set(_texts(obs[k][q]))) > 1 for q in wanted):
+                return None     # list items that differ there: no one value to set
             base = next((f for f in trusted
                          if all(q in self._frame_leaves(f) for q in wanted)), None)
             if base is None:
