@@ -23,6 +23,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from pyengine.topo.dynamic import DynamicGVD  # noqa: E402
 from pyengine.topo.gvd import distance_map, voronoi_marks  # noqa: E402
+from pyengine.topo.synth import generate_floor_plan  # noqa: E402
 
 SIZE = 1000
 COUNTS = (1, 10, 100, 1000)
@@ -30,34 +31,10 @@ TRIALS = 7
 
 
 def _floor_plan(seed: int) -> tuple[np.ndarray, str]:
-    """A 1000 x 1000 free mask: the synthetic floor plan, or rooms drawn here."""
-    try:
-        from pyengine.topo.synth import generate_floor_plan
-        plan = generate_floor_plan(seed, rows=SIZE, cols=SIZE, clutter=0.3)
-        return (np.asarray(plan.grid.free, bool).copy(),
-                "pyengine.topo.synth.generate_floor_plan(clutter=0.3)")
-    except (ImportError, AttributeError, TypeError, ValueError):
-        return _rooms(seed), "rooms and doors drawn by the bench"
-
-
-def _rooms(seed: int) -> np.ndarray:
-    """Rooms 120 cells apart behind walls 3 cells thick, a door 20 wide into each."""
-    rng = np.random.default_rng(seed)
-    free = np.zeros((SIZE, SIZE), bool)
-    free[20:-20, 20:-20] = True
-    walls = range(20 + 120, SIZE - 20, 120)
-    for x in walls:
-        free[20:-20, x:x + 3] = False
-        free[20:-20, x - 3:x] &= rng.random((SIZE - 40, 1)) > 0.002      # a little clutter
-    for y in walls:
-        free[y:y + 3, 20:-20] = False
-    for x in walls:
-        for y in range(20, SIZE - 20, 120):
-            d = int(rng.integers(y + 10, y + 90))
-            free[d:d + 20, x:x + 3] = True
-            d = int(rng.integers(y + 10, y + 90))
-            free[x:x + 3, d:d + 20] = True
-    return free
+    """A 1000 x 1000 free mask: a synthetic floor plan with furniture."""
+    plan = generate_floor_plan(seed, rows=SIZE, cols=SIZE, clutter=0.3)
+    return (np.asarray(plan.grid.free, bool).copy(),
+            "pyengine.topo.synth.generate_floor_plan(clutter=0.3)")
 
 
 def _recompute(free: np.ndarray) -> tuple[float, tuple[np.ndarray, ...]]:

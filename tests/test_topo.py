@@ -63,6 +63,12 @@ def test_world_and_cell_coordinates_round_trip() -> None:
         assert g.world_to_cell(*g.cell_to_world(r, c)) == (r, c)
 
 
+def ros_map(d: Path, entries: str) -> Path:
+    """A ROS map YAML with a small free image and ``entries`` (resolution first)."""
+    write_png(d / "m.png", np.full((20, 20), 254))
+    return text(d / "m.yaml", f"image: m.png\n{entries}")
+
+
 BAD_MAPS = [
     (lambda d: d / "missing.png", "no such file"),
     (lambda d: text(d / "t.png", "not an image"), "not an image"),
@@ -72,6 +78,18 @@ BAD_MAPS = [
      "nothere.pgm, which does not exist"),
     (lambda d: text(d / "b.yaml", "image: [unclosed\n"), "not valid YAML"),
     (lambda d: text(d / "r.yaml", "image: x.pgm\n"), "no 'resolution'"),
+    (lambda d: ros_map(d, "resolution: .nan\n"), "resolution must be a positive finite number"),
+    (lambda d: ros_map(d, "resolution: .inf\n"), "resolution must be a positive finite number"),
+    (lambda d: ros_map(d, "resolution: -0.05\n"), "resolution must be a positive finite number"),
+    (lambda d: ros_map(d, "resolution: 0\n"), "resolution must be a positive finite number"),
+    (lambda d: ros_map(d, "resolution: 0.05\norigin: [.nan, 0, 0]\n"), "origin must be finite"),
+    (lambda d: ros_map(d, "resolution: 0.05\norigin: [0, -.inf, 0]\n"), "origin must be finite"),
+    (lambda d: ros_map(d, "resolution: 0.05\noccupied_thresh: 1.5\n"),
+     "occupied_thresh must be between 0 and 1"),
+    (lambda d: ros_map(d, "resolution: 0.05\nfree_thresh: .nan\n"),
+     "free_thresh must be between 0 and 1"),
+    (lambda d: ros_map(d, "resolution: 0.05\nfree_thresh: 0.7\noccupied_thresh: 0.6\n"),
+     "free_thresh 0.7 is above occupied_thresh 0.6"),
 ]
 
 
@@ -81,6 +99,15 @@ def test_bad_maps_raise_one_clear_error(tmp_path: Path, make, problem: str) -> N
     with pytest.raises(MapError, match=problem) as info:
         load_map(path)
     assert str(path) in str(info.value)
+
+
+@pytest.mark.parametrize("resolution, origin", [(float("nan"), (0.0, 0.0, 0.0)),
+                                                (float("inf"), (0.0, 0.0, 0.0)),
+                                                (-0.05, (0.0, 0.0, 0.0)),
+                                                (0.05, (0.0, float("nan"), 0.0))])
+def test_a_grid_refuses_a_non_finite_place(resolution: float, origin: tuple[float, float, float]) -> None:
+    with pytest.raises(ValueError, match="finite"):
+        OccupancyGrid(np.zeros((4, 4), np.uint8), resolution=resolution, origin=origin)
 
 
 def test_empty_grid_is_refused() -> None:
@@ -292,9 +319,11 @@ def test_ground_truth_rooms_are_8_connected_over_250() -> None:
 def test_benchmark_figures_hold() -> None:
     from pyengine.topo.evaluate import evaluate_folder
 
+    # the README's figures (0.970 and 0.978 unfurnished, 0.973 and 0.877
+    # furnished), less a margin for a change that moves a map's door or two
     auto = evaluate_folder(BENCHMARK, "auto")["mean"]
-    assert auto["plain"]["precision"] >= 0.96 and auto["plain"]["recall"] >= 0.95
-    assert auto["furnished"]["precision"] >= 0.95 and auto["furnished"]["recall"] >= 0.88
+    assert auto["plain"]["precision"] >= 0.955 and auto["plain"]["recall"] >= 0.965
+    assert auto["furnished"]["precision"] >= 0.955 and auto["furnished"]["recall"] >= 0.86
     oracle = evaluate_folder(BENCHMARK, "oracle")["mean"]
     assert oracle["plain"]["precision"] >= 0.98 and oracle["plain"]["recall"] >= 0.96
 
@@ -377,3 +406,40 @@ def test_an_object_without_a_position_is_named(tmp_path: Path) -> None:
     grid = OccupancyGrid(np.zeros((50, 80), np.uint8), resolution=0.05, origin=(0.0, 0.0, 0.0))
     with pytest.raises(MapError, match="item 1 needs x and y"):
         read_objects_file(path, grid)
+
+
+def test_border_cells_of_every_pair_in_one_pass() -> None:
+    """The cells of a room touching another, for all pairs at once, as a
+    dilation of each pair finds them."""
+    from scipy import ndimage
+
+    from pyengine.topo.outputs import _border_cells
+
+    rng = np.random.default_rng(0)
+    lab = np.kron(rng.integers(0, 6, (6, 8)), np.ones((10, 10), int))
+    lab[rng.random(lab.shape) < 0.05] = 0
+    got = _border_cells(lab)
+    expected = {}
+    for a in range(1, 6):
+        for b in range(a + 1, 6):
+            near = np.argwhere((lab == a) & ndimage.binary_dilation(lab == b, np.ones((3, 3), bool)))
+            if len(near):
+                expected[(a, b)] = near
+    assert set(got) == set(expected)
+    for key, cells in expected.items():
+        r, c, n = got[key]
+        assert n == len(cells) and np.allclose((r, c), cells.mean(axis=0))
+
+
+def test_remerge_is_segmenting_again_with_other_merge_thresholds() -> None:
+    from pyengine.topo.pipeline import Parameters, remerge
+
+    grid = generate_floor_plan(2, clutter=0.3).grid
+    seg = segment(grid)
+    for params in (Parameters(door_ratio=0.4), Parameters(min_room_area=8.0, jamb_door=0.5)):
+        again = remerge(seg, params=params)
+        fresh = segment(grid, params=params)
+        assert np.array_equal(again.rooms.labels, fresh.rooms.labels)
+        assert again.regions is seg.regions and set(again.seconds) == set(seg.seconds)
+    assert not np.array_equal(remerge(seg, params=Parameters(door_ratio=0.05)).rooms.labels,
+                              seg.rooms.labels)

@@ -7,6 +7,7 @@ from scipy import ndimage
 
 from pyengine.topo.dynamic import DynamicGVD, UpdateStats
 from pyengine.topo.gvd import distance_map, gvd, voronoi_marks
+from pyengine.topo.synth import generate_floor_plan
 
 NEVER = float("inf")     # full_fraction: always update incrementally, never recompute
 
@@ -128,11 +129,7 @@ def test_random_edits_open_room(seed: int) -> None:
 
 
 def test_floor_plan() -> None:
-    synth = pytest.importorskip("pyengine.topo.synth")
-    try:
-        plans = [synth.generate_floor_plan(seed, rows=200, cols=300, clutter=0.5) for seed in (4, 5)]
-    except (TypeError, ValueError) as exc:       # the generator is still changing
-        pytest.skip(f"generate_floor_plan: {exc}")
+    plans = [generate_floor_plan(seed, rows=200, cols=300, clutter=0.5) for seed in (4, 5)]
     rng = np.random.default_rng(4)
     for plan in plans:
         run_random_edits(np.asarray(plan.grid.free, bool), rng, 15, "floor plan")

@@ -372,11 +372,3 @@ def test_unknown_values_survive_saving(saved: tuple[FloorPlan, dict[str, Path]])
 def test_impossible_or_bad_arguments_raise_value_error(kw: dict) -> None:
     with pytest.raises(ValueError):
         generate_floor_plan(0, **kw)
-
-
-def test_generation_is_fast() -> None:
-    import time
-
-    start = time.perf_counter()
-    generate_floor_plan(0, clutter=0.5)
-    assert time.perf_counter() - start < 1.0

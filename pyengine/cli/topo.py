@@ -4,15 +4,18 @@
 
     episodic topo segment MAP [--merge auto|labels|objects|none] [--labels FILE]
                               [--objects FILE] --out DIR [--memory DIR]
-    episodic topo eval DIR [--merge auto|oracle|none] [--json]
+    episodic topo eval DIR [--merge auto|oracle|none] [--resolution M] [--json]
 """
 from __future__ import annotations
 
 import argparse
 import json
+import logging
+import math
 import sys
 from pathlib import Path
 
+from ..errors import EngineError
 from .common import Parser, SubParsers, UsageError
 
 __all__ = ["register"]
@@ -33,6 +36,8 @@ def _cmd_segment(args: argparse.Namespace) -> int:
     if args.memory is not None and args.memory.exists() and not args.memory.is_dir():
         raise _usage(f"--memory {args.memory}: not a directory")
     grid = load_map(args.map)
+    if grid.cells.size >= _PROGRESS_CELLS:          # seconds of work: say what is being done
+        logging.getLogger("pyengine.topo").setLevel(logging.INFO)
     labels = read_label_file(args.labels) if args.labels else None
     objects = read_objects_file(args.objects, grid) if args.objects else None
     seg = segment(grid, merge=merge, labels=labels, objects=objects)
@@ -52,6 +57,10 @@ def _cmd_segment(args: argparse.Namespace) -> int:
     return 0
 
 
+_PROGRESS_CELLS = 4_000_000
+"""Maps of this many cells or more (a few seconds' work) log each stage to stderr."""
+
+
 def _usage(message: str) -> UsageError:
     return UsageError(f"episodic topo segment: {message}")
 
@@ -59,7 +68,12 @@ def _usage(message: str) -> UsageError:
 def _cmd_eval(args: argparse.Namespace) -> int:
     from ..topo.evaluate import evaluate_folder
 
-    result = evaluate_folder(args.dir, args.merge)
+    try:
+        result = evaluate_folder(args.dir, args.merge, resolution=args.resolution)
+    except ValueError as err:
+        if isinstance(err, EngineError):
+            raise
+        raise UsageError(f"episodic topo eval: --resolution {args.resolution}: {err}") from None
     if args.json:
         json.dump(result, sys.stdout)
         print()
@@ -72,6 +86,17 @@ def _cmd_eval(args: argparse.Namespace) -> int:
         print(f"{'mean':28s} {variant:9s} {m['precision']:6.3f} {m['recall']:6.3f} "
               f"{m['precision_pooled']:7.3f} {m['recall_pooled']:7.3f} {m['seconds']:6.2f}")
     return 0
+
+
+def _metres(text: str) -> float:
+    """A positive finite number of metres (argparse type)."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r} is not a number") from None
+    if not (math.isfinite(value) and value > 0):
+        raise argparse.ArgumentTypeError(f"{text}: a positive finite number of metres")
+    return value
 
 
 def register(sub: SubParsers) -> None:
@@ -97,5 +122,8 @@ def register(sub: SubParsers) -> None:
     ev = tsub.add_parser("eval", help="score the segmentation on a benchmark folder")
     ev.add_argument("dir", type=Path, help="a folder like ../shared/maps/bormann")
     ev.add_argument("--merge", choices=["auto", "oracle", "none"], default="auto")
+    ev.add_argument("--resolution", type=_metres, metavar="M",
+                    help="resample every map and its ground truth to M metres a cell first "
+                         "(a whole multiple or fraction of 0.05)")
     ev.add_argument("--json", action="store_true", help="print one JSON object")
     ev.set_defaults(func=_cmd_eval)

@@ -158,7 +158,7 @@ def _chain(path: list[int], nodes: np.ndarray, w2: int) -> Chain:
 
 def critical_points(skeleton: np.ndarray, dmap: DistanceMap, *, min_rise: float = 2.0,
                     rel_rise: float = 0.25, side_rise: float = 0.75, reach: float = 4.0,
-                    min_clearance: float = 1.5,
+                    min_reach: float = 10.0, min_clearance: float = 1.5, end_window: int = 2,
                     chains: list[Chain] | None = None) -> list[CriticalPoint]:
     """The critical points of a GVD.
 
@@ -176,9 +176,14 @@ def critical_points(skeleton: np.ndarray, dmap: DistanceMap, *, min_rise: float 
         barely narrows the corridor's side).
     reach : float
         How far along the chain to look for that rise, in multiples of the
-        point's clearance (at least 10 cells).
+        point's clearance ...
+    min_reach : float
+        ... and at least this many cells.
     min_clearance : float
         Points closer than this to an obstacle are never critical.
+    end_window : int
+        A doorway's second end is the farthest-apart nearest obstacle of
+        the cells up to this many cells around the point.
     chains : list of Chain, optional
         Precomputed :func:`gvd_chains` of ``skeleton``.
     """
@@ -195,7 +200,7 @@ def critical_points(skeleton: np.ndarray, dmap: DistanceMap, *, min_rise: float 
             d = prof[i]
             if d < min_clearance:
                 continue
-            span = int(max(10, reach * d))
+            span = int(max(min_reach, reach * d))
             left = prof[max(0, i - span):i]
             right = prof[i + 1:i + 1 + span]
             if len(left) == 0 or len(right) == 0:
@@ -204,7 +209,7 @@ def critical_points(skeleton: np.ndarray, dmap: DistanceMap, *, min_rise: float 
             lo, hi = sorted((left.max() - d, right.max() - d))
             if hi >= need and lo >= side_rise:
                 r, c = int(cells[i, 0]), int(cells[i, 1])
-                found[(r, c)] = CriticalPoint(r, c, float(d), _doorway_ends(r, c, dmap))
+                found[(r, c)] = CriticalPoint(r, c, float(d), _doorway_ends(r, c, dmap, end_window))
     return list(found.values())
 
 
@@ -226,13 +231,15 @@ def _minima(prof: np.ndarray) -> list[int]:
     return out
 
 
-def _doorway_ends(r: int, c: int, dmap: DistanceMap) -> tuple[tuple[int, int], tuple[int, int]]:
-    """The nearest obstacle of (r, c) and the farthest-apart nearest obstacle around it."""
+def _doorway_ends(r: int, c: int, dmap: DistanceMap,
+                  window: int = 2) -> tuple[tuple[int, int], tuple[int, int]]:
+    """The nearest obstacle of (r, c) and the farthest-apart nearest obstacle
+    of the cells up to ``window`` cells around it."""
     h, w = dmap.dist2.shape
     o1 = (int(dmap.obst_r[r, c]), int(dmap.obst_c[r, c]))
     best, best_d = o1, -1.0
-    for dr in range(-2, 3):
-        for dc in range(-2, 3):
+    for dr in range(-window, window + 1):
+        for dc in range(-window, window + 1):
             rr, cc = r + dr, c + dc
             if 0 <= rr < h and 0 <= cc < w and dmap.dist2[rr, cc] > 0:
                 o = (int(dmap.obst_r[rr, cc]), int(dmap.obst_c[rr, cc]))
@@ -273,7 +280,15 @@ def jamb_points(free: np.ndarray, *, max_gap: float = 60.0, max_wall: float = 5.
         back = _walk_back(walls, int(r), int(c), min_stub)
         if back is None:
             continue
-        dr, dc = r - back[0], c - back[1]
+        # the wall's direction where it runs straight: the skeleton of a
+        # wall more than a few cells thick bends into a corner at its tip,
+        # over about its half thickness (less one cell, the EDT's own)
+        skip = int(thickness[back]) - 1
+        near = _walk_back(walls, int(r), int(c), skip) if skip > 1 else (int(r), int(c))
+        far = _walk_back(walls, int(r), int(c), skip + min_stub) if skip > 1 else back
+        if near is None or far is None:
+            continue
+        dr, dc = near[0] - far[0], near[1] - far[1]
         norm = float(np.hypot(dr, dc))
         if norm == 0:
             continue

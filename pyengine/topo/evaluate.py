@@ -30,10 +30,11 @@ from typing import Any
 import numpy as np
 from scipy import ndimage
 
-from .grid import MapError, load_map
+from .grid import MapError, load_map, resample, resample_factor
 from .pipeline import segment
 
-__all__ = ["Score", "score", "ground_truth_rooms", "evaluate_folder", "MIN_AREA"]
+__all__ = ["Score", "score", "ground_truth_rooms", "resample_truth", "read_truth_image",
+           "evaluate_folder", "MIN_AREA"]
 
 log = logging.getLogger(__name__)
 
@@ -59,46 +60,46 @@ class Score:
         return asdict(self)
 
 
-def ground_truth_rooms(path_or_grey: str | os.PathLike[str] | np.ndarray) -> np.ndarray:
-    """Label the rooms of a ground-truth image: 8-connected grey > 250, > 100 px."""
+def ground_truth_rooms(path_or_grey: str | os.PathLike[str] | np.ndarray, *,
+                       min_area: int = MIN_AREA) -> np.ndarray:
+    """Label the rooms of a ground-truth image: 8-connected grey > 250, > ``min_area`` px."""
     if isinstance(path_or_grey, np.ndarray):
         grey = path_or_grey
     else:
-        from PIL import Image
-
-        with Image.open(Path(path_or_grey)) as img:
-            grey = np.asarray(img.convert("L"))
+        grey = read_truth_image(Path(path_or_grey))
     labels, n = ndimage.label(grey > 250, structure=_EIGHT)
     if n == 0:
         return labels.astype(np.int32)
     sizes = np.bincount(labels.ravel(), minlength=n + 1)
-    keep = sizes > MIN_AREA
+    keep = sizes > min_area
     keep[0] = False
     remap = np.zeros(n + 1, np.int32)
     remap[keep] = np.arange(1, int(keep.sum()) + 1, dtype=np.int32)
     return remap[labels]
 
 
-def _compact(labels: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Relabel 1..K keeping labels with > MIN_AREA pixels; returns labels and sizes."""
+def _compact(labels: np.ndarray, min_area: int = MIN_AREA) -> tuple[np.ndarray, np.ndarray]:
+    """Relabel 1..K keeping labels with > ``min_area`` pixels; returns labels and sizes."""
     flat = labels.ravel().astype(np.int64)
     uniq, inverse, counts = np.unique(flat, return_inverse=True, return_counts=True)
-    keep = (uniq != 0) & (counts > MIN_AREA)
+    keep = (uniq != 0) & (counts > min_area)
     remap = np.zeros(len(uniq), np.int64)
     remap[keep] = np.arange(1, int(keep.sum()) + 1)
     return remap[inverse].reshape(labels.shape), counts[keep]
 
 
-def score(segmentation: np.ndarray, rooms: np.ndarray) -> Score:
+def score(segmentation: np.ndarray, rooms: np.ndarray, *, min_area: int = MIN_AREA) -> Score:
     """Score ``segmentation`` against ground-truth ``rooms`` (both label images).
 
     ``rooms`` should come from :func:`ground_truth_rooms`; ``segmentation`` may
-    use any integer labels (0 = unassigned).
+    use any integer labels (0 = unassigned).  Segments and rooms of
+    ``min_area`` pixels or fewer do not count (the protocol's 100 at 0.05 m
+    a pixel: scale it for another resolution).
     """
     if segmentation.shape != rooms.shape:
         raise ValueError(f"segmentation {segmentation.shape} and ground truth {rooms.shape} differ in size")
-    seg, seg_sizes = _compact(segmentation)
-    gt, gt_sizes = _compact(rooms)
+    seg, seg_sizes = _compact(segmentation, min_area)
+    gt, gt_sizes = _compact(rooms, min_area)
     ns, ng = len(seg_sizes), len(gt_sizes)
     if ns == 0 or ng == 0:
         return Score(0.0, 0.0, 0.0, 0.0, ns, ng)
@@ -117,33 +118,67 @@ def score(segmentation: np.ndarray, rooms: np.ndarray) -> Score:
     )
 
 
-def evaluate_folder(folder: Path, merge: str = "auto") -> dict[str, Any]:
+def read_truth_image(path: Path) -> np.ndarray:
+    """A ground-truth image's grey levels (what :func:`ground_truth_rooms` labels)."""
+    from PIL import Image
+
+    with Image.open(path) as img:
+        return np.asarray(img.convert("L"))
+
+
+def resample_truth(grey: np.ndarray, old: float, new: float) -> np.ndarray:
+    """A ground-truth image resampled as :func:`pyengine.topo.grid.resample`
+    resamples its map: a coarser pixel is as dark as the darkest it covers
+    (a wall stays a wall), a finer one the pixel it lies in."""
+    k, coarser = resample_factor(old, new)
+    if k == 1:
+        return grey
+    if not coarser:
+        return np.repeat(np.repeat(grey, k, axis=0), k, axis=1)
+    h, w = grey.shape
+    padded = np.zeros((-(-h // k) * k, -(-w // k) * k), grey.dtype)
+    padded[:h, :w] = grey
+    return padded.reshape(padded.shape[0] // k, k, padded.shape[1] // k, k).min(axis=(1, 3))
+
+
+def evaluate_folder(folder: Path, merge: str = "auto", *,
+                    resolution: float | None = None) -> dict[str, Any]:
     """Score every map of a benchmark folder (names as in ../shared/maps/bormann).
 
     For each ``M_gt_segmentation.png`` the maps ``M.png`` (variant plain) and
     ``M_furnitures.png`` (variant furnished) are segmented and scored against
-    it.  Returns the JSON object of ``episodic topo eval``.
+    it.  With ``resolution`` (a whole multiple or fraction of the maps'
+    0.05 m), every map and its ground truth are resampled to it first
+    (:func:`pyengine.topo.grid.resample`, :func:`resample_truth`) and the
+    protocol's smallest area is kept in square metres.  Returns the JSON
+    object of ``episodic topo eval``.
     """
     if not folder.is_dir():
         raise MapError(folder, "no such folder")
+    base = 0.05
+    target = base if resolution is None else resolution
+    resample_factor(base, target)                  # a ValueError before any work
+    min_area = int(round(MIN_AREA * (base / target) ** 2))
     truths = sorted(folder.glob("*_gt_segmentation.png"))
     if not truths:
         raise MapError(folder, "holds no *_gt_segmentation.png ground truth")
     rows = []
     for k, gt_path in enumerate(truths, start=1):
         name = gt_path.name[: -len("_gt_segmentation.png")]
-        gt = ground_truth_rooms(gt_path)
+        grey = read_truth_image(gt_path)
         for variant, suffix in (("plain", ""), ("furnished", "_furnitures")):
             path = folder / f"{name}{suffix}.png"
             if not path.is_file():
                 continue
-            grid = load_map(path)
-            if grid.shape != gt.shape:
-                raise MapError(path, f"is {grid.shape} but its ground truth is {gt.shape}")
+            grid = load_map(path, resolution=base)
+            if grid.shape != grey.shape:
+                raise MapError(path, f"is {grid.shape} but its ground truth is {grey.shape}")
+            grid = resample(grid, target)
+            gt = ground_truth_rooms(resample_truth(grey, base, target), min_area=min_area)
             start = time.perf_counter()
             seg = segment(grid, merge=merge, ground_truth=gt)  # type: ignore[arg-type]
             seconds = time.perf_counter() - start
-            s = score(seg.rooms.labels, gt)
+            s = score(seg.rooms.labels, gt, min_area=min_area)
             rows.append({"map": name, "variant": variant, "precision": round(s.precision, 4),
                          "recall": round(s.recall, 4), "precision_pooled": round(s.precision_pooled, 4),
                          "recall_pooled": round(s.recall_pooled, 4), "seconds": round(seconds, 3)})
@@ -156,4 +191,4 @@ def evaluate_folder(folder: Path, merge: str = "auto") -> dict[str, Any]:
                              for key in ("precision", "recall", "precision_pooled",
                                          "recall_pooled", "seconds")}
             mean[variant]["maps"] = len(sel)
-    return {"merge": merge, "maps": rows, "mean": mean}
+    return {"merge": merge, "resolution": target, "maps": rows, "mean": mean}

@@ -17,6 +17,7 @@ Examples
 from __future__ import annotations
 
 import logging
+import math
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -26,6 +27,7 @@ import numpy as np
 from ..errors import EngineError
 
 __all__ = ["FREE", "OCCUPIED", "UNKNOWN", "OccupancyGrid", "MapError", "load_map", "check_usable", "read_json",
+           "resample", "resample_factor",
            "grid_from_image", "PLAIN_FREE_MIN", "PLAIN_UNKNOWN"]
 
 log = logging.getLogger(__name__)
@@ -78,8 +80,10 @@ class OccupancyGrid:
             raise ValueError(f"an occupancy grid is 2-D, not {self.cells.ndim}-D")
         if self.cells.dtype != np.uint8:
             object.__setattr__(self, "cells", self.cells.astype(np.uint8))
-        if not self.resolution > 0:
-            raise ValueError(f"resolution must be positive, not {self.resolution}")
+        if not (math.isfinite(self.resolution) and self.resolution > 0):
+            raise ValueError(f"resolution must be a positive finite number, not {self.resolution}")
+        if len(self.origin) != 3 or not all(math.isfinite(v) for v in self.origin):
+            raise ValueError(f"origin must be three finite numbers (x, y, yaw), not {self.origin}")
 
     @property
     def shape(self) -> tuple[int, int]:
@@ -179,12 +183,20 @@ def _ros_grid(yaml_path: Path) -> OccupancyGrid:
         free_thresh = float(meta.get("free_thresh", 0.196))
     except (TypeError, ValueError):
         raise MapError(yaml_path, "resolution, origin, negate and the thresholds must be numbers") from None
-    if resolution <= 0:
-        raise MapError(yaml_path, f"resolution must be positive, not {resolution}")
+    if not (math.isfinite(resolution) and resolution > 0):
+        raise MapError(yaml_path, f"resolution must be a positive finite number, not {resolution}")
     if negate not in (0, 1):
         raise MapError(yaml_path, f"negate must be 0 or 1, not {negate}")
     if len(origin_list) != 3:
         raise MapError(yaml_path, "origin must be [x, y, yaw]")
+    if not all(math.isfinite(v) for v in origin_list):
+        raise MapError(yaml_path, f"origin must be finite numbers, not {origin_list}")
+    for name, value in (("occupied_thresh", occupied_thresh), ("free_thresh", free_thresh)):
+        if not 0.0 <= value <= 1.0:
+            raise MapError(yaml_path, f"{name} must be between 0 and 1, not {value}")
+    if free_thresh > occupied_thresh:
+        raise MapError(yaml_path, f"free_thresh {free_thresh} is above occupied_thresh "
+                                  f"{occupied_thresh}")
     mode = str(meta.get("mode", "trinary"))
     if mode not in ("trinary", "scale", "raw"):
         raise MapError(yaml_path, f"unknown mode '{mode}' (trinary, scale or raw)")
@@ -236,6 +248,54 @@ def load_map(path: str | os.PathLike[str], *, resolution: float = 0.05) -> Occup
     check_usable(grid, p)
     log.debug("loaded %s: %dx%d cells at %.3f m", p, grid.shape[1], grid.shape[0], grid.resolution)
     return grid
+
+
+def resample_factor(old: float, new: float) -> tuple[int, bool]:
+    """``(k, coarser)``: a cell of ``new`` metres is ``k`` x ``k`` cells of
+    ``old`` (``coarser``) or the other way round.
+
+    Raises
+    ------
+    ValueError
+        Unless one resolution is a whole multiple of the other.
+    """
+    for a, b in ((new, old), (old, new)):
+        k = round(a / b)
+        if k >= 1 and abs(a / b - k) < 1e-6:
+            return k, a is new
+    raise ValueError(f"resolutions {old} and {new} m: one must be a whole multiple of the other")
+
+
+def resample(grid: OccupancyGrid, resolution: float) -> OccupancyGrid:
+    """``grid`` at ``resolution`` metres a cell, a whole multiple or fraction of its own.
+
+    A coarser cell is occupied when any of the cells it covers is (a wall
+    one cell thick stays a wall), else free when any is free, else unknown;
+    a finer cell is the cell it lies in.  The grid is padded with unknown
+    cells to a whole number of coarse cells.  This is how a robot's SLAM at
+    another resolution would have drawn the same walls, as far as the
+    coarser grid can show them.
+    """
+    k, coarser = resample_factor(grid.resolution, resolution)
+    if k == 1:
+        return grid
+    cells = grid.cells
+    if not coarser:
+        out = np.repeat(np.repeat(cells, k, axis=0), k, axis=1)
+    else:
+        h, w = cells.shape
+        padded = np.full((-(-h // k) * k, -(-w // k) * k), UNKNOWN, np.uint8)
+        padded[:h, :w] = cells
+        blocks = padded.reshape(padded.shape[0] // k, k, padded.shape[1] // k, k)
+        occupied = (blocks == OCCUPIED).any(axis=(1, 3))
+        free = (blocks == FREE).any(axis=(1, 3))
+        out = np.where(occupied, OCCUPIED, np.where(free, FREE, UNKNOWN)).astype(np.uint8)
+        # the padding is below the map: its lower-left corner moves down
+        drop = (padded.shape[0] - h) * grid.resolution
+        x, y, yaw = grid.origin
+        return OccupancyGrid(out, resolution, (x + drop * math.sin(yaw), y - drop * math.cos(yaw), yaw),
+                             grid.source)
+    return OccupancyGrid(out, resolution, grid.origin, grid.source)
 
 
 def read_json(path: str | os.PathLike[str], what: str) -> object:

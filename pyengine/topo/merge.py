@@ -15,7 +15,7 @@ Labels come from one of four places:
   most (:func:`oracle_labels`), which is what hand labels amount to;
 - geometry alone (:func:`auto_labels`), which the thesis left to a person:
   two touching regions are one room unless the passage between them is a
-  doorway, that is, much narrower than both of them, and regions too small
+  doorway, that is, much narrower than the wider of them, and regions too small
   to be rooms join the neighbour they share most border with.
 
 Examples
@@ -246,8 +246,8 @@ def auto_labels(regions: Regions, dist: np.ndarray, *, door_ratio: float = 0.6,
         The clearance of every cell (stage 2's distance map).
     door_ratio : float
         The passage between two touching regions is a doorway when its
-        clearance is at most ``door_ratio`` times the smaller of the two
-        regions' own largest clearance; otherwise the regions are one room.
+        clearance is at most ``door_ratio`` times the larger of the two
+        regions' own largest clearances; otherwise the regions are one room.
     min_room_area : float
         Rooms (after the doorway test) smaller than this many cells join
         the neighbour they share the longest border with.
@@ -287,8 +287,9 @@ def auto_labels(regions: Regions, dist: np.ndarray, *, door_ratio: float = 0.6,
             jambs.add(key)
     uf = _UnionFind(ids.tolist())
     for (a, b), border in adjacency.items():
-        # a border with no doorway line across it: about six neighbour pairs
-        # per cell of border (see Regions.adjacency), half of it a clearance
+        # a border with no doorway line across it: its clearance taken as
+        # half its length, at about three neighbour pairs a cell of a
+        # straight border (Regions.adjacency counts pairs)
         passage = narrowest.get((a, b), border / 6.0)
         if (a, b) not in jambs and passage > door_ratio * max(scale[a], scale[b]):
             uf.union(a, b)

@@ -14,6 +14,7 @@ from __future__ import annotations
 import json
 import logging
 import os
+import time
 from pathlib import Path
 from typing import Any
 
@@ -129,24 +130,46 @@ def room_graph(seg: Segmentation, polygons: dict[int, Any] | None = None) -> nx.
             continue
         key = (min(a, b), max(a, b))
         borders[key] = borders.get(key, 0) + n
+    touching = _border_cells(lab) if any(k not in doorways for k in borders) else {}
     for key, border in borders.items():
         if key in doorways:
             r, c, width = doorways[key]
         else:
-            both = _border_cells(lab, *key)
-            r, c = (float(v) for v in both.mean(axis=0))
-            width = float(np.sqrt(len(both)))
+            r, c, n = touching[key]
+            width = float(np.sqrt(n))
         x, y = _to_world(grid, np.array([r]), np.array([c]))[0]
         g.add_edge(*key, door=(float(x), float(y)), width=float(width * grid.resolution),
                    border=int(border))
     return g
 
 
-def _border_cells(lab: np.ndarray, a: int, b: int) -> np.ndarray:
-    ma, mb = lab == a, lab == b
-    near = ma & ndimage.binary_dilation(mb, np.ones((3, 3), bool))
-    cells = np.argwhere(near)
-    return cells if len(cells) else np.argwhere(ma)[:1]
+def _border_cells(lab: np.ndarray) -> dict[tuple[int, int], tuple[float, float, int]]:
+    """For each pair ``(a, b)``, ``a < b``, of touching labels (8-neighbours):
+    the mean row and column of the cells of ``a`` that touch ``b``, and how
+    many there are.  One pass over the grid for all pairs."""
+    h, w = lab.shape
+    n = int(lab.max()) + 1
+    keys, where = [], []
+    flat = np.arange(h * w).reshape(h, w)
+    for dr, dc in ((0, 1), (1, 0), (1, 1), (1, -1)):
+        a = lab[max(0, -dr):h - max(0, dr), max(0, -dc):w - max(0, dc)]
+        b = lab[max(0, dr):h - max(0, -dr) or None, max(0, dc):w - max(0, -dc) or None]
+        ia = flat[max(0, -dr):h - max(0, dr), max(0, -dc):w - max(0, dc)]
+        ib = flat[max(0, dr):h - max(0, -dr) or None, max(0, dc):w - max(0, -dc) or None]
+        m = (a != b) & (a > 0) & (b > 0)
+        a, b, ia, ib = a[m].astype(np.int64), b[m].astype(np.int64), ia[m], ib[m]
+        low_first = a < b
+        keys.append(np.where(low_first, a * n + b, b * n + a))
+        where.append(np.where(low_first, ia, ib))      # the cell of the lower label
+    if not keys:
+        return {}
+    pairs = np.unique(np.stack([np.concatenate(keys), np.concatenate(where)]), axis=1)
+    key, cell = pairs
+    uniq, inverse, counts = np.unique(key, return_inverse=True, return_counts=True)
+    rows = np.bincount(inverse, weights=cell // w) / counts
+    cols = np.bincount(inverse, weights=cell % w) / counts
+    return {(int(k // n), int(k % n)): (float(r), float(c), int(t))
+            for k, r, c, t in zip(uniq, rows, cols, counts)}
 
 
 def to_geojson(seg: Segmentation, polygons: dict[int, Any] | None = None) -> dict[str, Any]:
@@ -275,8 +298,11 @@ def write_outputs(seg: Segmentation, out: str | os.PathLike[str], *, picture: bo
 
     d = Path(out)
     d.mkdir(parents=True, exist_ok=True)
+    start = time.perf_counter()
     polygons = room_polygons(seg)
     graph = room_graph(seg, polygons)
+    log.info("%s: room polygons and graph in %.2f s", seg.grid.source or "map",
+             time.perf_counter() - start)
     files = {"rooms": d / "rooms.png", "regions": d / "regions.png",
              "geojson": d / "rooms.geojson", "graph": d / "graph.json",
              "facts": d / "rooms.pl", "summary": d / "summary.json"}
@@ -290,11 +316,12 @@ def write_outputs(seg: Segmentation, out: str | os.PathLike[str], *, picture: bo
         Image.fromarray(stage_picture(seg)).save(files["stages"])
     summary = {"map": seg.grid.source, "shape": list(seg.grid.shape),
                "resolution": seg.grid.resolution, "merge": seg.merge,
-               "critical_points": len(seg.critical), "regions": seg.regions.count,
+               "critical_points": len(seg.critical), "region_count": seg.regions.count,
                "rooms": {str(k): v for k, v in seg.rooms.names.items()},
                "regions": _region_summary(seg),
                "seconds": {k: round(v, 4) for k, v in seg.seconds.items()}}
     files["summary"].write_text(json.dumps(summary, indent=2))
+    log.info("%s: outputs written in %.2f s", seg.grid.source or "map", time.perf_counter() - start)
     return files
 
 

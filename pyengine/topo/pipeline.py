@@ -10,9 +10,10 @@ Examples
 from __future__ import annotations
 
 import logging
+import math
 import time
 from collections.abc import Iterable, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Literal
 
 import numpy as np
@@ -26,7 +27,7 @@ from .merge import (OBJECT_ROOMS, Rooms, auto_labels, labels_from_objects, merge
                     oracle_labels)
 from .regions import Regions, build_regions
 
-__all__ = ["Segmentation", "Parameters", "segment", "MergeMode"]
+__all__ = ["Segmentation", "Parameters", "CellParameters", "segment", "remerge", "MergeMode"]
 
 log = logging.getLogger(__name__)
 
@@ -35,22 +36,101 @@ MergeMode = Literal["auto", "labels", "objects", "oracle", "none"]
 
 @dataclass(frozen=True)
 class Parameters:
-    """The pipeline's parameters, in cells (at the benchmark's 0.05 m a cell)."""
+    """The pipeline's parameters, in metres, square metres or ratios.
 
-    min_free: int = 16              # stage 1: free specks smaller than this are occupied
-    seal: int = 3                   # stage 1: close wall gaps (see clean.seal_gaps; 1: none)
-    separation: float = 1.0         # stage 2: see gvd.voronoi_marks
-    min_rise: float = 2.0           # stage 3: see critical.critical_points
-    rel_rise: float = 0.25
-    side_rise: float = 0.75
-    reach: float = 4.0
-    min_clearance: float = 1.5
-    max_jamb_gap: float = 60.0      # stage 3: doorways continuing a wall (0: none)
-    min_region: int = 30            # stage 4: smaller parts join a neighbour
-    door_ratio: float = 0.6         # stage 5 (auto): see merge.auto_labels
-    min_room_area: float = 1500.0
-    min_wall: int = 300
-    jamb_door: float = 20.0
+    :func:`segment` converts them to cells with the grid's resolution
+    (:meth:`in_cells`), so that one set serves maps at any resolution.  The
+    defaults were chosen on the benchmark's maps at 0.05 m a cell (the
+    README gives their leave-one-map-out figures); each is a size a house
+    has whatever the map: a wall gap, a doorway, a room.
+
+    Raises
+    ------
+    ValueError
+        When a parameter is not a finite number, or is negative (a ratio:
+        not positive).
+    """
+
+    min_free_area: float = 0.04     # m2, stage 1: free specks smaller than this are occupied
+    seal_width: float = 0.15        # m, stage 1: wall gaps closed (see clean.seal_gaps; 0: none)
+    separation: float = 1.0         # ratio, stage 2: see gvd.voronoi_marks
+    min_rise: float = 0.10          # m, stage 3: see critical.critical_points
+    rel_rise: float = 0.25          # ratio
+    side_rise: float = 0.0375       # m
+    reach: float = 4.0              # ratio: multiples of a point's clearance ...
+    min_reach: float = 0.5          # m: ... and at least this
+    min_clearance: float = 0.075    # m
+    end_window: float = 0.10        # m: where a doorway's second end is looked for
+    max_jamb_gap: float = 3.0       # m, stage 3: doorways continuing a wall (0: none)
+    max_jamb_wall: float = 0.25     # m: the thickest wall that ends in a jamb
+    min_jamb_stub: float = 0.20     # m: how far a wall runs straight to its jamb
+    min_region_area: float = 0.075  # m2, stage 4: smaller parts join a neighbour
+    door_ratio: float = 0.6         # ratio, stage 5 (auto): see merge.auto_labels
+    min_room_area: float = 3.75     # m2
+    min_wall_area: float = 0.75     # m2: smaller obstacles are furniture, not walls
+    jamb_door: float = 1.0          # m
+
+    _RATIOS = ("separation", "rel_rise", "reach", "door_ratio")
+
+    def __post_init__(self) -> None:
+        for name, value in vars(self).items():
+            if isinstance(value, bool) or not isinstance(value, (int, float)):
+                raise ValueError(f"parameter {name}={value!r}: a number")
+            if not math.isfinite(value) or value < 0:
+                raise ValueError(f"parameter {name}={value}: a finite number, not negative")
+        for name in self._RATIOS:
+            if getattr(self, name) <= 0:
+                raise ValueError(f"parameter {name}={getattr(self, name)}: a ratio above 0")
+
+    def in_cells(self, resolution: float) -> CellParameters:
+        """The parameters in cells of ``resolution`` metres (areas in cells too)."""
+        if not (math.isfinite(resolution) and resolution > 0):
+            raise ValueError(f"resolution {resolution}: a positive finite number of metres")
+        per_cell = 1.0 / resolution
+
+        def length(metres: float) -> float:
+            return metres * per_cell
+
+        def area(square_metres: float) -> int:
+            return int(round(square_metres * per_cell ** 2))
+
+        return CellParameters(
+            min_free=area(self.min_free_area),
+            seal=max(1, int(round(length(self.seal_width)))) if self.seal_width > 0 else 1,
+            separation=self.separation, min_rise=length(self.min_rise),
+            rel_rise=self.rel_rise, side_rise=length(self.side_rise), reach=self.reach,
+            min_reach=length(self.min_reach), min_clearance=length(self.min_clearance),
+            end_window=max(1, int(round(length(self.end_window)))),
+            max_jamb_gap=length(self.max_jamb_gap), max_jamb_wall=length(self.max_jamb_wall),
+            min_jamb_stub=max(1, int(round(length(self.min_jamb_stub)))),
+            min_region=area(self.min_region_area), door_ratio=self.door_ratio,
+            min_room_area=float(area(self.min_room_area)), min_wall=area(self.min_wall_area),
+            jamb_door=length(self.jamb_door))
+
+
+@dataclass(frozen=True)
+class CellParameters:
+    """:class:`Parameters` converted to one grid's cells (:meth:`Parameters.in_cells`):
+    lengths in cells, areas in cells, ratios as they were."""
+
+    min_free: int
+    seal: int
+    separation: float
+    min_rise: float
+    rel_rise: float
+    side_rise: float
+    reach: float
+    min_reach: float
+    min_clearance: float
+    end_window: int
+    max_jamb_gap: float
+    max_jamb_wall: float
+    min_jamb_stub: int
+    min_region: int
+    door_ratio: float
+    min_room_area: float
+    min_wall: int
+    jamb_door: float
 
 
 @dataclass
@@ -63,6 +143,8 @@ class Segmentation:
         The input.
     free : ndarray of bool
         Stage 1, the cleaned grid's free space.
+    sealed : ndarray of bool
+        The same with the gaps of broken walls closed (stages 2 to 4 work on it).
     distance : DistanceMap
         Stage 2's distance map.
     gvd : ndarray of bool
@@ -73,12 +155,15 @@ class Segmentation:
         Stage 4.
     rooms : Rooms
         Stage 5.
+    merge : str
+        The merge mode of stage 5.
     seconds : dict of str to float
         Time per stage.
     """
 
     grid: OccupancyGrid
     free: np.ndarray
+    sealed: np.ndarray
     distance: DistanceMap
     gvd: np.ndarray
     critical: list[CriticalPoint]
@@ -94,7 +179,13 @@ class Segmentation:
 
 
 class _Clock:
-    def __init__(self) -> None:
+    """Times the stages of one map, and logs each as it ends (progress)."""
+
+    _NAMES = {"clean": "1 clean", "gvd": "2 GVD", "critical": "3 critical points",
+              "regions": "4 regions", "merge": "5 merge"}
+
+    def __init__(self, source: str) -> None:
+        self.source = source
         self.seconds: dict[str, float] = {}
         self._t = time.perf_counter()
 
@@ -102,6 +193,8 @@ class _Clock:
         now = time.perf_counter()
         self.seconds[name] = now - self._t
         self._t = now
+        log.info("%s: stage %s done in %.2f s", self.source, self._NAMES.get(name, name),
+                 self.seconds[name])
 
 
 def segment(grid: OccupancyGrid, *, merge: MergeMode = "auto",
@@ -133,40 +226,72 @@ def segment(grid: OccupancyGrid, *, merge: MergeMode = "auto",
         A merge mode without the source it needs.
     """
     check_usable(grid, grid.source or "map")
+    _check_sources(merge, labels, objects, ground_truth)
+    cells = params.in_cells(grid.resolution)
+    clock = _Clock(grid.source or "map")
+    free = clean_grid(grid.cells, min_free=cells.min_free)
+    sealed = seal_gaps(free, cells.seal)
+    clock.lap("clean")
+    dmap = distance_map(sealed)
+    skeleton = gvd(sealed, dmap, separation=cells.separation)
+    clock.lap("gvd")
+    chains = gvd_chains(skeleton)
+    cps = critical_points(skeleton, dmap, min_rise=cells.min_rise, rel_rise=cells.rel_rise,
+                          side_rise=cells.side_rise, reach=cells.reach,
+                          min_reach=cells.min_reach, min_clearance=cells.min_clearance,
+                          end_window=cells.end_window, chains=chains)
+    if cells.max_jamb_gap > 0:
+        cps = cps + jamb_points(sealed, max_gap=cells.max_jamb_gap,
+                                max_wall=cells.max_jamb_wall, min_stub=cells.min_jamb_stub)
+    clock.lap("critical")
+    regions = build_regions(sealed, cps, min_region=cells.min_region, cover=free)
+    if regions.count == 0:
+        from .grid import MapError
+        raise MapError(grid.source or "map", f"its free space is too small to hold a region "
+                       f"({int(free.sum())} free cells after cleaning)")
+    clock.lap("regions")
+    seg = Segmentation(grid, free, sealed, dmap, skeleton, cps, regions,
+                       Rooms(regions.labels, {}, {}), merge, clock.seconds)
+    return remerge(seg, merge=merge, labels=labels, objects=objects, object_rooms=object_rooms,
+                   ground_truth=ground_truth, params=params)
+
+
+def _check_sources(merge: str, labels: object, objects: object, ground_truth: object) -> None:
     if merge == "labels" and labels is None:
         raise ValueError("merge='labels' needs a label mapping (region id to name)")
     if merge == "objects" and objects is None:
         raise ValueError("merge='objects' needs the objects seen and where")
     if merge == "oracle" and ground_truth is None:
         raise ValueError("merge='oracle' needs the ground-truth rooms")
-    clock = _Clock()
-    free = clean_grid(grid.cells, min_free=params.min_free)
-    sealed = seal_gaps(free, params.seal)
-    clock.lap("clean")
-    dmap = distance_map(sealed)
-    skeleton = gvd(sealed, dmap, separation=params.separation)
-    clock.lap("gvd")
-    chains = gvd_chains(skeleton)
-    cps = critical_points(skeleton, dmap, min_rise=params.min_rise, rel_rise=params.rel_rise,
-                          side_rise=params.side_rise, reach=params.reach, min_clearance=params.min_clearance, chains=chains)
-    if params.max_jamb_gap > 0:
-        cps = cps + jamb_points(sealed, max_gap=params.max_jamb_gap)
-    clock.lap("critical")
-    regions = build_regions(sealed, cps, min_region=params.min_region, cover=free)
-    if regions.count == 0:
-        from .grid import MapError
-        raise MapError(grid.source or "map", f"its free space is too small to hold a region "
-                       f"({int(free.sum())} free cells after cleaning)")
-    clock.lap("regions")
+
+
+def remerge(seg: Segmentation, *, merge: MergeMode = "auto",
+            labels: Mapping[int, str] | None = None,
+            objects: Iterable[tuple[str, tuple[int, int]]] | None = None,
+            object_rooms: Mapping[str, str] = OBJECT_ROOMS,
+            ground_truth: np.ndarray | None = None,
+            params: Parameters = Parameters()) -> Segmentation:
+    """Stage 5 again: ``seg`` with its regions merged into rooms another way.
+
+    Stages 1 to 4 are kept as they are (their parameters in ``params`` are
+    not used); only the merge's (``door_ratio``, ``min_room_area``,
+    ``min_wall_area``, ``jamb_door``) are.  :func:`segment` ends with it;
+    trying other merge thresholds on a map costs only this stage.
+    Arguments as for :func:`segment`.
+    """
+    _check_sources(merge, labels, objects, ground_truth)
+    cells = params.in_cells(seg.grid.resolution)
+    start = time.perf_counter()
+    regions = seg.regions
     adjacency = regions.adjacency()
     if merge == "auto":
-        obstacles, _ = ndimage.label(~sealed, structure=np.ones((3, 3), bool))
+        obstacles, _ = ndimage.label(~seg.sealed, structure=np.ones((3, 3), bool))
         sizes = np.bincount(obstacles.ravel())
         sizes[0] = 0
         region_names: Mapping[int, str | None] = auto_labels(
-            regions, dmap.dist, door_ratio=params.door_ratio,
-            min_room_area=params.min_room_area, obstacle_size=sizes[obstacles],
-            min_wall=params.min_wall, jamb_door=params.jamb_door, adjacency=adjacency)
+            regions, seg.distance.dist, door_ratio=cells.door_ratio,
+            min_room_area=cells.min_room_area, obstacle_size=sizes[obstacles],
+            min_wall=cells.min_wall, jamb_door=cells.jamb_door, adjacency=adjacency)
     elif merge == "labels":
         assert labels is not None
         region_names = dict(labels)
@@ -184,7 +309,10 @@ def segment(grid: OccupancyGrid, *, merge: MergeMode = "auto",
     if merge in ("auto", "oracle"):
         # their labels are internal: the rooms are room_1, room_2, ...
         rooms = Rooms(rooms.labels, {k: f"room_{k}" for k in rooms.names}, rooms.members)
-    clock.lap("merge")
+    seconds = {k: v for k, v in seg.seconds.items() if k != "merge"}
+    seconds["merge"] = time.perf_counter() - start
+    log.info("%s: stage 5 merge done in %.2f s", seg.grid.source or "map", seconds["merge"])
     log.info("segmented %s: %d critical points, %d regions, %d rooms in %.2f s",
-             grid.source or "map", len(cps), regions.count, rooms.count, sum(clock.seconds.values()))
-    return Segmentation(grid, free, dmap, skeleton, cps, regions, rooms, merge, clock.seconds)
+             seg.grid.source or "map", len(seg.critical), regions.count, rooms.count,
+             sum(seconds.values()))
+    return replace(seg, rooms=rooms, merge=merge, seconds=seconds)

@@ -79,7 +79,9 @@ class Regions:
         return self._areas
 
     def adjacency(self) -> dict[tuple[int, int], int]:
-        """Pairs of regions that touch (8-neighbourhood), with the length of their border."""
+        """Pairs of regions that touch (8-neighbourhood), each with the number
+        of 8-neighbour cell pairs across their border: a measure of its
+        length, about three pairs a cell of a straight border."""
         lab = self.labels
         pairs: dict[tuple[int, int], int] = {}
         for a, b in ((lab[:, :-1], lab[:, 1:]), (lab[:-1, :], lab[1:, :]),

@@ -1,0 +1,92 @@
+"""Parameters in metres: the same rooms from a map at any resolution (issue 10)."""
+from __future__ import annotations
+
+import dataclasses
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from pyengine.topo.evaluate import evaluate_folder, resample_truth
+from pyengine.topo.grid import FREE, OCCUPIED, UNKNOWN, OccupancyGrid, resample, resample_factor
+from pyengine.topo.pipeline import Parameters
+from pyengine.topo.synth import generate_floor_plan, save_floor_plan
+
+
+def test_the_defaults_are_the_benchmarks_cells_at_its_resolution() -> None:
+    """At 0.05 m a cell the metres give the cell values chosen on the benchmark."""
+    cells = Parameters().in_cells(0.05)
+    assert (cells.min_free, cells.seal, cells.min_region, cells.min_wall) == (16, 3, 30, 300)
+    assert cells.min_room_area == 1500
+    assert (cells.min_jamb_stub, cells.end_window) == (4, 2)
+    for name, value in [("min_rise", 2.0), ("side_rise", 0.75), ("min_reach", 10.0),
+                        ("min_clearance", 1.5), ("max_jamb_gap", 60.0), ("max_jamb_wall", 5.0),
+                        ("jamb_door", 20.0)]:
+        assert math.isclose(getattr(cells, name), value), name
+    assert (cells.separation, cells.rel_rise, cells.reach, cells.door_ratio) == (1.0, 0.25, 4.0, 0.6)
+
+
+def test_lengths_scale_with_the_resolution_and_areas_with_its_square() -> None:
+    coarse, fine = Parameters().in_cells(0.1), Parameters().in_cells(0.025)
+    assert math.isclose(coarse.jamb_door, 10.0) and math.isclose(fine.jamb_door, 40.0)
+    assert (coarse.min_room_area, fine.min_room_area) == (375, 6000)
+    assert (coarse.seal, fine.seal) == (2, 6)
+
+
+@pytest.mark.parametrize("name, value", [("min_rise", float("nan")), ("jamb_door", float("inf")),
+                                         ("min_room_area", -1.0), ("door_ratio", 0.0),
+                                         ("reach", -4.0), ("seal_width", "wide")])
+def test_a_nonsensical_parameter_is_refused(name: str, value: object) -> None:
+    with pytest.raises(ValueError, match=name):
+        Parameters(**{name: value})   # type: ignore[arg-type]
+
+
+def test_every_parameter_is_converted() -> None:
+    """No field of Parameters is left out of in_cells (a new one must be converted)."""
+    fields = {f.name for f in dataclasses.fields(Parameters)}
+    cells = {f.name for f in dataclasses.fields(type(Parameters().in_cells(0.05)))}
+    renamed = {"min_free_area": "min_free", "seal_width": "seal", "min_region_area": "min_region",
+               "min_wall_area": "min_wall"}
+    assert {renamed.get(f, f) for f in fields} == cells
+
+
+def test_resampling_keeps_a_wall_one_cell_thick() -> None:
+    cells = np.full((9, 9), FREE, np.uint8)
+    cells[:, 4] = OCCUPIED                    # one cell thick, at an odd column
+    cells[0, 0] = UNKNOWN
+    grid = OccupancyGrid(cells, 0.05, (1.0, 2.0, 0.0))
+    coarse = resample(grid, 0.1)
+    assert coarse.shape == (5, 5) and coarse.resolution == 0.1
+    assert (coarse.cells[:, 2] == OCCUPIED).all()                # the wall stays whole
+    assert coarse.cells[0, 0] == FREE                            # any free cell makes it free
+    # padded below by one fine row: the lower-left corner moves down by it
+    assert coarse.origin == pytest.approx((1.0, 1.95, 0.0))
+    fine = resample(grid, 0.025)
+    assert fine.shape == (18, 18) and (fine.cells[:, 8:10] == OCCUPIED).all()
+    assert fine.origin == grid.origin
+    with pytest.raises(ValueError, match="whole multiple"):
+        resample(grid, 0.07)
+    assert resample_factor(0.05, 0.15) == (3, True) and resample_factor(0.05, 0.0125) == (4, False)
+
+
+def test_a_resampled_truth_keeps_its_walls() -> None:
+    grey = np.full((6, 6), 255, np.uint8)
+    grey[:, 3] = 0
+    coarse = resample_truth(grey, 0.05, 0.1)
+    assert coarse.shape == (3, 3) and (coarse[:, 1] == 0).all() and (coarse[:, 0] == 255).all()
+
+
+def test_resampled_plans_give_the_same_rooms(tmp_path: Path) -> None:
+    """Synthetic plans drawn at 0.05 m and resampled to 0.1 and 0.025 m a
+    cell: precision and recall within 0.01 of those at 0.05 m (without
+    furniture; with it, the coarser grid loses the gaps between pieces)."""
+    for seed in (1, 2, 3):
+        save_floor_plan(generate_floor_plan(seed), tmp_path, f"plan{seed}")
+    base = evaluate_folder(tmp_path, "auto")["mean"]["plain"]
+    for resolution in (0.1, 0.025):
+        got = evaluate_folder(tmp_path, "auto", resolution=resolution)
+        assert got["resolution"] == resolution
+        mean = got["mean"]["plain"]
+        for key in ("precision", "recall"):
+            assert abs(mean[key] - base[key]) <= 0.01, (resolution, key, mean[key], base[key])
