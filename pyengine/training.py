@@ -126,7 +126,8 @@ class TypeTrainer:
     the type's *consensus* there, and an observation without them is
     outvoted, unless
     it is one of a genuine alternative (:meth:`_voted`,
-    :meth:`_alternatives`).  The type is trained on the observations that
+    :meth:`_alternatives`); one of those that noise changed elsewhere too
+    is trained through a stand-in (:meth:`_stand_in`).  The type is trained on the observations that
     lack the fewest consensus values, and started again without one it was
     trained on (``training_restart/2``) once the vote outvotes it, so that
     a wrong weekday or name seen early is dropped when enough observations
@@ -227,7 +228,6 @@ class TypeTrainer:
         if not paths:
             return False
         self._dropped.update(paths)
-        self.kb.check_open()
         return self._step(self._copy(self._trusted[0], {p: [] for p in paths}), "match")
 
     def _copy(self, frame: str, edits: dict[Path, list[str]]) -> str:
