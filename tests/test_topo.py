@@ -443,3 +443,52 @@ def test_remerge_is_segmenting_again_with_other_merge_thresholds() -> None:
         assert again.regions is seg.regions and set(again.seconds) == set(seg.seconds)
     assert not np.array_equal(remerge(seg, params=Parameters(door_ratio=0.05)).rooms.labels,
                               seg.rooms.labels)
+
+
+def _join_small_rooms_by_rounds(uf, ids, areas, adjacency, min_room_area) -> None:
+    """The join of small rooms as first written: a round a join, each round
+    over every room and every border (the reference for the faster one)."""
+    changed = True
+    while changed:
+        changed = False
+        room_area: dict[int, int] = {}
+        for i in ids:
+            room_area[uf.find(i)] = room_area.get(uf.find(i), 0) + int(areas[i])
+        small = sorted((a, r) for r, a in room_area.items() if a < min_room_area)
+        for _, root in small:
+            borders: dict[int, int] = {}
+            for (a, b), length in adjacency.items():
+                ra, rb = uf.find(a), uf.find(b)
+                if ra == rb:
+                    continue
+                if ra == root:
+                    borders[rb] = borders.get(rb, 0) + length
+                elif rb == root:
+                    borders[ra] = borders.get(ra, 0) + length
+            if borders:
+                uf.union(root, max(borders.items(), key=lambda kv: kv[1])[0])
+                changed = True
+                break
+
+
+@pytest.mark.parametrize("seed", range(40))
+def test_small_rooms_join_as_a_round_a_join_would(seed: int) -> None:
+    from pyengine.topo.merge import _join_small_rooms, _UnionFind
+
+    rng = np.random.default_rng(seed)
+    n = int(rng.integers(2, 60))
+    ids = list(range(1, n + 1))
+    areas = np.concatenate([[0], rng.integers(1, 40, n)])
+    adjacency = {}
+    for _ in range(int(rng.integers(1, 3 * n))):
+        a, b = sorted(int(x) for x in rng.integers(1, n + 1, 2))
+        if a != b:
+            adjacency[(a, b)] = int(rng.integers(1, 6))      # ties on purpose
+    joined = [(int(a), int(b)) for a, b in rng.integers(1, n + 1, (n // 4, 2))]
+    ufs = [_UnionFind(ids), _UnionFind(ids)]
+    for uf in ufs:
+        for a, b in joined:
+            uf.union(a, b)
+    _join_small_rooms(ufs[0], ids, areas, adjacency, 60)
+    _join_small_rooms_by_rounds(ufs[1], ids, areas, adjacency, 60)
+    assert [ufs[0].find(i) for i in ids] == [ufs[1].find(i) for i in ids]

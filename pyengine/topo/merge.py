@@ -29,6 +29,7 @@ Examples
 """
 from __future__ import annotations
 
+import heapq
 import os
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
@@ -294,29 +295,52 @@ def auto_labels(regions: Regions, dist: np.ndarray, *, door_ratio: float = 0.6,
         if (a, b) not in jambs and passage > door_ratio * max(scale[a], scale[b]):
             uf.union(a, b)
     # too small to be a room: join the neighbour with the longest border
-    areas = regions.areas
-    changed = True
-    while changed:
-        changed = False
-        room_area: dict[int, int] = {}
-        for i in ids.tolist():
-            room_area[uf.find(i)] = room_area.get(uf.find(i), 0) + int(areas[i])
-        small = sorted((a, r) for r, a in room_area.items() if a < min_room_area)
-        for _, root in small:
-            borders: dict[int, int] = {}
-            for (a, b), length in adjacency.items():
-                ra, rb = uf.find(a), uf.find(b)
-                if ra == rb:
-                    continue
-                if ra == root:
-                    borders[rb] = borders.get(rb, 0) + length
-                elif rb == root:
-                    borders[ra] = borders.get(ra, 0) + length
-            if borders:
-                uf.union(root, max(borders.items(), key=lambda kv: kv[1])[0])
-                changed = True
-                break
+    _join_small_rooms(uf, ids.tolist(), regions.areas, adjacency, min_room_area)
     return {i: f"auto_{uf.find(i)}" for i in ids.tolist()}
+
+
+def _join_small_rooms(uf: _UnionFind, ids: list[int], areas: np.ndarray,
+                      adjacency: Mapping[tuple[int, int], int], min_room_area: float) -> None:
+    """Join every room (a union-find root over ``ids``) smaller than
+    ``min_room_area`` cells to the neighbour it shares the longest border
+    with, smallest room first (ties: the lower root), again while one is
+    left that has a neighbour; of neighbours with equally long borders the
+    one met first in ``adjacency``'s order.  A heap of the small rooms and
+    each room's border pairs make a join cost its own borders, not the
+    whole map's."""
+    pairs = list(adjacency.items())
+    incident: dict[int, list[int]] = {}
+    for k, ((a, b), _) in enumerate(pairs):
+        ra, rb = uf.find(a), uf.find(b)
+        if ra != rb:
+            incident.setdefault(ra, []).append(k)
+            incident.setdefault(rb, []).append(k)
+    room_area: dict[int, int] = {}
+    for i in ids:
+        r = uf.find(i)
+        room_area[r] = room_area.get(r, 0) + int(areas[i])
+    heap = [(a, r) for r, a in room_area.items() if a < min_room_area]
+    heapq.heapify(heap)
+    while heap:
+        area, root = heapq.heappop(heap)
+        if uf.find(root) != root or room_area[root] != area:
+            continue                        # joined since, or grown
+        borders: dict[int, int] = {}
+        for k in sorted(incident.get(root, ())):
+            (a, b), length = pairs[k]
+            ra, rb = uf.find(a), uf.find(b)
+            if ra != rb:
+                other = rb if ra == root else ra
+                borders[other] = borders.get(other, 0) + length
+        if not borders:
+            continue                        # no neighbour, now or later
+        other = max(borders.items(), key=lambda kv: kv[1])[0]
+        uf.union(root, other)
+        kept, gone = min(root, other), max(root, other)
+        room_area[kept] += room_area.pop(gone)
+        incident[kept] = incident.get(kept, []) + incident.pop(gone, [])
+        if room_area[kept] < min_room_area:
+            heapq.heappush(heap, (room_area[kept], kept))
 
 
 def name_rooms(rooms: Rooms, objects: Iterable[tuple[str, tuple[int, int]]],
