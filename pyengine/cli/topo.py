@@ -15,7 +15,6 @@ import math
 import sys
 from pathlib import Path
 
-from ..errors import EngineError
 from .common import Parser, SubParsers, UsageError
 
 __all__ = ["register"]
@@ -67,13 +66,14 @@ def _usage(message: str) -> UsageError:
 
 def _cmd_eval(args: argparse.Namespace) -> int:
     from ..topo.evaluate import evaluate_folder
+    from ..topo.grid import resample_factor
 
-    try:
-        result = evaluate_folder(args.dir, args.merge, resolution=args.resolution)
-    except ValueError as err:
-        if isinstance(err, EngineError):
-            raise
-        raise UsageError(f"episodic topo eval: --resolution {args.resolution}: {err}") from None
+    if args.resolution is not None:
+        try:
+            resample_factor(0.05, args.resolution)
+        except ValueError as err:
+            raise UsageError(f"episodic topo eval: --resolution {args.resolution}: {err}") from None
+    result = evaluate_folder(args.dir, args.merge, resolution=args.resolution)
     if args.json:
         json.dump(result, sys.stdout)
         print()
