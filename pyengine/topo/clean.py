@@ -27,7 +27,7 @@ from scipy import ndimage
 
 from .grid import FREE, OCCUPIED, UNKNOWN
 
-__all__ = ["clean_grid", "seal_gaps"]
+__all__ = ["clean_grid", "resolve_unknown", "drop_specks", "seal_gaps"]
 
 _EIGHT = np.ones((3, 3), bool)
 
@@ -47,6 +47,13 @@ def clean_grid(cells: np.ndarray, *, min_free: int = 16) -> np.ndarray:
     ndarray of bool
         True where the cleaned grid is free.
     """
+    return drop_specks(resolve_unknown(cells), min_free)
+
+
+def resolve_unknown(cells: np.ndarray) -> np.ndarray:
+    """The free-space mask with the unknown cells resolved (see the module
+    documentation), before specks are dropped.  Each cell depends on its
+    3 x 3 neighbourhood only."""
     free = cells == FREE
     unknown = cells == UNKNOWN
     if unknown.any():
@@ -57,6 +64,11 @@ def clean_grid(cells: np.ndarray, *, min_free: int = 16) -> np.ndarray:
         neighbours_free = ndimage.minimum_filter(padded.astype(np.uint8), footprint=_ring(),
                                                  mode="constant", cval=0)[1:-1, 1:-1].astype(bool)
         free = free | (unknown & ~touches_occupied & neighbours_free)
+    return free
+
+
+def drop_specks(free: np.ndarray, min_free: int) -> np.ndarray:
+    """``free`` without its 8-connected components of fewer than ``min_free`` cells."""
     if min_free > 1:
         labels, n = ndimage.label(free, structure=_EIGHT)
         if n:

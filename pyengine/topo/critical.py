@@ -31,6 +31,7 @@ Examples
 """
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -38,7 +39,8 @@ from scipy import ndimage
 
 from .gvd import DistanceMap
 
-__all__ = ["CriticalPoint", "Chain", "gvd_chains", "critical_points", "jamb_points"]
+__all__ = ["CriticalPoint", "Chain", "gvd_chains", "critical_points", "chain_points", "jamb_points",
+           "jamb_at", "wall_tips", "walk_chain", "node_mask"]
 
 _EIGHT = np.ones((3, 3), bool)
 _OFFSETS = [(-1, -1), (-1, 0), (-1, 1), (0, -1), (0, 1), (1, -1), (1, 0), (1, 1)]
@@ -76,11 +78,10 @@ class CriticalPoint:
 
 @dataclass(frozen=True)
 class Chain:
-    """GVD cells in order between two nodes (junction clusters or ends)."""
+    """GVD cells in order between two nodes (junction clusters or ends), or
+    around a loop without one."""
 
     cells: np.ndarray          # (K, 2) rows and columns, ends included
-    start_node: int
-    end_node: int
 
 
 def _neighbours(flat: int, w: int) -> list[int]:
@@ -88,79 +89,96 @@ def _neighbours(flat: int, w: int) -> list[int]:
     return [(r + dr) * w + (c + dc) for dr, dc in _OFFSETS]
 
 
+def node_mask(padded: np.ndarray) -> np.ndarray:
+    """The node cells of a skeleton padded by one cell: skeleton cells with
+    other than two skeleton neighbours."""
+    count = ndimage.convolve(padded.astype(np.uint8), _EIGHT.astype(np.uint8), mode="constant") - padded
+    return padded & (count != 2)
+
+
+def walk_chain(on: np.ndarray, node: np.ndarray, w2: int, start: int, first: int) -> list[int]:
+    """The chain from the skeleton cell ``start`` through its neighbour
+    ``first``, up to the next node cell (flat indices into the padded
+    skeleton ``on``, its node cells ``node``, ``w2`` columns)."""
+    path = [start, first]
+    prev, cur = start, first
+    while not node[cur]:
+        nxt = [n for n in _neighbours(cur, w2) if on[n] and n != prev and n not in path[-3:]]
+        if not nxt:
+            break
+        # prefer 4-neighbours, then the one continuing the direction
+        nxt.sort(key=lambda n: abs(n - cur) not in (1, w2))
+        prev, cur = cur, nxt[0]
+        if cur == path[0] and not node[cur]:
+            break
+        path.append(cur)
+    return path
+
+
 def gvd_chains(skeleton: np.ndarray) -> list[Chain]:
     """Split a one-cell-wide skeleton into chains between nodes.
 
     Nodes are 8-connected clusters of cells with other than two skeleton
     neighbours; a closed loop without nodes gets one at its first cell.
+    Each chain is walked from the first of its two ends in raster order (of
+    the node cell, then of its neighbour, :data:`_OFFSETS`), so a chain is
+    a function of the skeleton around it only, which the updates of
+    :mod:`pyengine.topo.update` rely on.
     """
+    return [Chain(_unpad(path, skeleton.shape[1] + 2)) for path in _chain_paths(skeleton)]
+
+
+def _chain_paths(skeleton: np.ndarray) -> list[list[int]]:
     h, w = skeleton.shape
     sk = np.pad(skeleton, 1)
     w2 = w + 2
-    count = ndimage.convolve(sk.astype(np.uint8), _EIGHT.astype(np.uint8), mode="constant") - sk
-    node_mask = sk & (count != 2)
-    node_labels, _ = ndimage.label(node_mask, structure=_EIGHT)
+    node_m = node_mask(sk)
+    node_labels, _ = ndimage.label(node_m, structure=_EIGHT)
     nodes = node_labels.ravel()
+    node = node_m.ravel()
     on = sk.ravel()
     visited: set[tuple[int, int]] = set()
-    chains: list[Chain] = []
-
-    def walk(start: int, first: int) -> list[int]:
-        path = [start, first]
-        prev, cur = start, first
-        while nodes[cur] == 0:
-            nxt = [n for n in _neighbours(cur, w2) if on[n] and n != prev and n not in path[-3:]]
-            if not nxt:
-                break
-            # prefer 4-neighbours, then the one continuing the direction
-            nxt.sort(key=lambda n: abs(n - cur) not in (1, w2))
-            prev, cur = cur, nxt[0]
-            if cur == path[0] and nodes[cur] == 0:
-                break
-            path.append(cur)
-        return path
-
-    node_cells = np.flatnonzero(node_mask.ravel())
-    for start in node_cells:
-        for n in _neighbours(int(start), w2):
+    paths: list[list[int]] = []
+    node_cells = np.flatnonzero(node)
+    for start in node_cells.tolist():
+        for n in _neighbours(start, w2):
             if not on[n] or nodes[n] == nodes[start]:
                 continue
-            key = (int(start), n)
+            key = (start, n)
             if key in visited:
                 continue
-            path = walk(int(start), n)
+            path = walk_chain(on, node, w2, start, n)
             visited.add(key)
             if len(path) >= 2:
                 visited.add((path[-1], path[-2]))
-            chains.append(_chain(path, nodes, w2))
+            paths.append(path)
     # loops with no node at all
     seen = np.zeros(on.shape, bool)
-    for ch in chains:
-        seen[(ch.cells[:, 0] + 1) * w2 + ch.cells[:, 1] + 1] = True
+    for path in paths:
+        seen[path] = True
     seen[node_cells] = True
-    for cell in np.flatnonzero(on & ~seen):
+    for cell in np.flatnonzero(on & ~seen).tolist():
         if seen[cell]:
             continue
-        nb = [n for n in _neighbours(int(cell), w2) if on[n]]
+        nb = [n for n in _neighbours(cell, w2) if on[n]]
         if not nb:
             continue
-        path = walk(int(cell), nb[0])
+        path = walk_chain(on, node, w2, cell, nb[0])
         seen[path] = True
-        chains.append(_chain(path + [int(cell)], nodes, w2))
-    return chains
+        paths.append(path + [cell])
+    return paths
 
 
-def _chain(path: list[int], nodes: np.ndarray, w2: int) -> Chain:
+def _unpad(path: list[int], w2: int) -> np.ndarray:
     arr = np.array(path, np.int64)
-    cells = np.stack([arr // w2 - 1, arr % w2 - 1], axis=1)
-    return Chain(cells, int(nodes[path[0]]), int(nodes[path[-1]]))
+    return np.stack([arr // w2 - 1, arr % w2 - 1], axis=1)
 
 
 def critical_points(skeleton: np.ndarray, dmap: DistanceMap, *, min_rise: float = 2.0,
                     rel_rise: float = 0.25, side_rise: float = 0.75, reach: float = 4.0,
                     min_reach: float = 10.0, min_clearance: float = 1.5, end_window: int = 2,
                     chains: list[Chain] | None = None) -> list[CriticalPoint]:
-    """The critical points of a GVD.
+    """The critical points of a GVD, in (row, col) order.
 
     Parameters
     ----------
@@ -192,25 +210,36 @@ def critical_points(skeleton: np.ndarray, dmap: DistanceMap, *, min_rise: float 
     dist = np.sqrt(dmap.dist2)
     found: dict[tuple[int, int], CriticalPoint] = {}
     for chain in chains:
-        cells = chain.cells
-        if len(cells) < 3:
+        for p in chain_points(chain.cells, dist, dmap, min_rise=min_rise, rel_rise=rel_rise,
+                              side_rise=side_rise, reach=reach, min_reach=min_reach,
+                              min_clearance=min_clearance, end_window=end_window):
+            found[(p.row, p.col)] = p
+    return [found[k] for k in sorted(found)]
+
+
+def chain_points(cells: np.ndarray, dist: np.ndarray, dmap: DistanceMap, *, min_rise: float,
+                 rel_rise: float, side_rise: float, reach: float, min_reach: float,
+                 min_clearance: float, end_window: int) -> list[CriticalPoint]:
+    """The critical points of one chain's ``cells`` (see :func:`critical_points`)."""
+    out: list[CriticalPoint] = []
+    if len(cells) < 3:
+        return out
+    prof = dist[cells[:, 0], cells[:, 1]]
+    for i in _minima(prof):
+        d = prof[i]
+        if d < min_clearance:
             continue
-        prof = dist[cells[:, 0], cells[:, 1]]
-        for i in _minima(prof):
-            d = prof[i]
-            if d < min_clearance:
-                continue
-            span = int(max(min_reach, reach * d))
-            left = prof[max(0, i - span):i]
-            right = prof[i + 1:i + 1 + span]
-            if len(left) == 0 or len(right) == 0:
-                continue
-            need = max(min_rise, rel_rise * d)
-            lo, hi = sorted((left.max() - d, right.max() - d))
-            if hi >= need and lo >= side_rise:
-                r, c = int(cells[i, 0]), int(cells[i, 1])
-                found[(r, c)] = CriticalPoint(r, c, float(d), _doorway_ends(r, c, dmap, end_window))
-    return list(found.values())
+        span = int(max(min_reach, reach * d))
+        left = prof[max(0, i - span):i]
+        right = prof[i + 1:i + 1 + span]
+        if len(left) == 0 or len(right) == 0:
+            continue
+        need = max(min_rise, rel_rise * d)
+        lo, hi = sorted((left.max() - d, right.max() - d))
+        if hi >= need and lo >= side_rise:
+            r, c = int(cells[i, 0]), int(cells[i, 1])
+            out.append(CriticalPoint(r, c, float(d), _doorway_ends(r, c, dmap, end_window)))
+    return out
 
 
 def _minima(prof: np.ndarray) -> list[int]:
@@ -264,59 +293,82 @@ def jamb_points(free: np.ndarray, *, max_gap: float = 60.0, max_wall: float = 5.
     Returns
     -------
     list of CriticalPoint
-        One per gap: the point is the gap's middle, the clearance half its
-        length, the ends the two obstacle cells it joins.
+        One per gap, in (row, col) order: the point is the gap's middle, the
+        clearance half its length, the ends the two obstacle cells it joins.
+        Where two tips give the same middle, the later tip's (in raster
+        order) is kept.
     """
     from skimage.morphology import skeletonize
 
-    h, w = free.shape
     obstacle = ~free
     walls = skeletonize(obstacle)
     thickness = ndimage.distance_transform_edt(obstacle)
-    count = ndimage.convolve(walls.astype(np.uint8), _EIGHT.astype(np.uint8), mode="constant") - walls
-    tips = np.argwhere(walls & (count == 1) & (thickness <= max_wall))
     out: dict[tuple[int, int], CriticalPoint] = {}
-    for r, c in tips:
-        back = _walk_back(walls, int(r), int(c), min_stub)
-        if back is None:
-            continue
-        # the wall's direction where it runs straight: the skeleton of a
-        # wall more than a few cells thick bends into a corner at its tip,
-        # over about its half thickness (less one cell, the EDT's own)
-        skip = int(thickness[back]) - 1
-        near = _walk_back(walls, int(r), int(c), skip) if skip > 1 else (int(r), int(c))
-        far = _walk_back(walls, int(r), int(c), skip + min_stub) if skip > 1 else back
-        if near is None or far is None:
-            continue
-        dr, dc = near[0] - far[0], near[1] - far[1]
-        norm = float(np.hypot(dr, dc))
-        if norm == 0:
-            continue
-        dr, dc = dr / norm, dc / norm
-        # leave the wall, cross free space, stop at the next obstacle
-        t, start, hit = 0.0, None, None
-        while t < max_gap + 2 * max_wall + min_stub:
-            t += 0.5
-            rr, cc = int(round(r + dr * t)), int(round(c + dc * t))
-            if not (0 <= rr < h and 0 <= cc < w):
-                break
-            if free[rr, cc]:
-                if start is None:
-                    start = (rr, cc, t)
-            elif start is not None:
-                hit = (rr, cc, t)
-                break
-        if start is None or hit is None:
-            continue
-        gap = hit[2] - start[2]
-        if gap > max_gap or gap < 2:
-            continue
-        mid = (int(round(r + dr * (start[2] + hit[2]) / 2)), int(round(c + dc * (start[2] + hit[2]) / 2)))
-        end0 = (int(round(r + dr * (start[2] - 0.5))), int(round(c + dc * (start[2] - 0.5))))
-        if not free[mid]:
-            continue
-        out[mid] = CriticalPoint(mid[0], mid[1], gap / 2.0, (end0, (hit[0], hit[1])), "jamb")
-    return list(out.values())
+    for r, c in wall_tips(walls, thickness <= max_wall):
+        p, _ = jamb_at(int(r), int(c), free, walls, lambda q: float(thickness[q]),
+                       max_gap=max_gap, max_wall=max_wall, min_stub=min_stub)
+        if p is not None:
+            out[(p.row, p.col)] = p
+    return sorted(out.values(), key=_position)
+
+
+def _position(p: CriticalPoint) -> tuple[int, int]:
+    return p.row, p.col
+
+
+def wall_tips(walls: np.ndarray, thin: np.ndarray) -> np.ndarray:
+    """The ends of the walls' skeleton ``walls`` (one skeleton neighbour) where
+    ``thin`` holds, as (K, 2) rows and columns in raster order."""
+    count = ndimage.convolve(walls.astype(np.uint8), _EIGHT.astype(np.uint8), mode="constant") - walls
+    return np.argwhere(walls & (count == 1) & thin)
+
+
+def jamb_at(r: int, c: int, free: np.ndarray, walls: np.ndarray,
+            thickness: Callable[[tuple[int, int]], float], *, max_gap: float, max_wall: float,
+            min_stub: int) -> tuple[CriticalPoint | None, int]:
+    """The jamb line from the wall tip (r, c) (see :func:`jamb_points`), or None,
+    and how far back along the wall it looked (cells)."""
+    h, w = free.shape
+    back = _walk_back(walls, r, c, min_stub)
+    if back is None:
+        return None, min_stub
+    # the wall's direction where it runs straight: the skeleton of a
+    # wall more than a few cells thick bends into a corner at its tip,
+    # over about its half thickness (less one cell, the EDT's own)
+    skip = int(thickness(back)) - 1
+    near = _walk_back(walls, r, c, skip) if skip > 1 else (r, c)
+    far = _walk_back(walls, r, c, skip + min_stub) if skip > 1 else back
+    looked = max(skip, 0) + min_stub
+    if near is None or far is None:
+        return None, looked
+    dr, dc = near[0] - far[0], near[1] - far[1]
+    norm = float(np.hypot(dr, dc))
+    if norm == 0:
+        return None, looked
+    dr, dc = dr / norm, dc / norm
+    # leave the wall, cross free space, stop at the next obstacle
+    t, start, hit = 0.0, None, None
+    while t < max_gap + 2 * max_wall + min_stub:
+        t += 0.5
+        rr, cc = int(round(r + dr * t)), int(round(c + dc * t))
+        if not (0 <= rr < h and 0 <= cc < w):
+            break
+        if free[rr, cc]:
+            if start is None:
+                start = (rr, cc, t)
+        elif start is not None:
+            hit = (rr, cc, t)
+            break
+    if start is None or hit is None:
+        return None, looked
+    gap = hit[2] - start[2]
+    if gap > max_gap or gap < 2:
+        return None, looked
+    mid = (int(round(r + dr * (start[2] + hit[2]) / 2)), int(round(c + dc * (start[2] + hit[2]) / 2)))
+    end0 = (int(round(r + dr * (start[2] - 0.5))), int(round(c + dc * (start[2] - 0.5))))
+    if not free[mid]:
+        return None, looked
+    return CriticalPoint(mid[0], mid[1], gap / 2.0, (end0, (hit[0], hit[1])), "jamb"), looked
 
 
 def _walk_back(skel: np.ndarray, r: int, c: int, steps: int) -> tuple[int, int] | None:

@@ -53,7 +53,7 @@ from ``scipy.ndimage.distance_transform_edt`` on a window.
 
 The thinning (``skimage.morphology.skeletonize``, Zhang and Suen's parallel
 algorithm) is re-run on windows around the changed marks, which are exact
-by the argument in :meth:`DynamicGVD._rethin`: a sub-iteration only deletes
+by the argument in :func:`rethin`: a sub-iteration only deletes
 pixels, each according to its 3x3 neighbourhood, so two runs can only come
 to differ through pixels that one of them deletes.  Along a two-cell-wide
 line such differences travel far (the line is peeled from its ends), so a
@@ -88,7 +88,7 @@ from __future__ import annotations
 import math
 import time
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from scipy import ndimage
@@ -98,7 +98,7 @@ from skimage.morphology import skeletonize
 
 from .gvd import DistanceMap, distance_map, voronoi_marks
 
-__all__ = ["DynamicGVD", "UpdateStats"]
+__all__ = ["DynamicGVD", "UpdateStats", "rethin"]
 
 _TILE = 16                 # side of the tiles whose maxima bound the waves
 _THIN_MARGIN = 8           # cells added around the changed marks' components for thinning
@@ -132,6 +132,11 @@ class UpdateStats:
         The update recomputed everything, as cheaper than the windows.
     seconds : float
         Wall-clock time of the update.
+    dist_cells : ndarray of int64
+        Flat indices of the cells whose distance or nearest obstacle changed
+        (what the later stages must look at again).
+    gvd_cells : ndarray of int64
+        Flat indices of the cells whose GVD membership changed.
     """
 
     set_cells: int = 0
@@ -143,6 +148,8 @@ class UpdateStats:
     gvd_changed: int = 0
     full: bool = False
     seconds: float = 0.0
+    dist_cells: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64), repr=False)
+    gvd_cells: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int64), repr=False)
 
 
 def _as_cells(cells: Cells, shape: tuple[int, int], what: str) -> np.ndarray:
@@ -240,6 +247,8 @@ class DynamicGVD:
     ----------
     free : array_like of bool, shape (H, W)
         True where a cell is free.  Cells outside the grid are obstacles.
+    separation : float
+        As for :func:`~pyengine.topo.gvd.voronoi_marks`.
     full_fraction : float
         An update recomputes everything when the boxes its changes can reach,
         or the windows it would transform, cover more than this fraction of
@@ -262,13 +271,15 @@ class DynamicGVD:
     through :meth:`apply`, :meth:`set_obstacles` and :meth:`remove_obstacles`.
     """
 
-    def __init__(self, free: np.ndarray, *, full_fraction: float = _FULL_FRACTION) -> None:
+    def __init__(self, free: np.ndarray, *, separation: float = 1.0,
+                 full_fraction: float = _FULL_FRACTION) -> None:
         free = np.asarray(free, dtype=bool)
         if free.ndim != 2 or 0 in free.shape:
             raise ValueError(f"free must be a non-empty 2-D mask, not shape {free.shape}")
         if not full_fraction > 0:
             raise ValueError(f"full_fraction must be positive, not {full_fraction}")
         self.full_fraction = float(full_fraction)
+        self.separation = float(separation)
         self._pad = np.pad(free, 1, constant_values=False)
         self._recompute()
 
@@ -296,7 +307,7 @@ class DynamicGVD:
         self.dist2 = np.ascontiguousarray(d.dist2)
         self.obst_r = np.ascontiguousarray(d.obst_r)
         self.obst_c = np.ascontiguousarray(d.obst_c)
-        self.marks = voronoi_marks(free, self.distance_map)
+        self.marks = voronoi_marks(free, self.distance_map, separation=self.separation)
         self.gvd = np.ascontiguousarray(skeletonize(self.marks))
         h, w = self.dist2.shape
         self._tmax = self._tile_max(0, -(-h // _TILE), 0, -(-w // _TILE))
@@ -312,7 +323,7 @@ class DynamicGVD:
         """Whether the state equals a recomputation from scratch (for tests)."""
         free = self._pad[1:-1, 1:-1]
         d = distance_map(free)
-        m = voronoi_marks(free, d)
+        m = voronoi_marks(free, d, separation=self.separation)
         return bool(np.array_equal(self.dist2, d.dist2) and np.array_equal(self.obst_r, d.obst_r)
                     and np.array_equal(self.obst_c, d.obst_c) and np.array_equal(self.marks, m)
                     and np.array_equal(self.gvd, skeletonize(m)))
@@ -384,12 +395,14 @@ class DynamicGVD:
         mboxes = _group_boxes(ch_win, ch // w, ch % w, len(windows))
         mboxes = mboxes[mboxes[:, 0] < mboxes[:, 1]]
         m_changed, m_win, m_boxes = self._remark(mboxes)
-        gvd_changed = 0
+        gvd_cells = np.zeros(0, np.int64)
         if len(m_changed):
             sboxes = _group_boxes(m_win, m_changed // w, m_changed % w, len(m_boxes))
-            gvd_changed = self._rethin(m_changed, sboxes[sboxes[:, 0] < sboxes[:, 1]])
-        return UpdateStats(n_set, n_rem, len(a_rows), len(ch), area, len(m_changed), gvd_changed,
-                           False, time.perf_counter() - t_start)
+            whole = _FULL_THIN / _FULL_FRACTION * self.full_fraction * h * w
+            gvd_cells = rethin(self.marks, self.gvd, m_changed, sboxes[sboxes[:, 0] < sboxes[:, 1]],
+                               whole)
+        return UpdateStats(n_set, n_rem, len(a_rows), len(ch), area, len(m_changed), len(gvd_cells),
+                           False, time.perf_counter() - t_start, np.unique(ch), gvd_cells)
 
     def _full_update(self, s_cells: np.ndarray, r_cells: np.ndarray, examined: int,
                      t_start: float) -> UpdateStats:
@@ -401,10 +414,12 @@ class DynamicGVD:
         old_d2, old_or, old_oc = self.dist2, self.obst_r, self.obst_c
         old_marks, old_gvd = self.marks, self.gvd
         self._recompute()
-        changed = int(((old_d2 != self.dist2) | (old_or != self.obst_r) | (old_oc != self.obst_c)).sum())
-        return UpdateStats(len(s_cells), len(r_cells), h * w if examined < 0 else examined, changed,
-                           (h + 2) * (w + 2), int((old_marks != self.marks).sum()),
-                           int((old_gvd != self.gvd).sum()), True, time.perf_counter() - t_start)
+        changed = np.flatnonzero((old_d2 != self.dist2) | (old_or != self.obst_r)
+                                 | (old_oc != self.obst_c))
+        gvd_cells = np.flatnonzero(old_gvd != self.gvd)
+        return UpdateStats(len(s_cells), len(r_cells), h * w if examined < 0 else examined,
+                           len(changed), (h + 2) * (w + 2), int((old_marks != self.marks).sum()),
+                           len(gvd_cells), True, time.perf_counter() - t_start, changed, gvd_cells)
 
     # ------------------------------------------------------------ distances
     def _radii(self, edits: np.ndarray) -> np.ndarray:
@@ -630,7 +645,7 @@ class DynamicGVD:
             rs = (slice(y + r0 - q0, y + r1 - q0), slice(x + c0 - p0, x + c1 - p0))
             gid[rs] = np.arange(r0, r1)[:, None] * w + np.arange(c0, c1)[None, :]
             wid[rs] = j
-        new = voronoi_marks(mfree, DistanceMap(md2, mor, moc))
+        new = voronoi_marks(mfree, DistanceMap(md2, mor, moc), separation=self.separation)
         ys, xs = np.nonzero(gid >= 0)
         g = gid[ys, xs]
         nm = new[ys, xs]
@@ -641,193 +656,199 @@ class DynamicGVD:
         g, first = np.unique(g, return_index=True)
         return g, win[first], reg
 
-    def _z_windows(self, flip: np.ndarray, boxes: np.ndarray) -> np.ndarray:
-        """First thinning windows, around an estimate of each change's ``Z``.
 
-        ``Z`` (see :meth:`_rethin`) is estimated from what is known before
-        thinning: the 8-connected components of (old marks the old run deleted,
-        changed marks) holding a changed mark.  They are searched in a region
-        around each box that grows while they reach its edge.  The estimate
-        only saves rounds; :meth:`_rethin` checks the windows.
-        """
-        h, w = self.dist2.shape
-        m = _THIN_MARGIN
-        eight = np.ones((3, 3), bool)
-        out = []
-        reach = 4 * m
-        todo = boxes
-        while len(todo):
-            reg = np.stack([np.maximum(todo[:, 0] - reach, 0), np.minimum(todo[:, 1] + reach, h),
-                            np.maximum(todo[:, 2] - reach, 0), np.minimum(todo[:, 3] + reach, w)], axis=1)
-            reg, _ = _merge_boxes(reg)
-            sizes = np.stack([reg[:, 1] - reg[:, 0], reg[:, 3] - reg[:, 2]], axis=1)
-            off, shape = _pack(sizes, 1)
-            q = np.zeros(shape, bool)
-            dz = np.zeros(shape, bool)
-            wid = np.full(shape, -1, np.int64)
-            for j, ((r0, r1, c0, c1), (y, x)) in enumerate(zip(reg.tolist(), off.tolist())):
-                sl = (slice(y, y + r1 - r0), slice(x, x + c1 - c0))
-                f = flip[r0:r1, c0:c1]
-                q[sl] = ((self.marks[r0:r1, c0:c1] ^ f) & ~self.gvd[r0:r1, c0:c1]) | f
-                dz[sl] = f
-                wid[sl] = j
-            lab, nlab = ndimage.label(q, eight)
-            in_z = np.zeros(nlab + 1, bool)
-            in_z[lab[dz]] = True
-            ys, xs = np.nonzero(in_z[lab])
-            zb = _group_boxes(wid[ys, xs], ys, xs, len(reg))     # mosaic coordinates
-            has = zb[:, 0] < zb[:, 1]
-            zb[has] -= np.stack([off[has, 0], off[has, 0], off[has, 1], off[has, 1]], axis=1)
-            edge = has & (((zb[:, 0] == 0) & (reg[:, 0] > 0))
-                          | ((zb[:, 1] == sizes[:, 0]) & (reg[:, 1] < h))
-                          | ((zb[:, 2] == 0) & (reg[:, 2] > 0))
-                          | ((zb[:, 3] == sizes[:, 1]) & (reg[:, 3] < w)))
-            found = zb + np.stack([reg[:, 0], reg[:, 0], reg[:, 2], reg[:, 2]], axis=1)
-            out.append(found[has & ~edge])
-            todo = found[edge]
-            reach *= 2
-        win = np.concatenate(out)
-        win = np.stack([np.maximum(win[:, 0] - m, 0), np.minimum(win[:, 1] + m, h),
-                        np.maximum(win[:, 2] - m, 0), np.minimum(win[:, 3] + m, w)], axis=1)
-        return _merge_boxes(win)[0]
+def _z_windows(image: np.ndarray, skel: np.ndarray, flip: np.ndarray, boxes: np.ndarray) -> np.ndarray:
+    """First thinning windows, around an estimate of each change's ``Z``.
 
-    def _rethin(self, flipped: np.ndarray, boxes: np.ndarray) -> int:
-        """Re-thin windows around the changed marks; returns the GVD cells changed.
+    ``Z`` (see :func:`rethin`) is estimated from what is known before
+    thinning: the 8-connected components of (old marks the old run deleted,
+    changed marks) holding a changed mark.  They are searched in a region
+    around each box that grows while they reach its edge.  The estimate
+    only saves rounds; :func:`rethin` checks the windows.
+    """
+    h, w = image.shape
+    m = _THIN_MARGIN
+    eight = np.ones((3, 3), bool)
+    out = []
+    reach = 4 * m
+    todo = boxes
+    while len(todo):
+        reg = np.stack([np.maximum(todo[:, 0] - reach, 0), np.minimum(todo[:, 1] + reach, h),
+                        np.maximum(todo[:, 2] - reach, 0), np.minimum(todo[:, 3] + reach, w)], axis=1)
+        reg, _ = _merge_boxes(reg)
+        sizes = np.stack([reg[:, 1] - reg[:, 0], reg[:, 3] - reg[:, 2]], axis=1)
+        off, shape = _pack(sizes, 1)
+        q = np.zeros(shape, bool)
+        dz = np.zeros(shape, bool)
+        wid = np.full(shape, -1, np.int64)
+        for j, ((r0, r1, c0, c1), (y, x)) in enumerate(zip(reg.tolist(), off.tolist())):
+            sl = (slice(y, y + r1 - r0), slice(x, x + c1 - c0))
+            f = flip[r0:r1, c0:c1]
+            q[sl] = ((image[r0:r1, c0:c1] ^ f) & ~skel[r0:r1, c0:c1]) | f
+            dz[sl] = f
+            wid[sl] = j
+        lab, nlab = ndimage.label(q, eight)
+        in_z = np.zeros(nlab + 1, bool)
+        in_z[lab[dz]] = True
+        ys, xs = np.nonzero(in_z[lab])
+        zb = _group_boxes(wid[ys, xs], ys, xs, len(reg))     # mosaic coordinates
+        has = zb[:, 0] < zb[:, 1]
+        zb[has] -= np.stack([off[has, 0], off[has, 0], off[has, 1], off[has, 1]], axis=1)
+        edge = has & (((zb[:, 0] == 0) & (reg[:, 0] > 0))
+                      | ((zb[:, 1] == sizes[:, 0]) & (reg[:, 1] < h))
+                      | ((zb[:, 2] == 0) & (reg[:, 2] > 0))
+                      | ((zb[:, 3] == sizes[:, 1]) & (reg[:, 3] < w)))
+        found = zb + np.stack([reg[:, 0], reg[:, 0], reg[:, 2], reg[:, 2]], axis=1)
+        out.append(found[has & ~edge])
+        todo = found[edge]
+        reach *= 2
+    win = np.concatenate(out)
+    win = np.stack([np.maximum(win[:, 0] - m, 0), np.minimum(win[:, 1] + m, h),
+                    np.maximum(win[:, 2] - m, 0), np.minimum(win[:, 3] + m, w)], axis=1)
+    return _merge_boxes(win)[0]
 
-        `flipped` are the flat indices of the marks that changed (the old marks
-        are the current ones with those flipped), `boxes` grid boxes holding
-        them.  Each window ``U`` is thinned with the new marks (all windows in
-        one array, apart).  In ``U``, let ``Q`` be the pixels that the old run
-        deleted (old marks not in the old GVD), that the window's run deleted
-        (new marks not in its result) or whose mark changed; ``Z`` the
-        8-connected components of ``Q`` holding a changed mark, and ``Y`` those
-        reaching the outermost ring of a side of ``U`` inside the grid.  If
-        ``Z`` keeps three cells from ``Y`` and two from such sides, the new
-        GVD is the window's result on ``Z`` and the old GVD everywhere else;
-        otherwise the window grows.  Proof, by induction over the
-        sub-iterations: thinning only deletes, and decides each pixel from its
-        3x3 neighbourhood, so two runs can come to differ at a pixel only if
-        it is deleted in one of them and a neighbour already differs.  The
-        new run differs from the old one only inside ``Z`` (it can spread only
-        through ``Q``, and near ``Z`` the new run agrees with the window's),
-        and from the window's run only inside ``Y`` (the same argument from
-        the cut).  Disjoint windows do not interact: ``Z`` keeps two cells
-        from the window's sides.  When the windows would cover much of the
-        grid, the whole grid is thinned instead.
-        """
-        h, w = self.dist2.shape
-        m = _THIN_MARGIN
-        whole = _FULL_THIN / _FULL_FRACTION * self.full_fraction * h * w
-        flip = np.zeros((h, w), bool)
-        flip.reshape(-1)[flipped] = True
-        first = np.stack([np.maximum(boxes[:, 0] - m, 0), np.minimum(boxes[:, 1] + m, h),
-                          np.maximum(boxes[:, 2] - m, 0), np.minimum(boxes[:, 3] + m, w)], axis=1)
-        first, _ = _merge_boxes(first)
-        if int(((first[:, 1] - first[:, 0]) * (first[:, 3] - first[:, 2])).sum()) > whole / 3:
-            pending = np.array([[0, h, 0, w]], np.int64)      # thinned whole below (their
-            # components would merge the windows into most of the grid anyway)
-        else:
-            pending = self._z_windows(flip, boxes)
-        accepted: list[tuple[list[int], np.ndarray, np.ndarray]] = []
-        eight = np.ones((3, 3), bool)
-        near = [(dy, dx) for dy in range(-2, 3) for dx in range(-2, 3) if dy or dx]
-        gf = self.gvd.reshape(-1)
-        while len(pending):
-            sizes = np.stack([pending[:, 1] - pending[:, 0], pending[:, 3] - pending[:, 2]], axis=1)
-            if int(sizes.prod(axis=1).sum()) + sum(len(a[1]) for a in accepted) > whole:
-                new = skeletonize(self.marks)
-                n = int(np.count_nonzero(new != self.gvd))
-                self.gvd[...] = new
-                return n
-            off, shape = _pack(sizes, 3)
-            shape = (shape[0] + 4, shape[1] + 4)    # room for the 5x5 look-up below
-            off += 2
-            mn = np.zeros(shape, bool)
-            q = np.zeros(shape, bool)               # old marks the old run deleted, changed marks
-            dz = np.zeros(shape, bool)              # changed marks
-            ring = np.zeros(shape, bool)            # outermost ring of the sides inside the grid
-            band = np.zeros(shape, bool)            # their two outermost rings
-            wid = np.full(shape, -1, np.int64)
-            for j, ((r0, r1, c0, c1), (y, x)) in enumerate(zip(pending.tolist(), off.tolist())):
-                hh, ww = r1 - r0, c1 - c0
-                sl = (slice(y, y + hh), slice(x, x + ww))
-                f = flip[r0:r1, c0:c1]
-                mn[sl] = self.marks[r0:r1, c0:c1]
-                q[sl] = ((mn[sl] ^ f) & ~self.gvd[r0:r1, c0:c1]) | f
-                dz[sl] = f
-                wid[sl] = j
-                if r0 > 0:
-                    ring[y, x:x + ww] = True
-                    band[y:y + 2, x:x + ww] = True
-                if r1 < h:
-                    ring[y + hh - 1, x:x + ww] = True
-                    band[y + hh - 2:y + hh, x:x + ww] = True
-                if c0 > 0:
-                    ring[y:y + hh, x] = True
-                    band[y:y + hh, x:x + 2] = True
-                if c1 < w:
-                    ring[y:y + hh, x + ww - 1] = True
-                    band[y:y + hh, x + ww - 2:x + ww] = True
-            sn = skeletonize(mn)
-            q |= mn & ~sn                           # ... and what the window's run deleted
-            lab, nlab = ndimage.label(q, eight)
-            in_z = np.zeros(nlab + 1, bool)
-            in_z[lab[dz]] = True
-            in_y = np.zeros(nlab + 1, bool)
-            in_y[lab[ring & q]] = True
-            ys, xs = np.nonzero(in_z[lab])
-            j = wid[ys, xs]
-            bad = band[ys, xs]
-            hit = np.zeros(nlab + 1, bool)           # Y components too close to a Z
-            for dy, dx in near:
-                lb = lab[ys + dy, xs + dx]
-                close = in_y[lb]
-                bad |= close
-                hit[lb[close]] = True
-            failed = np.unique(j[bad])
-            ok = np.ones(len(pending), bool)
-            ok[failed] = False
-            keep = ok[j]
-            if keep.any():
-                jk, yk, xk = j[keep], ys[keep], xs[keep]
-                g = (pending[jk, 0] + yk - off[jk, 0]) * w + pending[jk, 2] + xk - off[jk, 1]
-                v = sn[yk, xk]
-                order = np.argsort(jk, kind="stable")
-                jk = jk[order]
-                for k in np.nonzero(ok)[0].tolist():
-                    a, b = np.searchsorted(jk, k), np.searchsorted(jk, k, side="right")
-                    accepted.append((pending[k].tolist(), g[order[a:b]], v[order[a:b]]))
-            if len(failed) == 0:
+
+def rethin(image: np.ndarray, skel: np.ndarray, flipped: np.ndarray, boxes: np.ndarray,
+           whole: float) -> np.ndarray:
+    """Re-thin ``skel`` in place after the cells ``flipped`` of ``image`` changed.
+
+    ``skel`` is ``skeletonize`` of the image before the change; afterwards it
+    is ``skeletonize(image)``, recomputed on windows around the change.
+    Returns the flat indices of the skeleton cells that changed.
+    `flipped` are the flat indices of the image cells that changed (the old
+    image is the current one with those flipped), `boxes` grid boxes holding
+    them; when the windows would cover more than ``whole`` cells, the whole
+    image is thinned.  Each window ``U`` is thinned with the new marks (all windows in
+    one array, apart).  In ``U``, let ``Q`` be the pixels that the old run
+    deleted (old marks not in the old GVD), that the window's run deleted
+    (new marks not in its result) or whose mark changed; ``Z`` the
+    8-connected components of ``Q`` holding a changed mark, and ``Y`` those
+    reaching the outermost ring of a side of ``U`` inside the grid.  If
+    ``Z`` keeps three cells from ``Y`` and two from such sides, the new
+    GVD is the window's result on ``Z`` and the old GVD everywhere else;
+    otherwise the window grows.  Proof, by induction over the
+    sub-iterations: thinning only deletes, and decides each pixel from its
+    3x3 neighbourhood, so two runs can come to differ at a pixel only if
+    it is deleted in one of them and a neighbour already differs.  The
+    new run differs from the old one only inside ``Z`` (it can spread only
+    through ``Q``, and near ``Z`` the new run agrees with the window's),
+    and from the window's run only inside ``Y`` (the same argument from
+    the cut).  Disjoint windows do not interact: ``Z`` keeps two cells
+    from the window's sides.  When the windows would cover much of the
+    grid, the whole grid is thinned instead.
+    """
+    h, w = image.shape
+    m = _THIN_MARGIN
+    flip = np.zeros((h, w), bool)
+    flip.reshape(-1)[flipped] = True
+    first = np.stack([np.maximum(boxes[:, 0] - m, 0), np.minimum(boxes[:, 1] + m, h),
+                      np.maximum(boxes[:, 2] - m, 0), np.minimum(boxes[:, 3] + m, w)], axis=1)
+    first, _ = _merge_boxes(first)
+    if int(((first[:, 1] - first[:, 0]) * (first[:, 3] - first[:, 2])).sum()) > whole / 3:
+        pending = np.array([[0, h, 0, w]], np.int64)      # thinned whole below (their
+        # components would merge the windows into most of the grid anyway)
+    else:
+        pending = _z_windows(image, skel, flip, boxes)
+    accepted: list[tuple[list[int], np.ndarray, np.ndarray]] = []
+    eight = np.ones((3, 3), bool)
+    near = [(dy, dx) for dy in range(-2, 3) for dx in range(-2, 3) if dy or dx]
+    gf = skel.reshape(-1)
+    while len(pending):
+        sizes = np.stack([pending[:, 1] - pending[:, 0], pending[:, 3] - pending[:, 2]], axis=1)
+        if int(sizes.prod(axis=1).sum()) + sum(len(a[1]) for a in accepted) > whole:
+            new = skeletonize(image)
+            changed = np.flatnonzero(new != skel)
+            skel[...] = new
+            return changed
+        off, shape = _pack(sizes, 3)
+        shape = (shape[0] + 4, shape[1] + 4)    # room for the 5x5 look-up below
+        off += 2
+        mn = np.zeros(shape, bool)
+        q = np.zeros(shape, bool)               # old marks the old run deleted, changed marks
+        dz = np.zeros(shape, bool)              # changed marks
+        ring = np.zeros(shape, bool)            # outermost ring of the sides inside the grid
+        band = np.zeros(shape, bool)            # their two outermost rings
+        wid = np.full(shape, -1, np.int64)
+        for j, ((r0, r1, c0, c1), (y, x)) in enumerate(zip(pending.tolist(), off.tolist())):
+            hh, ww = r1 - r0, c1 - c0
+            sl = (slice(y, y + hh), slice(x, x + ww))
+            f = flip[r0:r1, c0:c1]
+            mn[sl] = image[r0:r1, c0:c1]
+            q[sl] = ((mn[sl] ^ f) & ~skel[r0:r1, c0:c1]) | f
+            dz[sl] = f
+            wid[sl] = j
+            if r0 > 0:
+                ring[y, x:x + ww] = True
+                band[y:y + 2, x:x + ww] = True
+            if r1 < h:
+                ring[y + hh - 1, x:x + ww] = True
+                band[y + hh - 2:y + hh, x:x + ww] = True
+            if c0 > 0:
+                ring[y:y + hh, x] = True
+                band[y:y + hh, x:x + 2] = True
+            if c1 < w:
+                ring[y:y + hh, x + ww - 1] = True
+                band[y:y + hh, x + ww - 2:x + ww] = True
+        sn = skeletonize(mn)
+        q |= mn & ~sn                           # ... and what the window's run deleted
+        lab, nlab = ndimage.label(q, eight)
+        in_z = np.zeros(nlab + 1, bool)
+        in_z[lab[dz]] = True
+        in_y = np.zeros(nlab + 1, bool)
+        in_y[lab[ring & q]] = True
+        ys, xs = np.nonzero(in_z[lab])
+        j = wid[ys, xs]
+        bad = band[ys, xs]
+        hit = np.zeros(nlab + 1, bool)           # Y components too close to a Z
+        for dy, dx in near:
+            lb = lab[ys + dy, xs + dx]
+            close = in_y[lb]
+            bad |= close
+            hit[lb[close]] = True
+        failed = np.unique(j[bad])
+        ok = np.ones(len(pending), bool)
+        ok[failed] = False
+        keep = ok[j]
+        if keep.any():
+            jk, yk, xk = j[keep], ys[keep], xs[keep]
+            g = (pending[jk, 0] + yk - off[jk, 0]) * w + pending[jk, 2] + xk - off[jk, 1]
+            v = sn[yk, xk]
+            order = np.argsort(jk, kind="stable")
+            jk = jk[order]
+            for k in np.nonzero(ok)[0].tolist():
+                a, b = np.searchsorted(jk, k), np.searchsorted(jk, k, side="right")
+                accepted.append((pending[k].tolist(), g[order[a:b]], v[order[a:b]]))
+        if len(failed) == 0:
+            break
+        # grow each failed window around its Z and the Y components too
+        # close to it (they reach the cut: the window grows across it)
+        hy, hx = np.nonzero(hit[lab])
+        zb = _group_boxes(np.concatenate([j, wid[hy, hx]]), np.concatenate([ys, hy]),
+                          np.concatenate([xs, hx]), len(pending))[failed]
+        fo = off[failed]
+        fp = pending[failed]
+        zb -= np.stack([fo[:, 0], fo[:, 0], fo[:, 1], fo[:, 1]], axis=1)
+        gr = np.maximum(2 * m, (zb[:, 1] - zb[:, 0]) // 2)
+        gc = np.maximum(2 * m, (zb[:, 3] - zb[:, 2]) // 2)
+        grow = np.stack([np.clip(np.minimum(fp[:, 0], fp[:, 0] + zb[:, 0] - gr), 0, h),
+                         np.clip(np.maximum(fp[:, 1], fp[:, 0] + zb[:, 1] + gr), 0, h),
+                         np.clip(np.minimum(fp[:, 2], fp[:, 2] + zb[:, 2] - gc), 0, w),
+                         np.clip(np.maximum(fp[:, 3], fp[:, 2] + zb[:, 3] + gc), 0, w)], axis=1)
+        while True:                             # an accepted window they overlap joins them
+            grow, _ = _merge_boxes(grow)
+            hits = {i for i, (b, _, _) in enumerate(accepted)
+                    if ((grow[:, 0] < b[1]) & (b[0] < grow[:, 1])
+                        & (grow[:, 2] < b[3]) & (b[2] < grow[:, 3])).any()}
+            if not hits:
                 break
-            # grow each failed window around its Z and the Y components too
-            # close to it (they reach the cut: the window grows across it)
-            hy, hx = np.nonzero(hit[lab])
-            zb = _group_boxes(np.concatenate([j, wid[hy, hx]]), np.concatenate([ys, hy]),
-                              np.concatenate([xs, hx]), len(pending))[failed]
-            fo = off[failed]
-            fp = pending[failed]
-            zb -= np.stack([fo[:, 0], fo[:, 0], fo[:, 1], fo[:, 1]], axis=1)
-            gr = np.maximum(2 * m, (zb[:, 1] - zb[:, 0]) // 2)
-            gc = np.maximum(2 * m, (zb[:, 3] - zb[:, 2]) // 2)
-            grow = np.stack([np.clip(np.minimum(fp[:, 0], fp[:, 0] + zb[:, 0] - gr), 0, h),
-                             np.clip(np.maximum(fp[:, 1], fp[:, 0] + zb[:, 1] + gr), 0, h),
-                             np.clip(np.minimum(fp[:, 2], fp[:, 2] + zb[:, 2] - gc), 0, w),
-                             np.clip(np.maximum(fp[:, 3], fp[:, 2] + zb[:, 3] + gc), 0, w)], axis=1)
-            while True:                             # an accepted window they overlap joins them
-                grow, _ = _merge_boxes(grow)
-                hits = {i for i, (b, _, _) in enumerate(accepted)
-                        if ((grow[:, 0] < b[1]) & (b[0] < grow[:, 1])
-                            & (grow[:, 2] < b[3]) & (b[2] < grow[:, 3])).any()}
-                if not hits:
-                    break
-                grow = np.concatenate([grow, np.array([accepted[i][0] for i in hits], np.int64)])
-                accepted = [a for i, a in enumerate(accepted) if i not in hits]
-            pending = grow
-        # the new GVD: each window's result on its Z, the old one elsewhere
-        if not accepted:
-            return 0
-        g = np.concatenate([a[1] for a in accepted])
-        v = np.concatenate([a[2] for a in accepted])
-        n = int(np.count_nonzero(gf[g] != v))
-        gf[g] = v
-        return n
+            grow = np.concatenate([grow, np.array([accepted[i][0] for i in hits], np.int64)])
+            accepted = [a for i, a in enumerate(accepted) if i not in hits]
+        pending = grow
+    # the new GVD: each window's result on its Z, the old one elsewhere
+    if not accepted:
+        return np.zeros(0, np.int64)
+    g = np.concatenate([a[1] for a in accepted])
+    v = np.concatenate([a[2] for a in accepted])
+    changed = np.unique(g[gf[g] != v])
+    gf[g] = v
+    return changed

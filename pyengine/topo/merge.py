@@ -41,7 +41,7 @@ from scipy import ndimage
 from .grid import MapError, OccupancyGrid, read_json
 from .regions import Regions
 
-__all__ = ["Rooms", "merge_regions", "read_label_file", "read_objects_file", "labels_from_objects",
+__all__ = ["room_labels", "Rooms", "merge_regions", "read_label_file", "read_objects_file", "labels_from_objects",
            "oracle_labels", "auto_labels", "name_rooms", "OBJECT_ROOMS"]
 
 OBJECT_ROOMS: dict[str, str] = {
@@ -103,7 +103,8 @@ class _UnionFind:
 
 
 def merge_regions(region_labels: np.ndarray, labels: Mapping[int, str | None],
-                  adjacency: Mapping[tuple[int, int], int]) -> Rooms:
+                  adjacency: Mapping[tuple[int, int], int], *,
+                  count: int | None = None) -> Rooms:
     """Merge touching regions that have the same (non-None) label.
 
     Parameters
@@ -114,8 +115,12 @@ def merge_regions(region_labels: np.ndarray, labels: Mapping[int, str | None],
         A label per region; regions without one stay rooms of their own.
     adjacency : mapping of (int, int) to int
         The touching region pairs (see :meth:`Regions.adjacency`).
+    count : int, optional
+        The regions are 1..count, every one present (stage 4's are): saves
+        looking for them in ``region_labels``.
     """
-    ids = [int(i) for i in np.unique(region_labels) if i > 0]
+    ids = (list(range(1, count + 1)) if count is not None
+           else [int(i) for i in np.unique(region_labels) if i > 0])
     uf = _UnionFind(ids)
     for a, b in adjacency:
         la, lb = labels.get(a), labels.get(b)
@@ -123,7 +128,7 @@ def merge_regions(region_labels: np.ndarray, labels: Mapping[int, str | None],
             uf.union(a, b)
     roots = sorted({uf.find(i) for i in ids})
     room_id = {r: k + 1 for k, r in enumerate(roots)}
-    lut = np.zeros(int(region_labels.max(initial=0)) + 1, np.int32)
+    lut = np.zeros((count if count is not None else int(region_labels.max(initial=0))) + 1, np.int32)
     members: dict[int, list[int]] = {}
     for i in ids:
         room = room_id[uf.find(i)]
@@ -272,21 +277,35 @@ def auto_labels(regions: Regions, dist: np.ndarray, *, door_ratio: float = 0.6,
         adjacency = regions.adjacency()
     ids = np.arange(1, n + 1)
     scale = ndimage.maximum(dist, regions.labels, ids)
-    scale = dict(zip(ids.tolist(), np.asarray(scale, float).tolist()))
+    h, w = regions.labels.shape
+    doors = []
+    for door in regions.doors:
+        in_wall = obstacle_size is None or min(
+            int(obstacle_size[r, c]) if 0 <= r < h and 0 <= c < w else min_wall
+            for r, c in door.point.ends) >= min_wall
+        doors.append((door.regions, door.point.clearance, door.point.kind, in_wall))
+    return room_labels(n, dict(zip(ids.tolist(), np.asarray(scale, float).tolist())), doors,
+                       adjacency, regions.areas, door_ratio=door_ratio,
+                       min_room_area=min_room_area, jamb_door=jamb_door)
+
+
+def room_labels(n: int, scale: Mapping[int, float],
+                doors: Iterable[tuple[tuple[int, int], float, str, bool]],
+                adjacency: Mapping[tuple[int, int], int], areas: np.ndarray, *,
+                door_ratio: float, min_room_area: float, jamb_door: float) -> dict[int, str]:
+    """:func:`auto_labels` from what it measures: regions 1..n, each one's
+    largest clearance ``scale``, the doorways as (regions, clearance, kind,
+    whether both ends are on walls), the adjacency and the regions' areas."""
     narrowest: dict[tuple[int, int], float] = {}
     jambs: set[tuple[int, int]] = set()
-    h, w = regions.labels.shape
-    for door in regions.doors:
-        if obstacle_size is not None:
-            sizes = [int(obstacle_size[r, c]) if 0 <= r < h and 0 <= c < w else min_wall
-                     for r, c in door.point.ends]
-            if min(sizes) < min_wall:
-                continue
-        key = door.regions
-        narrowest[key] = min(narrowest.get(key, np.inf), door.point.clearance)
-        if door.point.kind == "jamb" and door.point.clearance <= jamb_door:
+    for key, clearance, kind, in_wall in doors:
+        if not in_wall:
+            continue
+        narrowest[key] = min(narrowest.get(key, np.inf), clearance)
+        if kind == "jamb" and clearance <= jamb_door:
             jambs.add(key)
-    uf = _UnionFind(ids.tolist())
+    ids = list(range(1, n + 1))
+    uf = _UnionFind(ids)
     for (a, b), border in adjacency.items():
         # a border with no doorway line across it: its clearance taken as
         # half its length, at about three neighbour pairs a cell of a
@@ -295,8 +314,8 @@ def auto_labels(regions: Regions, dist: np.ndarray, *, door_ratio: float = 0.6,
         if (a, b) not in jambs and passage > door_ratio * max(scale[a], scale[b]):
             uf.union(a, b)
     # too small to be a room: join the neighbour with the longest border
-    _join_small_rooms(uf, ids.tolist(), regions.areas, adjacency, min_room_area)
-    return {i: f"auto_{uf.find(i)}" for i in ids.tolist()}
+    _join_small_rooms(uf, ids, areas, adjacency, min_room_area)
+    return {i: f"auto_{uf.find(i)}" for i in ids}
 
 
 def _join_small_rooms(uf: _UnionFind, ids: list[int], areas: np.ndarray,

@@ -305,7 +305,7 @@ def remerge(seg: Segmentation, *, merge: MergeMode = "auto",
         region_names = {}
     else:
         raise ValueError(f"unknown merge mode {merge!r} (auto, labels, objects, oracle or none)")
-    rooms = merge_regions(regions.labels, region_names, adjacency)
+    rooms = merge_regions(regions.labels, region_names, adjacency, count=regions.count)
     if merge in ("auto", "oracle"):
         # their labels are internal: the rooms are room_1, room_2, ...
         rooms = Rooms(rooms.labels, {k: f"room_{k}" for k in rooms.names}, rooms.members)

@@ -36,7 +36,7 @@ from skimage.draw import line
 
 from .critical import CriticalPoint
 
-__all__ = ["Doorway", "Regions", "build_regions", "circles_respect_doorways"]
+__all__ = ["doorway_line", "doorway_probes", "Doorway", "Regions", "build_regions", "circles_respect_doorways"]
 
 _FOUR = ndimage.generate_binary_structure(2, 1)
 _EIGHT = np.ones((3, 3), bool)
@@ -98,19 +98,24 @@ class Regions:
         return pairs
 
 
+def doorway_line(p: CriticalPoint, shape: tuple[int, int]) -> tuple[np.ndarray, np.ndarray]:
+    """The cells of ``p``'s doorway line inside a grid of ``shape`` (rows, cols)."""
+    h, w = shape
+    rows, cols = [], []
+    for end in p.ends:
+        rr, cc = line(p.row, p.col, end[0], end[1])
+        rows.append(rr)
+        cols.append(cc)
+    rr, cc = np.concatenate(rows), np.concatenate(cols)
+    ok = (rr >= 0) & (rr < h) & (cc >= 0) & (cc < w)
+    return rr[ok], cc[ok]
+
+
 def _cut_cells(free: np.ndarray, cps: list[CriticalPoint]) -> tuple[np.ndarray, list[np.ndarray]]:
-    h, w = free.shape
-    cut = np.zeros((h, w), bool)
+    cut = np.zeros(free.shape, bool)
     lines = []
     for p in cps:
-        rows, cols = [], []
-        for end in p.ends:
-            rr, cc = line(p.row, p.col, end[0], end[1])
-            rows.append(rr)
-            cols.append(cc)
-        rr, cc = np.concatenate(rows), np.concatenate(cols)
-        ok = (rr >= 0) & (rr < h) & (cc >= 0) & (cc < w)
-        rr, cc = rr[ok], cc[ok]
+        rr, cc = doorway_line(p, free.shape)
         keep = free[rr, cc]
         rr, cc = rr[keep], cc[keep]
         cut[rr, cc] = True
@@ -153,32 +158,42 @@ def build_regions(free: np.ndarray, cps: list[CriticalPoint], *, min_region: int
         _, (ir, ic) = ndimage.distance_transform_edt(parts == 0, return_indices=True)
         parts = np.where(orphans, parts[ir, ic], parts)
     parts[~cover] = 0
-    doors = [d for p in cps if (d := _doorway(p, parts)) is not None]
+    present = parts > 0
+    doors = [d for p in cps if (d := _doorway(p, parts, present)) is not None]
     return Regions(parts.astype(np.int32), n, doors, cut)
 
 
-def _doorway(p: CriticalPoint, labels: np.ndarray) -> Doorway | None:
-    """The regions on the two sides of a doorway line, read across its middle."""
+def _doorway(p: CriticalPoint, labels: np.ndarray, present: np.ndarray) -> Doorway | None:
+    """The regions on the two sides of a doorway line, read across its middle
+    (``present``: ``labels > 0``)."""
+    a, b = (int(labels[q]) if q is not None else 0 for q in doorway_probes(p, present))
+    if a == 0 or b == 0 or a == b:
+        return None
+    return Doorway(p, (min(a, b), max(a, b)))
+
+
+def doorway_probes(p: CriticalPoint, present: np.ndarray
+                   ) -> tuple[tuple[int, int] | None, tuple[int, int] | None]:
+    """The cells whose regions a doorway line separates: on each side, the
+    first of the cells 2, 3, 4 and 6 cells across its middle where
+    ``present`` holds (a region), or None."""
     (r1, c1), (r2, c2) = p.ends
     ur, uc = r2 - r1, c2 - c1
     norm = float(np.hypot(ur, uc))
     if norm == 0:
-        return None
+        return None, None
     nr, nc = -uc / norm, ur / norm               # across the line
-    h, w = labels.shape
-    sides = []
+    h, w = present.shape
+    sides: list[tuple[int, int] | None] = []
     for sign in (1, -1):
-        found = 0
+        found = None
         for k in (2.0, 3.0, 4.0, 6.0):
             rr, cc = int(round(p.row + sign * k * nr)), int(round(p.col + sign * k * nc))
-            if 0 <= rr < h and 0 <= cc < w and labels[rr, cc] > 0:
-                found = int(labels[rr, cc])
+            if 0 <= rr < h and 0 <= cc < w and present[rr, cc]:
+                found = (rr, cc)
                 break
         sides.append(found)
-    a, b = sides
-    if a == 0 or b == 0 or a == b:
-        return None
-    return Doorway(p, (min(a, b), max(a, b)))
+    return sides[0], sides[1]
 
 
 def circles_respect_doorways(regions: Regions, gvd_cells: np.ndarray, dist: np.ndarray) -> bool:

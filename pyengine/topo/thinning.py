@@ -1,0 +1,229 @@
+"""Zhang and Suen's thinning with each pixel's deletion time, and its update.
+
+``skimage.morphology.skeletonize`` (Zhang and Suen's parallel algorithm, the
+one stages 2 and 3 use) deletes, pass after pass, the pixels whose 3 x 3
+neighbourhood a look-up table marks, until a pass pair deletes nothing.
+:class:`Thinning` runs the same passes, with the same table, on the pixels
+that can change only (those next to a deletion), and keeps the pass at
+which every pixel was deleted.  Those times are what makes a change local:
+the state of the old run at any pass is known everywhere, so after a
+change the new run is followed only on a window around it, with the old
+run's states at its border, for as long as the two runs differ inside and
+the border still changes.  The window grows when the difference reaches
+its edge.  The result equals thinning the new image from scratch (each
+pass decides a pixel from its neighbourhood, so a difference spreads at
+most one pixel a pass; the tests compare with ``skeletonize``).
+
+Examples
+--------
+>>> import numpy as np
+>>> from skimage.morphology import skeletonize
+>>> img = np.zeros((20, 30), bool); img[5:15, 3:27] = True
+>>> th = Thinning(img)
+>>> bool(np.array_equal(th.skeleton, skeletonize(img)))
+True
+>>> img[9:11, 14:16] = False                    # a hole
+>>> changed = th.update(img, np.array([9 * 30 + 14, 9 * 30 + 15, 10 * 30 + 14, 10 * 30 + 15]))
+>>> bool(np.array_equal(th.skeleton, skeletonize(img)))
+True
+"""
+from __future__ import annotations
+
+import numpy as np
+
+__all__ = ["Thinning"]
+
+# skimage's table: 1 and 3 are deleted in a first pass, 2 and 3 in a second
+_LUT = np.array([
+    0, 0, 0, 1, 0, 0, 1, 3, 0, 0, 3, 1, 1, 0, 1, 3, 0, 0, 0, 0, 0, 0,
+    0, 0, 2, 0, 2, 0, 3, 0, 3, 3, 0, 0, 0, 0, 0, 0, 0, 0, 3, 0, 0, 0,
+    0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 2, 0, 0, 0, 3, 0, 2, 2, 0, 0,
+    0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
+    0, 0, 0, 0, 0, 0, 0, 0, 2, 0, 0, 0, 0, 0, 0, 0, 2, 0, 0, 0, 2, 0,
+    0, 0, 3, 0, 0, 0, 0, 0, 0, 0, 3, 0, 0, 0, 3, 0, 2, 0, 0, 0, 3, 1,
+    0, 0, 1, 3, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
+    0, 0, 0, 0, 0, 1, 3, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
+    2, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 2, 3, 1, 3, 0, 0,
+    1, 3, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
+    0, 0, 0, 0, 2, 3, 0, 1, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 3, 3,
+    0, 1, 0, 0, 0, 0, 2, 2, 0, 0, 2, 0, 0, 0], np.uint8)
+# the neighbours and their weights in the table's index
+_NEIGHBOURS = ((-1, -1, 1), (-1, 0, 2), (-1, 1, 4), (0, 1, 8), (1, 1, 16), (1, 0, 32),
+               (1, -1, 64), (0, -1, 128))
+_NEVER = np.iinfo(np.int32).max       # the deletion time of a pixel never deleted
+
+
+def _deleted(codes: np.ndarray, t: int) -> np.ndarray:
+    v = _LUT[codes]
+    return (v == 3) | (v == (1 if t % 2 == 0 else 2))
+
+
+class Thinning:
+    """The thinning of a binary image, with each pixel's deletion time.
+
+    Parameters
+    ----------
+    image : ndarray of bool
+        The image (True: foreground).
+
+    Attributes
+    ----------
+    skeleton : ndarray of bool
+        ``skimage.morphology.skeletonize(image)``.
+    passes : int
+        Passes run until the skeleton was stable (an upper bound after updates).
+    """
+
+    def __init__(self, image: np.ndarray) -> None:
+        image = np.asarray(image, bool)
+        h, w = image.shape
+        self.shape = (h, w)
+        self._w2 = w + 2
+        self._offsets = np.array([dr * self._w2 + dc for dr, dc, _ in _NEIGHBOURS], np.int64)
+        self._weights = np.array([k for _, _, k in _NEIGHBOURS], np.int32)
+        state = np.zeros((h + 2) * (w + 2), np.uint8)
+        state.reshape(h + 2, w + 2)[1:-1, 1:-1] = image
+        self._image = state.copy()                   # the input, padded
+        self._times = np.full(len(state), _NEVER, np.int32)
+        self._times[state == 0] = -1                 # background: gone before pass 0
+        inner = np.flatnonzero(state)
+        active = inner[(state[inner[:, None] + self._offsets] == 0).any(axis=1)]
+        t = 0
+        removed = True
+        while removed:
+            removed = False
+            for _ in range(2):
+                if len(active) == 0:
+                    t += 1
+                    continue
+                codes = (state[active[:, None] + self._offsets] * self._weights).sum(axis=1)
+                gone = _deleted(codes, t)
+                dl = active[gone]
+                # the others stay candidates while the table marks them for
+                # the other pass; neighbours of a deletion become ones
+                stay = active[~gone & (_LUT[codes] != 0)]
+                state[dl] = 0
+                self._times[dl] = t
+                t += 1
+                if len(dl):
+                    removed = True
+                    nb = (dl[:, None] + self._offsets).ravel()
+                    nb = nb[state[nb] != 0]
+                    active = np.unique(np.concatenate([nb, stay]))
+                else:
+                    active = stay
+        self.passes = t
+        self._state = state
+
+    @property
+    def skeleton(self) -> np.ndarray:
+        """The thinned image (a copy)."""
+        h, w = self.shape
+        return self._state.reshape(h + 2, w + 2)[1:-1, 1:-1].astype(bool)
+
+    def view(self) -> np.ndarray:
+        """The thinned image as a read-only view (padded state, unpadded)."""
+        h, w = self.shape
+        v = self._state.reshape(h + 2, w + 2)[1:-1, 1:-1].view(bool)
+        v.flags.writeable = False
+        return v
+
+    def update(self, image: np.ndarray, changed: np.ndarray) -> np.ndarray:
+        """Thin ``image``, which differs from the last one at the cells
+        ``changed`` (flat indices of the grid); returns the flat indices of
+        the skeleton cells that changed."""
+        h, w = self.shape
+        w2 = self._w2
+        if len(changed) == 0:
+            return np.zeros(0, np.int64)
+        rows, cols = changed // w, changed % w
+        pc = (rows + 1) * w2 + cols + 1
+        new_in = np.asarray(image, bool).ravel()[changed].astype(np.uint8)
+        margin = 4
+        while True:
+            box = (max(int(rows.min()) - margin, 0), min(int(rows.max()) + margin + 1, h),
+                   max(int(cols.min()) - margin, 0), min(int(cols.max()) + margin + 1, w))
+            result = self._follow(box, pc, new_in)
+            if result is not None:
+                break
+            margin *= 2
+        cells, state, times = result
+        self._image[pc] = new_in
+        before = self._state[cells].copy()
+        self._state[cells] = state
+        self._times[cells] = times
+        self.passes = max(self.passes, int(times[times != _NEVER].max(initial=-1)) + 1)
+        diff = cells[before != state]
+        return (diff // w2 - 1) * w + diff % w2 - 1
+
+    def _follow(self, box: tuple[int, int, int, int], pc: np.ndarray, new_in: np.ndarray
+                ) -> tuple[np.ndarray, np.ndarray, np.ndarray] | None:
+        """The new run on ``box`` (grid rows r0:r1, cols c0:c1), the old run's
+        states around it; None when the runs come to differ at its edge."""
+        h, w = self.shape
+        w2 = self._w2
+        r0, r1, c0, c1 = box
+        # the box's cells and a ring of one around them, in padded coordinates
+        rr = np.arange(r0, r1 + 2)          # padded rows r0 .. r1 + 1 (grid r0-1 .. r1)
+        cc = np.arange(c0, c1 + 2)
+        grid = (rr[:, None] * w2 + cc[None, :])
+        bh, bw = grid.shape
+        inner = np.zeros((bh, bw), bool)
+        inner[1:-1, 1:-1] = True
+        edge = np.zeros((bh, bw), bool)        # the box's own outermost cells
+        edge[1:-1, 1:-1] = True
+        edge[2:-2, 2:-2] = False
+        # sides on the grid's frame cannot differ: the frame is background
+        if r0 == 0:
+            edge[1, :] = False
+        if r1 == h:
+            edge[-2, :] = False
+        if c0 == 0:
+            edge[:, 1] = False
+        if c1 == w:
+            edge[:, -2] = False
+        edge &= inner
+        flat = grid.ravel()
+        inside = inner.ravel()
+        ring = flat[~inside]
+        cells = flat[inside]
+        img = self._image[flat].copy()
+        img[(pc // w2 - r0) * bw + pc % w2 - c0] = new_in
+        state = img.copy()
+        times = np.where(state[inside] != 0, _NEVER, -1).astype(np.int32)
+        # neighbour positions within the local array (inner cells only)
+        k_inner = np.flatnonzero(inside)
+        offs = np.array([dr * bw + dc for dr, dc, _ in _NEIGHBOURS], np.int64)
+        nbk = k_inner[:, None] + offs
+        old_times_inner = self._times[cells]
+        old_last = int(old_times_inner[old_times_inner != _NEVER].max(initial=-1))
+        ring_k = np.flatnonzero(~inside)
+        ring_times = self._times[ring]
+        ring_last = int(ring_times[ring_times != _NEVER].max(initial=-1))
+        edge_inner = edge.ravel()[inside]
+        t = 0
+        quiet = 0
+        while True:
+            state[ring_k] = (ring_times >= t).astype(np.uint8)
+            on = state[k_inner] != 0
+            codes = (state[nbk] * self._weights).sum(axis=1)
+            gone = on & _deleted(codes, t)
+            state[k_inner[gone]] = 0
+            times[gone] = t
+            t += 1
+            quiet = quiet + 1 if not gone.any() else 0
+            old_now = (old_times_inner >= t).astype(np.uint8)
+            differ = state[k_inner] != old_now
+            if (differ & edge_inner).any():
+                return None
+            if not differ.any() and t > 0:
+                # the runs agree from here on: the old times hold for the rest
+                still = times == _NEVER
+                times[still] = old_times_inner[still]
+                break
+            # still for a pass pair, and nothing around it or in the old run
+            # changes any more: a fixed point of both passes
+            if quiet >= 2 and t > ring_last and t > old_last:
+                break
+        # a pixel is in the skeleton when it is foreground and never deleted
+        return cells, (times == _NEVER).astype(np.uint8), times

@@ -1,0 +1,1138 @@
+"""Rooms that follow a changing map: the five stages updated after cell changes.
+
+A robot's map changes while it runs: a door closes, a chair moves.
+:class:`LiveSegmentation` keeps every stage of :func:`~pyengine.topo.pipeline.segment`
+with what it needs to redo only the part a change reaches, and after each
+:meth:`~LiveSegmentation.apply` its :attr:`~LiveSegmentation.segmentation`
+equals (:func:`segmentations_equal`) what ``segment`` gives from scratch on
+the changed map; the tests check this over random door closings and
+openings and furniture moved.
+
+Stage by stage, what an update recomputes:
+
+1. *Cleaning*: unknown cells are resolved from their 3 x 3 neighbourhoods,
+   on windows around the changed cells; a free component's size is
+   measured again only where the change touches it, on a window wide
+   enough that a component reaching its edge has at least ``min_free``
+   cells (and so stays); the sealing closing is redone on windows with its
+   own reach as margin.
+2. *Distance map and GVD*: :class:`~pyengine.topo.dynamic.DynamicGVD`, which
+   says which cells' distances and GVD membership changed.
+3. *Critical points*: the GVD's chains are a function of the skeleton along
+   them (:func:`~pyengine.topo.critical.gvd_chains` walks each from its
+   first end), so only the chains through changed GVD cells are walked
+   again, and only those and the chains whose clearance changed are
+   searched for critical points.  The walls' skeleton is thinned again on
+   a window around the change (:class:`~pyengine.topo.thinning.Thinning`);
+   a jamb line is redone for the wall tips within its reach of a change.
+4. *Regions*: the doorway lines of changed critical points are cut in or
+   out; the components are labelled again (one pass) and matched to the
+   old ones, so that a region keeps its identity where the change does not
+   touch it; the cells left out (cuts, specks) are given their nearest
+   region on windows around the change.
+5. *Rooms*: the measures of the merge (borders between regions, their
+   clearances and areas, whether a doorway ends on a wall) are kept per
+   region and per pair and redone where the regions changed; the merge
+   itself, on the region graph, is cheap and runs whole.
+
+When a change is large (more than ``full_fraction`` of the grid's cells), an
+update segments from scratch instead, which is then as fast.
+
+Examples
+--------
+>>> from pyengine.topo.synth import generate_floor_plan
+>>> plan = generate_floor_plan(3)
+>>> live = LiveSegmentation(plan.grid)
+>>> door = plan.doors[0]
+>>> report = live.apply(set_cells=door.cells)          # the door closes
+>>> report.full, segmentations_equal(live.segmentation, segment(live.grid))
+(False, True)
+"""
+from __future__ import annotations
+
+import logging
+import math
+import time
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass, field, replace
+from typing import Literal
+
+import numpy as np
+from scipy import ndimage
+
+from .clean import drop_specks, resolve_unknown, seal_gaps
+from .critical import (CriticalPoint, _chain_paths, _neighbours, _unpad, chain_points, jamb_at,
+                       node_mask, walk_chain, wall_tips)
+from .dynamic import DynamicGVD, _as_cells, _group_boxes
+from .grid import FREE, OCCUPIED, MapError, OccupancyGrid, check_usable
+from .gvd import DistanceMap
+from .merge import Rooms, merge_regions, room_labels
+from .pipeline import CellParameters, Parameters, Segmentation, _Clock, segment
+from .regions import Doorway, Regions, doorway_line, doorway_probes
+from .thinning import Thinning
+
+__all__ = ["LiveSegmentation", "UpdateReport", "segmentations_equal"]
+
+log = logging.getLogger(__name__)
+
+_FOUR = ndimage.generate_binary_structure(2, 1)
+_EIGHT = np.ones((3, 3), bool)
+_TILE = 16
+_DIRECTIONS = ((0, 1), (1, 0), (1, 1), (1, -1))   # the order of Regions.adjacency
+
+
+@dataclass(frozen=True)
+class UpdateReport:
+    """What one :meth:`LiveSegmentation.apply` did.
+
+    Attributes
+    ----------
+    set_cells, cleared_cells : int
+        Grid cells that became occupied, and free (requests that changed
+        nothing are not counted).
+    full : bool
+        The map was segmented from scratch (a large change).
+    seconds : float
+        Wall-clock time of the update.
+    stages : dict of str to float
+        Time per stage (``clean``, ``gvd``, ``critical``, ``regions``, ``merge``).
+    """
+
+    set_cells: int = 0
+    cleared_cells: int = 0
+    full: bool = False
+    seconds: float = 0.0
+    stages: dict[str, float] = field(default_factory=dict)
+
+
+def segmentations_equal(a: Segmentation, b: Segmentation) -> bool:
+    """Whether two segmentations of the same map agree at every stage: the
+    cleaned and sealed grids, the distance map and GVD, the critical points,
+    the regions with their doorways, and the rooms with their names."""
+    return bool(np.array_equal(a.grid.cells, b.grid.cells)
+                and np.array_equal(a.free, b.free) and np.array_equal(a.sealed, b.sealed)
+                and np.array_equal(a.distance.dist2, b.distance.dist2)
+                and np.array_equal(a.distance.obst_r, b.distance.obst_r)
+                and np.array_equal(a.distance.obst_c, b.distance.obst_c)
+                and np.array_equal(a.gvd, b.gvd) and a.critical == b.critical
+                and a.regions.count == b.regions.count
+                and np.array_equal(a.regions.labels, b.regions.labels)
+                and np.array_equal(a.regions.cut, b.regions.cut)
+                and a.regions.doors == b.regions.doors
+                and np.array_equal(a.rooms.labels, b.rooms.labels)
+                and a.rooms.names == b.rooms.names and a.rooms.members == b.rooms.members)
+
+
+def _boxes(flat: np.ndarray, shape: tuple[int, int], margin: int) -> list[tuple[int, int, int, int]]:
+    """Half-open boxes ``(r0, r1, c0, c1)`` covering the cells ``flat`` (flat
+    indices) with ``margin`` cells around them, one per cluster of cells
+    (cells whose margins could overlap share a box)."""
+    if len(flat) == 0:
+        return []
+    h, w = shape
+    rows, cols = flat // w, flat % w
+    th, tw = -(-h // _TILE), -(-w // _TILE)
+    tiles = np.zeros((th, tw), bool)
+    tiles[rows // _TILE, cols // _TILE] = True
+    k = 2 * margin // _TILE + 1
+    grown = ndimage.maximum_filter(tiles, size=2 * k + 1, mode="constant", cval=False)
+    lab, n = ndimage.label(grown, _EIGHT)
+    box = _group_boxes(lab[rows // _TILE, cols // _TILE] - 1, rows, cols, n)
+    out = []
+    for r0, r1, c0, c1 in box.tolist():
+        out.append((max(r0 - margin, 0), min(r1 + margin, h), max(c0 - margin, 0), min(c1 + margin, w)))
+    return out
+
+
+def _grow(box: tuple[int, int, int, int], k: int, shape: tuple[int, int]) -> tuple[int, int, int, int]:
+    r0, r1, c0, c1 = box
+    return max(r0 - k, 0), min(r1 + k, shape[0]), max(c0 - k, 0), min(c1 + k, shape[1])
+
+
+def _flat_in(box: tuple[int, int, int, int], mask: np.ndarray, w: int) -> np.ndarray:
+    """Flat grid indices of the cells of ``mask`` (a box-shaped array) in ``box``."""
+    r0, _, c0, _ = box
+    rr, cc = np.nonzero(mask)
+    return (rr + r0) * w + cc + c0
+
+
+class _Chains:
+    """The chains of a GVD (as :func:`~pyengine.topo.critical.gvd_chains`
+    finds them), kept up to date as GVD cells change."""
+
+    def __init__(self, skeleton: np.ndarray) -> None:
+        h, w = skeleton.shape
+        self.shape = (h, w)
+        self.w2 = w + 2
+        padded = np.pad(skeleton, 1)
+        self.on = padded.ravel().copy()
+        self.node = node_mask(padded).ravel().copy()
+        self.paths: dict[int, list[int]] = {}
+        self.by_pair: dict[tuple[int, int], int] = {}
+        self.by_cell: dict[int, set[int]] = {}
+        self._next = 0
+        for path in _chain_paths(skeleton):
+            self._add(path)
+
+    def cells(self, cid: int) -> np.ndarray:
+        """A chain's cells as (K, 2) rows and columns of the grid."""
+        return _unpad(self.paths[cid], self.w2)
+
+    def _add(self, path: list[int]) -> int:
+        cid = self._next
+        self._next += 1
+        self.paths[cid] = path
+        for c in path:
+            self.by_cell.setdefault(c, set()).add(cid)
+        if self.node[path[0]]:
+            self.by_pair[(path[0], path[1])] = cid
+            if len(path) >= 2 and self.node[path[-1]]:
+                self.by_pair.setdefault((path[-1], path[-2]), cid)
+        return cid
+
+    def _remove(self, cid: int) -> list[int]:
+        path = self.paths.pop(cid)
+        for c in path:
+            ids = self.by_cell.get(c)
+            if ids is not None:
+                ids.discard(cid)
+                if not ids:
+                    del self.by_cell[c]
+        for key in ((path[0], path[1]), (path[-1], path[-2])):
+            if self.by_pair.get(key) == cid:
+                del self.by_pair[key]
+        return path
+
+    def chains_at(self, flat_padded: Iterable[int]) -> set[int]:
+        """The chains through any of these (padded, flat) cells."""
+        out: set[int] = set()
+        for c in flat_padded:
+            ids = self.by_cell.get(c)
+            if ids:
+                out |= ids
+        return out
+
+    def _cluster(self, cell: int, memo: dict[int, int]) -> int:
+        """An id of the node cluster (8-connected node cells) of ``cell``."""
+        if cell in memo:
+            return memo[cell]
+        todo, seen = [cell], {cell}
+        while todo:
+            c = todo.pop()
+            for n in _neighbours(c, self.w2):
+                if self.node[n] and n not in seen:
+                    seen.add(n)
+                    todo.append(n)
+        key = min(seen)
+        for c in seen:
+            memo[c] = key
+        return key
+
+    def _order(self, pair: tuple[int, int]) -> tuple[int, int]:
+        s, n = pair
+        return s, _neighbours(s, self.w2).index(n)
+
+    def _valid_start(self, pair: tuple[int, int], memo: dict[int, int]) -> bool:
+        s, n = pair
+        if not (self.node[s] and self.on[n]):
+            return False
+        return not (self.node[n] and self._cluster(n, memo) == self._cluster(s, memo))
+
+    def update(self, changed: np.ndarray, skeleton: np.ndarray) -> tuple[set[int], set[int]] | None:
+        """Take the new ``skeleton`` whose cells ``changed`` (flat grid
+        indices) flipped.  Returns the ids of the chains removed and added,
+        or None when a walk is not reversible here (then the caller builds
+        the chains again)."""
+        h, w = self.shape
+        w2 = self.w2
+        pc = (changed // w + 1) * w2 + changed % w + 1
+        memo_old: dict[int, int] = {}
+        ring = {n for c in pc.tolist() for n in _neighbours(c, w2)} | set(pc.tolist())
+        # old node clusters around the change (a cluster that merges or
+        # splits changes the chains between its cells)
+        touched = {c for c in ring if self.node[c]}
+        old_cluster_cells: set[int] = set()
+        for c in touched:
+            key = self._cluster(c, memo_old)
+            old_cluster_cells |= {x for x, k in memo_old.items() if k == key}
+        self.on[pc] = skeleton.ravel()[changed]
+        ring_arr = np.fromiter(ring, np.int64, len(ring))
+        ring_arr = ring_arr[(ring_arr >= 0) & (ring_arr < len(self.on))]
+        count = np.zeros(len(ring_arr), np.int64)
+        for dr, dc in ((-1, -1), (-1, 0), (-1, 1), (0, -1), (0, 1), (1, -1), (1, 0), (1, 1)):
+            nb = ring_arr + dr * w2 + dc
+            ok = (nb >= 0) & (nb < len(self.on))
+            count[ok] += self.on[nb[ok]]
+        self.node[ring_arr] = self.on[ring_arr] & (count != 2)
+        memo: dict[int, int] = {}
+        new_cluster_cells: set[int] = set()
+        for c in ring:
+            if self.node[c]:
+                key = self._cluster(c, memo)
+                new_cluster_cells |= {x for x, k in memo.items() if k == key}
+        affected = self.chains_at(ring | old_cluster_cells | new_cluster_cells)
+        starts = {c for c in ring | old_cluster_cells | new_cluster_cells if self.node[c]}
+        loose: set[int] = set(c for c in ring if self.on[c])
+        for cid in affected:
+            path = self._remove(cid)
+            for end in (path[0], path[-1]):
+                if self.node[end]:
+                    starts.add(end)
+            loose.update(c for c in path if self.on[c])
+        added: set[int] = set()
+        for s in sorted(starts):
+            for n in _neighbours(s, w2):
+                pair = (s, n)
+                if pair in self.by_pair or not self._valid_start(pair, memo):
+                    continue
+                path = walk_chain(self.on, self.node, w2, s, n)
+                tail = (path[-1], path[-2])
+                if self._valid_start(tail, memo):
+                    back = walk_chain(self.on, self.node, w2, *tail)
+                    if (back[-1], back[-2]) != pair:
+                        return None             # not reversible: the caller starts again
+                    if self._order(tail) < self._order(pair):
+                        path = back
+                if (path[0], path[1]) in self.by_pair:
+                    continue
+                added.add(self._add(path))
+        # loops without a node, among the cells no chain covers now
+        loose = {c for c in loose if self.on[c] and not self.node[c] and c not in self.by_cell}
+        while loose:
+            first = min(loose)
+            todo, comp = [first], {first}
+            while todo:
+                c = todo.pop()
+                for n in _neighbours(c, w2):
+                    if self.on[n] and not self.node[n] and n not in comp:
+                        comp.add(n)
+                        todo.append(n)
+            loose -= comp
+            seen: set[int] = set()
+            for cell in sorted(comp):
+                if cell in seen or cell in self.by_cell:
+                    continue
+                nb = [n for n in _neighbours(cell, w2) if self.on[n]]
+                if not nb:
+                    continue
+                path = walk_chain(self.on, self.node, w2, cell, nb[0])
+                seen.update(path)
+                added.add(self._add(path + [cell]))
+        return affected, added
+
+
+class LiveSegmentation:
+    """A map's segmentation, kept up to date as its cells change.
+
+    Parameters
+    ----------
+    grid : OccupancyGrid
+        The map as it is now.
+    params : Parameters
+        As for :func:`~pyengine.topo.pipeline.segment`.
+    merge : {"auto", "none"}
+        Stage 5's mode (the others take labels that name regions of one
+        segmentation).
+    full_fraction : float
+        An update that changes more than this fraction of the grid's cells
+        segments from scratch.
+
+    Raises
+    ------
+    MapError
+        As :func:`~pyengine.topo.pipeline.segment` does.
+    ValueError
+        Another merge mode, or a ``full_fraction`` not in (0, 1].
+    """
+
+    def __init__(self, grid: OccupancyGrid, *, params: Parameters = Parameters(),
+                 merge: Literal["auto", "none"] = "auto", full_fraction: float = 0.05) -> None:
+        if merge not in ("auto", "none"):
+            raise ValueError(f"merge={merge!r}: a live segmentation merges 'auto' or 'none'")
+        if not 0 < full_fraction <= 1:
+            raise ValueError(f"full_fraction={full_fraction}: a fraction in (0, 1]")
+        check_usable(grid, grid.source or "map")
+        self.params = params
+        self.merge: Literal["auto", "none"] = merge
+        self.full_fraction = float(full_fraction)
+        self._meta = grid
+        self._p: CellParameters = params.in_cells(grid.resolution)
+        self._build(np.array(grid.cells, np.uint8))
+
+    # ------------------------------------------------------------------ state
+    @property
+    def grid(self) -> OccupancyGrid:
+        """The map as it is now."""
+        return replace(self._meta, cells=self._cells.copy())
+
+    @property
+    def segmentation(self) -> Segmentation:
+        """The current segmentation (a snapshot: later updates do not change it)."""
+        return self._seg
+
+    # ------------------------------------------------------------ from scratch
+    def _build(self, cells: np.ndarray) -> None:
+        """Every stage from scratch, keeping what the updates need."""
+        p = self._p
+        clock = _Clock(self._meta.source or "map")
+        self._cells = cells
+        h, w = cells.shape
+        self._pre = resolve_unknown(cells)
+        self._free = drop_specks(self._pre, p.min_free).copy()     # the stages may return
+        self._sealed = seal_gaps(self._free, p.seal).copy()        # their input
+        clock.lap("clean")
+        self._dyn = DynamicGVD(self._sealed, separation=p.separation)
+        self._dist = np.sqrt(self._dyn.dist2)
+        clock.lap("gvd")
+        self._chains = _Chains(self._dyn.gvd)
+        self._chain_cps = {cid: self._points_of(cid) for cid in self._chains.paths}
+        self._gvd_cps: dict[tuple[int, int], list] = {}
+        for pts in self._chain_cps.values():
+            self._count_points(pts, +1)
+        self._obstacle = ~self._sealed
+        self._wall_thinning = Thinning(self._obstacle)
+        self._walls = self._wall_thinning.view()
+        self._tips: dict[int, tuple[CriticalPoint | None, int]] = {}
+        self._jamb_by_mid: dict[tuple[int, int], set[int]] = {}
+        if p.max_jamb_gap > 0:
+            thickness = ndimage.distance_transform_edt(self._obstacle)
+            for r, c in wall_tips(self._walls, thickness <= p.max_jamb_wall).tolist():
+                self._set_tip(r * w + c, jamb_at(r, c, self._sealed, self._walls,
+                                                 lambda q: float(thickness[q]), **self._jamb_args()))
+        clock.lap("critical")
+        cps = self._critical()
+        self._cutcount = np.zeros((h, w), np.int32)
+        self._lines: dict[CriticalPoint, np.ndarray] = {}
+        for cp in cps:
+            self._cut(cp, +1)
+        base = self._sealed & (self._cutcount == 0)
+        lab, n = ndimage.label(base, _FOUR)
+        self._comp = lab.astype(np.int64) - 1             # stable component ids, -1 none
+        self._next_id = n
+        self._size = np.bincount(lab.ravel(), minlength=n + 1)[1:].astype(np.int64)
+        self._first = _first_cells(lab, n)
+        kept = self._size >= p.min_region
+        if not kept.any():
+            raise MapError(self._meta.source or "map", "its free space is too small to hold a "
+                           f"region ({int(self._free.sum())} free cells after cleaning)")
+        labelled = base & kept[np.maximum(self._comp, 0)] & (self._comp >= 0)
+        orphans = self._free & ~labelled
+        self._src = np.full(h * w, -1, np.int64)
+        self._orphan_reach = 0
+        if orphans.any():
+            d, (ir, ic) = ndimage.distance_transform_edt(~labelled, return_indices=True)
+            of = np.flatnonzero(orphans)
+            self._src[of] = (ir.ravel()[of] * w + ic.ravel()[of])
+            self._orphan_reach = int(math.ceil(float(d.ravel()[of].max())))
+        self._owner = self._owner_grid(labelled)
+        self._probes = {cp: self._probe(cp) for cp in cps}
+        self._adjacency = _pair_counts(self._owner)
+        self._area: dict[int, int] = {}
+        self._scale: dict[int, float] = {}
+        own = self._owner.ravel()
+        at = own >= 0
+        ids, counts = np.unique(own[at], return_counts=True)
+        self._area = dict(zip(ids.tolist(), counts.tolist()))
+        if len(ids):
+            mx = ndimage.maximum(self._dist.ravel()[at], own[at], ids)
+            self._scale = dict(zip(ids.tolist(), np.asarray(mx, float).tolist()))
+        self._in_wall: dict[tuple[int, int], bool] = {}
+        if self.merge == "auto":
+            obstacles, _ = ndimage.label(self._obstacle, structure=_EIGHT)
+            sizes = np.bincount(obstacles.ravel())
+            sizes[0] = 0
+            for cp in cps:
+                for end in cp.ends:
+                    if end not in self._in_wall:
+                        r, c = end
+                        self._in_wall[end] = (not (0 <= r < h and 0 <= c < w)
+                                              or int(sizes[obstacles[r, c]]) >= p.min_wall)
+        clock.lap("regions")
+        self._seg = self._assemble(cps, clock)
+
+    def _jamb_args(self) -> dict[str, float | int]:
+        p = self._p
+        return {"max_gap": p.max_jamb_gap, "max_wall": p.max_jamb_wall, "min_stub": p.min_jamb_stub}
+
+    def _points_of(self, cid: int) -> list[CriticalPoint]:
+        p = self._p
+        return chain_points(self._chains.cells(cid), self._dist, self._dyn.distance_map,
+                            min_rise=p.min_rise, rel_rise=p.rel_rise, side_rise=p.side_rise,
+                            reach=p.reach, min_reach=p.min_reach, min_clearance=p.min_clearance,
+                            end_window=p.end_window)
+
+    def _count_points(self, pts: list[CriticalPoint], sign: int) -> None:
+        for cp in pts:
+            key = (cp.row, cp.col)
+            entry = self._gvd_cps.setdefault(key, [0, cp])
+            entry[0] += sign
+            if sign > 0:
+                entry[1] = cp
+            if entry[0] == 0:
+                del self._gvd_cps[key]
+
+    def _set_tip(self, tip: int, result: tuple[CriticalPoint | None, int] | None) -> None:
+        old = self._tips.pop(tip, None)
+        if old is not None and old[0] is not None:
+            mids = self._jamb_by_mid[(old[0].row, old[0].col)]
+            mids.discard(tip)
+            if not mids:
+                del self._jamb_by_mid[(old[0].row, old[0].col)]
+        if result is not None:
+            self._tips[tip] = result
+            if result[0] is not None:
+                self._jamb_by_mid.setdefault((result[0].row, result[0].col), set()).add(tip)
+
+    def _critical(self) -> list[CriticalPoint]:
+        gvd_points = [self._gvd_cps[k][1] for k in sorted(self._gvd_cps)]
+        jambs = [self._tips[max(tips)][0] for _, tips in sorted(self._jamb_by_mid.items())]
+        return gvd_points + jambs      # type: ignore[operator]
+
+    def _cut(self, cp: CriticalPoint, sign: int) -> np.ndarray:
+        w = self._cells.shape[1]
+        if sign > 0:
+            rr, cc = doorway_line(cp, self._cells.shape)
+            flat = np.unique(rr * w + cc)
+            self._lines[cp] = flat
+        else:
+            flat = self._lines.pop(cp)
+        self._cutcount.reshape(-1)[flat] += sign
+        return flat
+
+    def _owner_grid(self, labelled: np.ndarray) -> np.ndarray:
+        own = np.where(labelled.ravel(), self._comp.ravel(), -1)
+        of = np.flatnonzero(self._src >= 0)
+        own[of] = self._comp.ravel()[self._src[of]]
+        return own.reshape(self._cells.shape)
+
+    def _probe(self, cp: CriticalPoint) -> tuple[int, int]:
+        w = self._cells.shape[1]
+        a, b = doorway_probes(cp, self._free)
+        return (a[0] * w + a[1] if a else -1, b[0] * w + b[1] if b else -1)
+
+    def _assemble(self, cps: list[CriticalPoint], clock: _Clock) -> Segmentation:
+        """The Segmentation of the current state."""
+        h, w = self._cells.shape
+        kept_ids = np.array(sorted((i for i in self._area if self._area[i] > 0),
+                                   key=lambda i: self._first[i]), np.int64)
+        n = len(kept_ids)
+        rank = np.zeros(self._next_id + 1, np.int32)   # index -1 (none) is the last: 0
+        rank[kept_ids] = np.arange(1, n + 1, dtype=np.int32)
+        labels = rank[self._owner]
+        own = self._owner.ravel()
+        doors = []
+        for cp in cps:
+            pa, pb = self._probes[cp]
+            a = int(rank[own[pa]]) if pa >= 0 else 0
+            b = int(rank[own[pb]]) if pb >= 0 else 0
+            if a and b and a != b:
+                doors.append(Doorway(cp, (min(a, b), max(a, b))))
+        cut = self._sealed & (self._cutcount > 0)
+        regions = Regions(labels, n, doors, cut)
+        adjacency = _ordered_adjacency(self._adjacency, rank)
+        if self.merge == "auto":
+            areas = np.zeros(n + 1, np.int64)
+            areas[rank[kept_ids]] = [self._area[i] for i in kept_ids.tolist()]
+            scale = {int(rank[i]): self._scale[i] for i in kept_ids.tolist()}
+            door_facts = [(d.regions, d.point.clearance, d.point.kind,
+                           all(self._in_wall[e] for e in d.point.ends)) for d in doors]
+            p = self._p
+            names = room_labels(n, scale, door_facts, adjacency, areas, door_ratio=p.door_ratio,
+                                min_room_area=p.min_room_area, jamb_door=p.jamb_door)
+        else:
+            names = {}
+        rooms = merge_regions(labels, names, adjacency, count=n)
+        if self.merge == "auto":
+            rooms = Rooms(rooms.labels, {k: f"room_{k}" for k in rooms.names}, rooms.members)
+        clock.lap("merge")
+        dmap = DistanceMap(self._dyn.dist2.copy(), self._dyn.obst_r.copy(), self._dyn.obst_c.copy())
+        grid = replace(self._meta, cells=self._cells.copy())
+        return Segmentation(grid, self._free.copy(), self._sealed.copy(), dmap, self._dyn.gvd.copy(),
+                            cps, regions, rooms, self.merge, dict(clock.seconds))
+
+    # ----------------------------------------------------------------- updates
+    def apply(self, set_cells: object = None, clear_cells: object = None) -> UpdateReport:
+        """Make ``set_cells`` occupied and ``clear_cells`` free, and update.
+
+        Parameters
+        ----------
+        set_cells, clear_cells : (K, 2) array or sequence of (row, col), optional
+            Grid cells.
+
+        Returns
+        -------
+        UpdateReport
+
+        Raises
+        ------
+        ValueError
+            A cell outside the grid, a badly shaped argument, a cell in both
+            lists; or a change that leaves no room (a MapError: the state is
+            the one before the call).
+        """
+        t0 = time.perf_counter()
+        h, w = self._cells.shape
+        s = _as_cells(set_cells, (h, w), "set_cells")      # type: ignore[arg-type]
+        c = _as_cells(clear_cells, (h, w), "clear_cells")  # type: ignore[arg-type]
+        sf, cf = s[:, 0] * w + s[:, 1], c[:, 0] * w + c[:, 1]
+        both = np.intersect1d(sf, cf)
+        if len(both):
+            raise ValueError(f"cell {(int(both[0] // w), int(both[0] % w))} is both set and cleared")
+        flat = self._cells.reshape(-1)
+        sf, cf = sf[flat[sf] != OCCUPIED], cf[flat[cf] != FREE]
+        if len(sf) + len(cf) == 0:
+            return UpdateReport(seconds=time.perf_counter() - t0)
+        old = flat.copy()
+        flat[sf] = OCCUPIED
+        flat[cf] = FREE
+        changed = np.concatenate([sf, cf])
+        try:
+            if len(changed) > self.full_fraction * h * w:
+                self._rebuild()
+                full = True
+            else:
+                full = self._update(changed)
+        except MapError:
+            flat[:] = old
+            self._rebuild()
+            raise
+        seconds = time.perf_counter() - t0
+        log.info("%s: %d cells set, %d cleared: rooms updated in %.3f s%s",
+                 self._meta.source or "map", len(sf), len(cf), seconds,
+                 " (from scratch)" if full else "")
+        return UpdateReport(len(sf), len(cf), full, seconds, dict(self._seg.seconds))
+
+    def _rebuild(self) -> None:
+        self._build(self._cells)
+
+    def _update(self, changed: np.ndarray) -> bool:
+        """Redo what ``changed`` (flat indices of grid cells) reaches; returns
+        whether that took a rebuild after all."""
+        p = self._p
+        h, w = self._cells.shape
+        clock = _Clock(self._meta.source or "map")
+        # ---- stage 1
+        pre_changed = self._update_pre(changed)
+        free_changed = self._update_free(pre_changed)
+        sealed_changed = self._update_sealed(free_changed)
+        clock.lap("clean")
+        if len(sealed_changed) == 0 and len(free_changed) == 0:
+            self._seg = replace(self._seg, grid=replace(self._meta, cells=self._cells.copy()),
+                                seconds=dict(clock.seconds))
+            return False
+        # ---- stage 2
+        now_free = self._sealed.reshape(-1)[sealed_changed]
+        st = self._dyn.apply(set_cells=np.stack(divmod(sealed_changed[~now_free], w), axis=1),
+                             remove_cells=np.stack(divmod(sealed_changed[now_free], w), axis=1))
+        dist_cells = st.dist_cells
+        self._dist.reshape(-1)[dist_cells] = np.sqrt(self._dyn.dist2.reshape(-1)[dist_cells])
+        clock.lap("gvd")
+        # ---- stage 3
+        self._obstacle.reshape(-1)[sealed_changed] = ~self._sealed.reshape(-1)[sealed_changed]
+        old_cps = set(self._critical())
+        result = self._chains.update(st.gvd_cells, self._dyn.gvd) if len(st.gvd_cells) else (set(), set())
+        if result is None:
+            self._rebuild()
+            return True
+        removed, added = result
+        for cid in removed:
+            self._count_points(self._chain_cps.pop(cid), -1)
+        redo = set(added)
+        if len(dist_cells):
+            # chains whose clearance changed, or that of the cells a
+            # doorway's ends are read from (end_window around a point)
+            square = np.ones((2 * p.end_window + 1,) * 2, bool)
+            cells = []
+            for box in _boxes(dist_cells, (h, w), p.end_window):
+                near = ndimage.binary_dilation(_mask_of(dist_cells, box, w), square)
+                cells.append(_flat_in(box, near & self._dyn.gvd[box[0]:box[1], box[2]:box[3]], w))
+            cells = np.concatenate(cells)
+            padded = (cells // w + 1) * (w + 2) + cells % w + 1
+            redo |= self._chains.chains_at(padded.tolist()) - set(added)
+            for cid in redo - set(added):
+                self._count_points(self._chain_cps.pop(cid), -1)
+        for cid in redo:
+            pts = self._points_of(cid)
+            self._chain_cps[cid] = pts
+            self._count_points(pts, +1)
+        if p.max_jamb_gap > 0:
+            self._update_jambs(sealed_changed)
+        cps = self._critical()
+        clock.lap("critical")
+        # ---- stage 4
+        new_cps = set(cps)
+        gone, came = old_cps - new_cps, new_cps - old_cps
+        cut_cells = [self._cut(cp, -1) for cp in gone] + [self._cut(cp, +1) for cp in came]
+        for cp in gone:
+            self._probes.pop(cp, None)
+        base_changed = np.unique(np.concatenate([sealed_changed, *cut_cells]))
+        old_owner = self._owner.copy()
+        self._update_components(base_changed)
+        self._update_orphans(base_changed, free_changed, old_owner)
+        owner_changed = np.flatnonzero(old_owner.ravel() != self._owner.ravel())
+        for cp in came:
+            self._probes[cp] = self._probe(cp)
+        if len(free_changed):
+            near = set(_near_points(free_changed, (h, w), 8, cps))
+            for cp in near:
+                self._probes[cp] = self._probe(cp)
+        self._update_measures(old_owner, owner_changed, dist_cells)
+        if self.merge == "auto":
+            self._update_walls(sealed_changed, cps)
+        clock.lap("regions")
+        self._seg = self._assemble(cps, clock)
+        return False
+
+    # stage 1 -------------------------------------------------------------
+    def _update_pre(self, changed: np.ndarray) -> np.ndarray:
+        """Resolve the unknown cells again around ``changed``; returns the
+        cells whose pre-cleaning free state changed."""
+        return _redo(self._pre, self._cells, changed, 1, 2, resolve_unknown)
+
+    def _update_free(self, pre_changed: np.ndarray) -> np.ndarray:
+        """Drop the specks again where the pre-cleaning state changed; returns
+        the cells whose free state changed."""
+        h, w = self._cells.shape
+        min_free = self._p.min_free
+        if min_free <= 1:
+            diff = np.flatnonzero(self._free.ravel()[pre_changed] != self._pre.ravel()[pre_changed])
+            self._free.reshape(-1)[pre_changed] = self._pre.reshape(-1)[pre_changed]
+            return pre_changed[diff]
+        out = []
+        for box in _boxes(pre_changed, (h, w), min_free + 3):
+            r0, r1, c0, c1 = box
+            pre = self._pre[r0:r1, c0:c1]
+            lab, n = ndimage.label(pre, _EIGHT)
+            touch = ndimage.binary_dilation(_mask_of(pre_changed, box, w), _EIGHT)
+            redo = np.zeros(n + 1, bool)
+            redo[lab[touch]] = True
+            redo[0] = False
+            # a component reaching the box's edge inside the grid has a path
+            # of more than min_free cells from the change: it stays
+            edge = _reaching(lab, n, box, (h, w))
+            sizes = np.bincount(lab.ravel(), minlength=n + 1)
+            keep = edge | (sizes >= min_free)
+            cur = self._free[r0:r1, c0:c1]
+            new = cur.copy()
+            zone = redo[lab]
+            new[zone] = keep[lab[zone]]
+            new[touch & ~pre] = False
+            diff = new != cur
+            if diff.any():
+                out.append(_flat_in(box, diff, w))
+                cur[...] = new
+        return np.unique(np.concatenate(out)) if out else np.zeros(0, np.int64)
+
+    def _update_sealed(self, free_changed: np.ndarray) -> np.ndarray:
+        """Seal the gaps again around the changed free cells; returns the
+        cells whose sealed state changed."""
+        h, w = self._cells.shape
+        size = self._p.seal
+        if size <= 1:
+            diff = free_changed[self._sealed.ravel()[free_changed] != self._free.ravel()[free_changed]]
+            self._sealed.reshape(-1)[free_changed] = self._free.reshape(-1)[free_changed]
+            return diff
+        return _redo(self._sealed, self._free, free_changed, 2 * size, 2 * size + 2,
+                     lambda free: seal_gaps(free, size))
+
+    # stage 3: jambs --------------------------------------------------------
+    def _update_jambs(self, sealed_changed: np.ndarray) -> None:
+        """Re-thin the walls and redo the jamb lines of the tips a change reaches."""
+        p = self._p
+        h, w = self._cells.shape
+        wall_changed = self._wall_thinning.update(self._obstacle, sealed_changed)
+        zone = np.unique(np.concatenate([sealed_changed, wall_changed]))
+        if len(zone) == 0:
+            return
+        max_wall = p.max_jamb_wall
+        reach = int(math.ceil(p.max_jamb_gap + 2 * max_wall + p.min_jamb_stub)) + int(max_wall) + 6
+        cache: dict[tuple[int, int], float] = {}
+
+        def thickness(q: tuple[int, int]) -> float:
+            if q not in cache:
+                cache[q] = self._thickness(q)
+            return cache[q]
+
+        zr, zc = zone // w, zone % w
+        todo: set[int] = set()
+        # tips whose line may have changed
+        if self._tips:
+            tips = np.fromiter(self._tips, np.int64, len(self._tips))
+            looked = np.array([self._tips[t][1] for t in tips.tolist()], np.int64)
+            tr, tc = tips // w, tips % w
+            for box in _boxes(zone, (h, w), 0):
+                r0, r1, c0, c1 = box
+                dist = np.maximum(np.maximum(r0 - tr, tr - (r1 - 1)), np.maximum(c0 - tc, tc - (c1 - 1)))
+                todo.update(tips[dist <= reach + 2 * looked + 2].tolist())
+        # cells that may have become or stopped being tips
+        for box in _boxes(zone, (h, w), int(max_wall) + 2):
+            r0, r1, c0, c1 = box
+            ctx = _grow(box, 1, (h, w))
+            walls = self._walls[ctx[0]:ctx[1], ctx[2]:ctx[3]]
+            count = ndimage.convolve(walls.astype(np.uint8), _EIGHT.astype(np.uint8), mode="constant") - walls
+            ends = walls & (count == 1)
+            ends = ends[r0 - ctx[0]:r1 - ctx[0], c0 - ctx[2]:c1 - ctx[2]]
+            for f in _flat_in(box, ends, w).tolist():
+                todo.add(f)
+            gone = [t for t in self._tips if r0 <= t // w < r1 and c0 <= t % w < c1]
+            todo.update(gone)
+        for t in sorted(todo):
+            r, c = divmod(t, w)
+            is_end = self._walls[r, c] and _skeleton_degree(self._walls, r, c) == 1
+            if not is_end or thickness((r, c)) > max_wall:
+                self._set_tip(t, None)
+            else:
+                self._set_tip(t, jamb_at(r, c, self._sealed, self._walls, thickness, **self._jamb_args()))
+        del zr, zc
+
+    def _thickness(self, q: tuple[int, int]) -> float:
+        """The distance of the obstacle cell ``q`` to the nearest free cell,
+        as ``distance_transform_edt(obstacle)`` gives it, from a window."""
+        h, w = self._cells.shape
+        r, c = q
+        if not self._obstacle[r, c]:
+            return 0.0
+        k = int(self._p.max_jamb_wall) + 4
+        while True:
+            r0, r1, c0, c1 = max(r - k, 0), min(r + k + 1, h), max(c - k, 0), min(c + k + 1, w)
+            sub = self._obstacle[r0:r1, c0:c1]
+            whole = (r0, r1, c0, c1) == (0, h, 0, w)
+            if not sub.all() or whole:
+                d = float(ndimage.distance_transform_edt(sub)[r - r0, c - c0])
+                # exact when every free cell that near lies in the window
+                edge = min(r - r0 if r0 > 0 else k + 1, r1 - 1 - r if r1 < h else k + 1,
+                           c - c0 if c0 > 0 else k + 1, c1 - 1 - c if c1 < w else k + 1)
+                if d <= edge or whole:
+                    return d
+            k *= 2
+
+    # stage 4 -------------------------------------------------------------
+    def _update_components(self, base_changed: np.ndarray) -> None:
+        """Label the regions' components again and keep the old ids where a
+        component is still the one it was."""
+        if len(base_changed) == 0:
+            return
+        h, w = self._cells.shape
+        base = self._sealed & (self._cutcount == 0)
+        lab, n = ndimage.label(base, _FOUR)
+        lab = lab.ravel()
+        size = np.bincount(lab, minlength=n + 1)
+        first = _first_cells(lab.reshape(h, w), n)
+        old = self._comp.ravel()
+        # a new component keeps the id of the old one at its first cell (an
+        # old id goes to the largest new component that has it there); the
+        # others get new ids.  Any choice is right; this one keeps the ids
+        # of what the change did not touch, so few cells change owner.
+        rep = old[first]
+        ids = np.full(n + 1, -1, np.int64)
+        taken: set[int] = set()
+        for k in sorted(range(1, n + 1), key=lambda k: -size[k]):
+            old_id = int(rep[k - 1])
+            if old_id >= 0 and old_id not in taken:
+                ids[k] = old_id
+                taken.add(old_id)
+        for k in range(1, n + 1):
+            if ids[k] < 0:
+                ids[k] = self._next_id
+                self._next_id += 1
+        lut = np.concatenate([ids[1:], [-1]])        # lab 0 -> index -1 -> -1
+        self._comp = lut[lab - 1].reshape(h, w)
+        top = self._next_id
+        self._size = np.zeros(top, np.int64)
+        self._size[ids[1:]] = size[1:]
+        f = np.zeros(top, np.int64)
+        f[ids[1:]] = first
+        self._first = f
+
+    def _update_orphans(self, base_changed: np.ndarray, free_changed: np.ndarray,
+                        old_owner: np.ndarray) -> None:
+        """Give the cells outside every region their nearest region again
+        where that can have changed."""
+        h, w = self._cells.shape
+        p = self._p
+        comp = self._comp.ravel()
+        kept = self._size >= p.min_region
+        labelled = (comp >= 0) & kept[np.maximum(comp, 0)]
+        was = old_owner.ravel() >= 0
+        old_src = self._src
+        # cells whose labelled state changed: around them the nearest
+        # labelled cell can be another
+        was_labelled = was & (old_src < 0)
+        status = np.flatnonzero(labelled != was_labelled)
+        status = np.unique(np.concatenate([status, free_changed]))
+        if not labelled.any():
+            raise MapError(self._meta.source or "map", "its free space is too small to hold a region")
+        orphan = self._free.ravel() & ~labelled
+        src = old_src.copy()
+        src[~orphan] = -1
+        if len(status):
+            reach = max(self._orphan_reach, 1) + 1
+            for box in _boxes(status, (h, w), reach):
+                self._orphans_in(box, labelled, orphan, src)
+        self._src = src
+        of = np.flatnonzero(src >= 0)
+        if len(of):
+            self._orphan_reach = max(self._orphan_reach,
+                                     int(math.ceil(float(np.sqrt(((of // w - src[of] // w) ** 2
+                                                                  + (of % w - src[of] % w) ** 2).max())))))
+        own = np.where(labelled, comp, -1)
+        own[of] = comp[src[of]]
+        self._owner = own.reshape(h, w)
+
+    def _orphans_in(self, box: tuple[int, int, int, int], labelled: np.ndarray,
+                    orphan: np.ndarray, src: np.ndarray) -> None:
+        """The nearest labelled cell of every orphan in ``box``, from a window
+        grown until it holds each one's disc."""
+        h, w = self._cells.shape
+        r0, r1, c0, c1 = box
+        lab2 = labelled.reshape(h, w)
+        orph = orphan.reshape(h, w)[r0:r1, c0:c1]
+        if not orph.any():
+            return
+        k = max(self._orphan_reach, 2) + 2
+        while True:
+            ctx = _grow(box, k, (h, w))
+            q0, q1, p0, p1 = ctx
+            sub = ~lab2[q0:q1, p0:p1]
+            whole = ctx == (0, h, 0, w)
+            if sub.all() and not whole:
+                k *= 2
+                continue
+            d, (ir, ic) = ndimage.distance_transform_edt(sub, return_indices=True)
+            rr, cc = np.nonzero(orph)
+            yr, yc = rr + r0 - q0, cc + c0 - p0
+            dd = d[yr, yc]
+            lim = np.minimum(np.minimum(np.where(q0 > 0, yr + 1, np.inf), np.where(q1 < h, q1 - q0 - yr, np.inf)),
+                             np.minimum(np.where(p0 > 0, yc + 1, np.inf), np.where(p1 < w, p1 - p0 - yc, np.inf)))
+            if whole or (dd < lim).all():
+                g = (rr + r0) * w + cc + c0
+                src[g] = (ir[yr, yc] + q0) * w + ic[yr, yc] + p0
+                return
+            k *= 2
+
+    # stage 5 -------------------------------------------------------------
+    def _update_measures(self, old_owner: np.ndarray, changed: np.ndarray,
+                         dist_cells: np.ndarray) -> None:
+        """Borders, areas and largest clearances where the regions changed."""
+        h, w = self._cells.shape
+        old, new = old_owner.ravel(), self._owner.ravel()
+        if len(changed):
+            _pair_counts_diff(self._adjacency, old, new, changed, (h, w))
+            for ids, sign in ((old[changed], -1), (new[changed], +1)):
+                ids = ids[ids >= 0]
+                u, k = np.unique(ids, return_counts=True)
+                for i, n in zip(u.tolist(), k.tolist()):
+                    self._area[i] = self._area.get(i, 0) + sign * n
+            self._area = {i: a for i, a in self._area.items() if a > 0}
+        touched = set(old[changed].tolist()) | set(new[changed].tolist()) | set(new[dist_cells].tolist())
+        touched.discard(-1)
+        for i in list(self._scale):
+            if i not in self._area:
+                del self._scale[i]
+        touched = sorted(i for i in touched if i in self._area)
+        if touched:
+            ids = np.array(touched, np.int64)
+            at = np.isin(new, ids)
+            mx = ndimage.maximum(self._dist.ravel()[at], new[at], ids)
+            self._scale.update(zip(touched, np.asarray(mx, float).reshape(-1).tolist()))
+
+    def _update_walls(self, sealed_changed: np.ndarray, cps: list[CriticalPoint]) -> None:
+        """Whether each doorway end is on a wall (an obstacle of at least
+        ``min_wall`` cells), again for the ends a change can reach."""
+        h, w = self._cells.shape
+        min_wall = self._p.min_wall
+        wanted = {end for cp in cps for end in cp.ends}
+        self._in_wall = {e: v for e, v in self._in_wall.items() if e in wanted}
+        if len(sealed_changed) and min_wall > 0:
+            # an end's component can change only if a changed cell lies
+            # within min_wall of it; one labelling a cluster of changes
+            ends = [e for e in self._in_wall if 0 <= e[0] < h and 0 <= e[1] < w]
+            er = np.array([e[0] for e in ends], np.int64)
+            ec = np.array([e[1] for e in ends], np.int64)
+            for box in _boxes(sealed_changed, (h, w), min_wall + 1):
+                r0, r1, c0, c1 = box
+                at = np.flatnonzero((er >= r0) & (er < r1) & (ec >= c0) & (ec < c1))
+                if len(at) == 0:
+                    continue
+                ctx = _grow(box, min_wall + 2, (h, w))
+                q0, q1, p0, p1 = ctx
+                lab, n = ndimage.label(self._obstacle[q0:q1, p0:p1], _EIGHT)
+                sizes = np.bincount(lab.ravel(), minlength=n + 1)
+                reach = _reaching(lab, n, ctx, (h, w))
+                for k in at.tolist():
+                    r, c = int(er[k]), int(ec[k])
+                    l = lab[r - q0, c - p0]
+                    # a component reaching the window's edge has more than
+                    # min_wall cells (a path from the end to it)
+                    self._in_wall[ends[k]] = bool(l) and bool(reach[l] or sizes[l] >= min_wall)
+        for cp in cps:
+            for end in cp.ends:
+                if end not in self._in_wall:
+                    self._in_wall[end] = self._on_wall(end, min_wall)
+
+    def _on_wall(self, end: tuple[int, int], min_wall: int) -> bool:
+        """Whether the obstacle component of ``end`` has ``min_wall`` cells or
+        more (outside the grid counts as a wall), from windows that grow
+        until they hold the component or that many of its cells."""
+        h, w = self._cells.shape
+        r, c = end
+        if not (0 <= r < h and 0 <= c < w) or min_wall <= 0:
+            return True
+        if not self._obstacle[r, c]:
+            return False
+        k = 16
+        while True:
+            r0, r1, c0, c1 = max(r - k, 0), min(r + k + 1, h), max(c - k, 0), min(c + k + 1, w)
+            lab, n = ndimage.label(self._obstacle[r0:r1, c0:c1], _EIGHT)
+            mine = lab[r - r0, c - c0]
+            if int((lab == mine).sum()) >= min_wall:
+                return True
+            if not _reaching(lab, n, (r0, r1, c0, c1), (h, w))[mine]:
+                return False            # all of it is in the window, and it is small
+            k *= 2
+
+
+def _redo(target: np.ndarray, source: np.ndarray, changed: np.ndarray, margin: int,
+          context: int, stage: Callable[[np.ndarray], np.ndarray]) -> np.ndarray:
+    """Recompute ``target = stage(source)`` on boxes ``margin`` cells around
+    the cells ``changed`` of ``source``, each from ``context`` cells more of
+    it (a stage whose cell depends on the source within that many cells);
+    returns the flat indices of the target cells that changed."""
+    shape = target.shape
+    w = shape[1]
+    out = []
+    for box in _boxes(changed, shape, margin):
+        q0, q1, p0, p1 = _grow(box, context, shape)
+        r0, r1, c0, c1 = box
+        new = stage(source[q0:q1, p0:p1])[r0 - q0:r1 - q0, c0 - p0:c1 - p0]
+        cur = target[r0:r1, c0:c1]
+        diff = new != cur
+        if diff.any():
+            out.append(_flat_in(box, diff, w))
+            cur[...] = new
+    return np.unique(np.concatenate(out)) if out else np.zeros(0, np.int64)
+
+
+def _reaching(lab: np.ndarray, n: int, box: tuple[int, int, int, int],
+              shape: tuple[int, int]) -> np.ndarray:
+    """For labels 0..n of a box's labelling, whether each reaches a side of
+    the box that is not on the grid's edge (it goes on outside the box)."""
+    r0, r1, c0, c1 = box
+    h, w = shape
+    out = np.zeros(n + 1, bool)
+    if r0 > 0:
+        out[lab[0]] = True
+    if r1 < h:
+        out[lab[-1]] = True
+    if c0 > 0:
+        out[lab[:, 0]] = True
+    if c1 < w:
+        out[lab[:, -1]] = True
+    out[0] = False
+    return out
+
+
+def _first_cells(lab: np.ndarray, n: int) -> np.ndarray:
+    """The flat index of the first cell (raster order) of labels 1..n of an
+    ``ndimage.label`` result (which numbers components in that order)."""
+    flat = lab.ravel()
+    at = np.flatnonzero(flat)
+    if n == 0:
+        return np.zeros(0, np.int64)
+    vals = flat[at]
+    run = np.maximum.accumulate(vals)
+    firsts = at[np.flatnonzero(np.diff(run, prepend=0) > 0)]
+    return firsts.astype(np.int64)
+
+
+def _mask_of(flat: np.ndarray, box: tuple[int, int, int, int], w: int) -> np.ndarray:
+    """A box-shaped mask of the cells ``flat`` (flat indices) that lie in ``box``."""
+    r0, r1, c0, c1 = box
+    rr, cc = flat // w, flat % w
+    inside = (rr >= r0) & (rr < r1) & (cc >= c0) & (cc < c1)
+    mask = np.zeros((r1 - r0, c1 - c0), bool)
+    mask[rr[inside] - r0, cc[inside] - c0] = True
+    return mask
+
+
+def _skeleton_degree(skel: np.ndarray, r: int, c: int) -> int:
+    h, w = skel.shape
+    return int(skel[max(r - 1, 0):min(r + 2, h), max(c - 1, 0):min(c + 2, w)].sum()) - int(skel[r, c])
+
+
+def _near_points(cells: np.ndarray, shape: tuple[int, int], k: int,
+                 cps: Sequence[CriticalPoint]) -> list[CriticalPoint]:
+    """The critical points within ``k`` cells (Chebyshev) of any of ``cells``."""
+    h, w = shape
+    out = []
+    for r0, r1, c0, c1 in _boxes(cells, shape, k):
+        out += [cp for cp in cps if r0 <= cp.row < r1 and c0 <= cp.col < c1]
+    return out
+
+
+def _pair_counts(owner: np.ndarray) -> dict[tuple[int, int], list[int]]:
+    """For every pair of touching owners (region ids, lower first), the
+    8-neighbour cell pairs across their border, per direction of
+    :data:`_DIRECTIONS`."""
+    out: dict[tuple[int, int], list[int]] = {}
+    for d, (dr, dc) in enumerate(_DIRECTIONS):
+        for key, k in _border_pairs(*_shifted(owner, dr, dc)):
+            out.setdefault(key, [0, 0, 0, 0])[d] += k
+    return out
+
+
+def _border_pairs(a: np.ndarray, b: np.ndarray) -> list[tuple[tuple[int, int], int]]:
+    """The owner pairs (lower first) of the cell pairs ``a``-``b`` that lie
+    in two regions, with how many cell pairs each."""
+    m = (a != b) & (a >= 0) & (b >= 0)
+    if not m.any():
+        return []
+    lo, hi = np.minimum(a[m], b[m]), np.maximum(a[m], b[m])
+    keys, counts = np.unique(np.stack([lo, hi], axis=1), axis=0, return_counts=True)
+    return [((x, y), k) for (x, y), k in zip(keys.tolist(), counts.tolist())]
+
+
+def _shifted(a: np.ndarray, dr: int, dc: int) -> tuple[np.ndarray, np.ndarray]:
+    h, w = a.shape
+    c0, c1 = (0, w - dc) if dc >= 0 else (-dc, w)
+    return a[0:h - dr, c0:c1], a[dr:h, c0 + dc:c1 + dc]
+
+
+def _pair_counts_diff(pairs: dict[tuple[int, int], list[int]], old: np.ndarray, new: np.ndarray,
+                      changed: np.ndarray, shape: tuple[int, int]) -> None:
+    """Update ``pairs`` for the cells ``changed`` (flat) whose owner went
+    from ``old`` to ``new``: the neighbour pairs with a changed cell are
+    counted out with the old owners and in with the new."""
+    h, w = shape
+    rr, cc = changed // w, changed % w
+    for d, (dr, dc) in enumerate(_DIRECTIONS):
+        # pairs (p, p + d) with p or p + d changed, each once: keyed by p
+        starts = []
+        for sign in (0, 1):
+            pr, pc = rr - sign * dr, cc - sign * dc
+            qr, qc = pr + dr, pc + dc
+            ok = (pr >= 0) & (pr < h) & (pc >= 0) & (pc < w) & (qr >= 0) & (qr < h) & (qc >= 0) & (qc < w)
+            starts.append(pr[ok] * w + pc[ok])
+        ps = np.unique(np.concatenate(starts))
+        qs = ps + dr * w + dc
+        for grid, sign in ((old, -1), (new, +1)):
+            for key, k in _border_pairs(grid[ps], grid[qs]):
+                entry = pairs.setdefault(key, [0, 0, 0, 0])
+                entry[d] += sign * k
+                if not any(entry):
+                    del pairs[key]
+
+
+def _ordered_adjacency(pairs: dict[tuple[int, int], list[int]], rank: np.ndarray
+                       ) -> dict[tuple[int, int], int]:
+    """The pairs as region ids, in the order :meth:`Regions.adjacency` gives
+    them (by the first direction a pair occurs in, then by ids)."""
+    rows = []
+    for (x, y), counts in pairs.items():
+        a, b = int(rank[x]), int(rank[y])
+        if a == 0 or b == 0:
+            continue
+        first = next(d for d, k in enumerate(counts) if k)
+        rows.append((first, min(a, b), max(a, b), sum(counts)))
+    rows.sort()
+    return {(a, b): n for _, a, b, n in rows}

@@ -1,0 +1,175 @@
+"""Rooms that follow a changing map (pyengine.topo.update) against segmenting
+from scratch, and the thinning with deletion times (pyengine.topo.thinning)."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+from scipy import ndimage
+from skimage.morphology import skeletonize
+
+from pyengine.topo.grid import FREE, OCCUPIED, MapError, OccupancyGrid, load_map
+from pyengine.topo.pipeline import Parameters, segment
+from pyengine.topo.synth import generate_floor_plan
+from pyengine.topo.thinning import Thinning
+from pyengine.topo.update import LiveSegmentation, segmentations_equal
+
+BENCHMARK = Path(__file__).resolve().parents[2] / "shared" / "maps" / "bormann"
+
+
+def furniture(plan) -> list[np.ndarray]:
+    """The furniture pieces of a plan, each as (K, 2) cells."""
+    pieces = (plan.grid.cells == OCCUPIED) & (plan.empty.cells == FREE)
+    lab, n = ndimage.label(pieces, np.ones((3, 3), bool))
+    return [np.argwhere(lab == k) for k in range(1, n + 1)]
+
+
+def moved(rng: np.random.Generator, cells: np.ndarray, free: np.ndarray) -> np.ndarray | None:
+    """``cells`` shifted to a place where every cell is free (or None)."""
+    h, w = free.shape
+    for _ in range(50):
+        d = rng.integers(-40, 41, 2)
+        to = cells + d
+        if ((to >= 0) & (to < (h, w))).all() and free[to[:, 0], to[:, 1]].all():
+            return to
+    return None
+
+
+def check(live: LiveSegmentation, what: str) -> None:
+    ref = segment(live.grid, params=live.params, merge=live.merge)
+    assert segmentations_equal(live.segmentation, ref), what
+
+
+@pytest.mark.parametrize("seed, outside", [(0, False), (1, True), (2, False), (5, True)])
+def test_door_closings_openings_and_moved_furniture_equal_segmenting_again(seed: int,
+                                                                            outside: bool) -> None:
+    plan = generate_floor_plan(seed, rows=320, cols=420, clutter=0.4, unknown_outside=outside)
+    live = LiveSegmentation(plan.grid)
+    check(live, "at the start")
+    rng = np.random.default_rng(seed)
+    pieces = furniture(plan)
+    closed: list[int] = []
+    for step in range(14):
+        kind = step % 3
+        if kind == 0 or not closed:                      # a door closes
+            k = int(rng.integers(len(plan.doors)))
+            report = live.apply(set_cells=plan.doors[k].cells)
+            closed.append(k)
+            what = f"step {step}: door {k} closed"
+        elif kind == 1:                                  # a door opens
+            k = closed.pop(int(rng.integers(len(closed))))
+            report = live.apply(clear_cells=plan.doors[k].cells)
+            what = f"step {step}: door {k} opened"
+        else:                                            # a piece of furniture moves
+            j = int(rng.integers(len(pieces)))
+            free = live.grid.cells == FREE
+            free[pieces[j][:, 0], pieces[j][:, 1]] = True
+            to = moved(rng, pieces[j], free)
+            if to is None:
+                continue
+            keep = ~(to[:, None, :] == pieces[j][None, :, :]).all(axis=2).any(axis=1)
+            away = ~(pieces[j][:, None, :] == to[None, :, :]).all(axis=2).any(axis=1)
+            report = live.apply(set_cells=to[keep], clear_cells=pieces[j][away])
+            pieces[j] = to
+            what = f"step {step}: furniture {j} moved"
+        assert not report.full, what
+        check(live, what)
+
+
+def test_scattered_cells_and_a_large_change() -> None:
+    plan = generate_floor_plan(3, rows=300, cols=400, clutter=0.3)
+    live = LiveSegmentation(plan.grid)
+    rng = np.random.default_rng(3)
+    free = np.argwhere(live.grid.cells == FREE)
+    for step in range(4):
+        cells = free[rng.choice(len(free), 30, replace=False)]
+        live.apply(set_cells=cells)
+        check(live, f"scattered step {step}")
+        live.apply(clear_cells=cells[:15])
+        check(live, f"scattered clear {step}")
+    # a change of more than full_fraction of the grid: segmented from scratch
+    block = np.argwhere(np.ones((120, 120), bool)) + (40, 60)
+    report = live.apply(set_cells=block)
+    assert report.full
+    check(live, "after the large change")
+
+
+def test_other_parameters_and_no_merge() -> None:
+    plan = generate_floor_plan(4, rows=300, cols=360, clutter=0.2)
+    params = Parameters(seal_width=0.0, min_free_area=0.0, max_jamb_gap=0.0, separation=0.8)
+    for merge in ("auto", "none"):
+        live = LiveSegmentation(plan.grid, params=params, merge=merge)   # type: ignore[arg-type]
+        check(live, f"{merge} at the start")
+        for door in plan.doors[:4]:
+            live.apply(set_cells=door.cells)
+            check(live, f"{merge}: a door closed")
+
+
+@pytest.mark.skipif(not BENCHMARK.exists(), reason="the shared benchmark maps are not here")
+def test_a_benchmark_map_with_doors_closed_and_a_wall_opened() -> None:
+    grid = load_map(BENCHMARK / "lab_a_scan_furnitures.png")
+    live = LiveSegmentation(grid)
+    check(live, "lab_a at the start")
+    seg = live.segmentation
+    # close the three narrowest doorways of the segmentation with a line across them
+    doors = sorted(seg.regions.doors, key=lambda d: d.point.clearance)[:3]
+    from skimage.draw import line
+    for d in doors:
+        (r1, c1), (r2, c2) = d.point.ends
+        rr, cc = line(r1, c1, r2, c2)
+        live.apply(set_cells=np.stack([rr, cc], axis=1))
+        check(live, f"door at {d.point.row, d.point.col} closed")
+    wall = np.argwhere(live.grid.cells == OCCUPIED)
+    mid = wall[len(wall) // 2]
+    hole = np.argwhere(np.ones((6, 6), bool)) + mid - 3
+    hole = hole[(hole >= 0).all(axis=1) & (hole < grid.shape).all(axis=1)]
+    live.apply(clear_cells=hole)
+    check(live, "a hole in a wall")
+
+
+def test_bad_changes_are_refused_and_change_nothing() -> None:
+    plan = generate_floor_plan(2, rows=200, cols=260)
+    live = LiveSegmentation(plan.grid)
+    before = live.segmentation
+    with pytest.raises(ValueError, match="outside"):
+        live.apply(set_cells=[(500, 3)])
+    with pytest.raises(ValueError, match="both set and cleared"):
+        live.apply(set_cells=[(10, 10)], clear_cells=[(10, 10)])
+    with pytest.raises(TypeError):
+        live.apply(set_cells=[(1.5, 2.0)])
+    assert live.segmentation is before
+    assert live.apply().seconds >= 0 and live.segmentation is before
+    # a change that leaves no room: refused, the state as it was
+    everything = np.argwhere(plan.grid.cells == FREE)
+    with pytest.raises(MapError):
+        live.apply(set_cells=everything)
+    assert segmentations_equal(live.segmentation, before)
+    assert np.array_equal(live.grid.cells, plan.grid.cells)
+    with pytest.raises(ValueError, match="merge"):
+        LiveSegmentation(plan.grid, merge="oracle")   # type: ignore[arg-type]
+    with pytest.raises(ValueError, match="full_fraction"):
+        LiveSegmentation(plan.grid, full_fraction=0)
+
+
+def test_thinning_equals_skeletonize_and_follows_changes() -> None:
+    rng = np.random.default_rng(7)
+    for trial in range(6):
+        h, w = int(rng.integers(20, 90)), int(rng.integers(20, 90))
+        img = ndimage.binary_opening(rng.random((h, w)) < rng.uniform(0.4, 0.9))
+        if trial % 2:
+            img[: h // 3, : w // 2] = True                 # a thick mass
+        th = Thinning(img)
+        assert np.array_equal(th.skeleton, skeletonize(img))
+        for _ in range(15):
+            k = int(rng.integers(1, 12))
+            r, c = int(rng.integers(0, h)), int(rng.integers(0, w))
+            cells = np.argwhere(np.ones((k, k), bool)) + (r, c)
+            cells = cells[(cells < (h, w)).all(axis=1)]
+            flat = cells[:, 0] * w + cells[:, 1]
+            img.ravel()[flat] = rng.random(len(flat)) < 0.5
+            before = th.skeleton
+            changed = th.update(img, flat)
+            ref = skeletonize(img)
+            assert np.array_equal(th.skeleton, ref)
+            assert set(changed.tolist()) == set(np.flatnonzero(before != ref).tolist())
