@@ -41,7 +41,7 @@ from scipy import ndimage
 from .grid import MapError, OccupancyGrid, read_json
 from .regions import Regions
 
-__all__ = ["room_labels", "Rooms", "merge_regions", "read_label_file", "read_objects_file", "labels_from_objects",
+__all__ = ["room_labels", "region_maxima", "Rooms", "merge_regions", "read_label_file", "read_objects_file", "labels_from_objects",
            "oracle_labels", "auto_labels", "name_rooms", "OBJECT_ROOMS"]
 
 OBJECT_ROOMS: dict[str, str] = {
@@ -276,7 +276,7 @@ def auto_labels(regions: Regions, dist: np.ndarray, *, door_ratio: float = 0.6,
     if adjacency is None:
         adjacency = regions.adjacency()
     ids = np.arange(1, n + 1)
-    scale = ndimage.maximum(dist, regions.labels, ids)
+    scale = region_maxima(dist, regions.labels, n)[1:]
     h, w = regions.labels.shape
     doors = []
     for door in regions.doors:
@@ -287,6 +287,14 @@ def auto_labels(regions: Regions, dist: np.ndarray, *, door_ratio: float = 0.6,
     return room_labels(n, dict(zip(ids.tolist(), np.asarray(scale, float).tolist())), doors,
                        adjacency, regions.areas, door_ratio=door_ratio,
                        min_room_area=min_room_area, jamb_door=jamb_door)
+
+
+def region_maxima(values: np.ndarray, labels: np.ndarray, n: int) -> np.ndarray:
+    """The largest of ``values`` in each region 1..n of ``labels`` (index 0:
+    outside every region; -inf for a region without cells)."""
+    out = np.full(n + 1, -np.inf)
+    np.maximum.at(out, labels.ravel(), np.asarray(values, float).ravel())
+    return out
 
 
 def room_labels(n: int, scale: Mapping[int, float],

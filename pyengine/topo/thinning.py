@@ -185,45 +185,65 @@ class Thinning:
         edge &= inner
         flat = grid.ravel()
         inside = inner.ravel()
-        ring = flat[~inside]
+        at_edge = edge.ravel()
         cells = flat[inside]
-        img = self._image[flat].copy()
-        img[(pc // w2 - r0) * bw + pc % w2 - c0] = new_in
-        state = img.copy()
-        times = np.where(state[inside] != 0, _NEVER, -1).astype(np.int32)
-        # neighbour positions within the local array (inner cells only)
-        k_inner = np.flatnonzero(inside)
         offs = np.array([dr * bw + dc for dr, dc, _ in _NEIGHBOURS], np.int64)
-        nbk = k_inner[:, None] + offs
-        old_times_inner = self._times[cells]
-        old_last = int(old_times_inner[old_times_inner != _NEVER].max(initial=-1))
-        ring_k = np.flatnonzero(~inside)
-        ring_times = self._times[ring]
+        oldt = self._times[flat]
+        # the new run: the new image inside, the old run's states on the ring
+        state = (oldt >= 0).astype(np.uint8)
+        state[(pc // w2 - r0) * bw + pc % w2 - c0] = new_in
+        newt = np.where(state != 0, _NEVER, -1).astype(np.int32)
+        diff = inside & (state != (oldt >= 0))
+        ndiff = int(diff.sum())
+        if (diff & at_edge).any():
+            return None
+        # the old run's deletions, pass by pass
+        finite = np.flatnonzero((oldt >= 0) & (oldt != _NEVER))
+        by_time = finite[np.argsort(oldt[finite], kind="stable")]
+        starts = np.searchsorted(oldt[by_time], np.arange(int(oldt[by_time].max(initial=-1)) + 2))
+        ring_times = oldt[~inside]
         ring_last = int(ring_times[ring_times != _NEVER].max(initial=-1))
-        edge_inner = edge.ravel()[inside]
+        inner_times = oldt[inside]
+        old_last = int(inner_times[inner_times != _NEVER].max(initial=-1))
+        on = np.flatnonzero(inside & (state != 0))
+        active = on[(state[on[:, None] + offs] == 0).any(axis=1)]
         t = 0
         quiet = 0
         while True:
-            state[ring_k] = (ring_times >= t).astype(np.uint8)
-            on = state[k_inner] != 0
-            codes = (state[nbk] * self._weights).sum(axis=1)
-            gone = on & _deleted(codes, t)
-            state[k_inner[gone]] = 0
-            times[gone] = t
-            t += 1
-            quiet = quiet + 1 if not gone.any() else 0
-            old_now = (old_times_inner >= t).astype(np.uint8)
-            differ = state[k_inner] != old_now
-            if (differ & edge_inner).any():
+            if len(active):
+                codes = (state[active[:, None] + offs] * self._weights).sum(axis=1)
+                gone = _deleted(codes, t)
+                dl = active[gone]
+                stay = active[~gone & (_LUT[codes] != 0)]
+            else:
+                dl = stay = active
+            state[dl] = 0
+            newt[dl] = t
+            ev = by_time[starts[t]:starts[t + 1]] if t + 1 < len(starts) else by_time[:0]
+            ring_ev = ev[~inside[ev]]
+            state[ring_ev] = 0                  # the ring follows the old run
+            touched = np.unique(np.concatenate([dl, ev[inside[ev]]]))
+            now = inside[touched] & (state[touched] != (oldt[touched] > t))
+            ndiff += int(now.sum()) - int(diff[touched].sum())
+            diff[touched] = now
+            if (now & at_edge[touched]).any():
                 return None
-            if not differ.any() and t > 0:
+            t += 1
+            quiet = quiet + 1 if len(dl) == 0 else 0
+            if ndiff == 0:
                 # the runs agree from here on: the old times hold for the rest
-                still = times == _NEVER
-                times[still] = old_times_inner[still]
+                still = newt == _NEVER
+                newt[still] = oldt[still]
                 break
             # still for a pass pair, and nothing around it or in the old run
             # changes any more: a fixed point of both passes
             if quiet >= 2 and t > ring_last and t > old_last:
                 break
+            changed = np.concatenate([dl, ring_ev])
+            nb = (changed[:, None] + offs).ravel()
+            nb = nb[(nb >= 0) & (nb < len(state))]
+            nb = nb[inside[nb] & (state[nb] != 0)]
+            active = np.unique(np.concatenate([nb, stay]))
+        times = newt[inside]
         # a pixel is in the skeleton when it is foreground and never deleted
         return cells, (times == _NEVER).astype(np.uint8), times

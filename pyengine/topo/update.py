@@ -66,7 +66,7 @@ from .critical import (CriticalPoint, _chain_paths, _neighbours, _unpad, chain_p
 from .dynamic import DynamicGVD, _as_cells, _group_boxes
 from .grid import FREE, OCCUPIED, MapError, OccupancyGrid, check_usable
 from .gvd import DistanceMap
-from .merge import Rooms, merge_regions, room_labels
+from .merge import Rooms, merge_regions, region_maxima, room_labels
 from .pipeline import CellParameters, Parameters, Segmentation, _Clock, segment
 from .regions import Doorway, Regions, doorway_line, doorway_probes
 from .thinning import Thinning
@@ -407,35 +407,44 @@ class LiveSegmentation:
             self._cut(cp, +1)
         base = self._sealed & (self._cutcount == 0)
         lab, n = ndimage.label(base, _FOUR)
-        self._comp = lab.astype(np.int64) - 1             # stable component ids, -1 none
+        # components have stable ids (-1: none); for each, its size, its
+        # place in raster order (the label ndimage gave it last) and a cell
+        self._comp = (lab - 1).astype(np.int32)
         self._next_id = n
         self._size = np.bincount(lab.ravel(), minlength=n + 1)[1:].astype(np.int64)
-        self._first = _first_cells(lab, n)
+        self._order = np.arange(1, n + 1, dtype=np.int64)
+        self._rep = _first_cells(lab, n)
         kept = self._size >= p.min_region
         if not kept.any():
             raise MapError(self._meta.source or "map", "its free space is too small to hold a "
                            f"region ({int(self._free.sum())} free cells after cleaning)")
-        labelled = base & kept[np.maximum(self._comp, 0)] & (self._comp >= 0)
-        orphans = self._free & ~labelled
+        self._labelled = base & np.append(kept, False)[self._comp]
+        orphans = self._free & ~self._labelled
         self._src = np.full(h * w, -1, np.int64)
         self._orphan_reach = 0
         if orphans.any():
-            d, (ir, ic) = ndimage.distance_transform_edt(~labelled, return_indices=True)
+            d, (ir, ic) = ndimage.distance_transform_edt(~self._labelled, return_indices=True)
             of = np.flatnonzero(orphans)
             self._src[of] = (ir.ravel()[of] * w + ic.ravel()[of])
             self._orphan_reach = int(math.ceil(float(d.ravel()[of].max())))
-        self._owner = self._owner_grid(labelled)
+        own = np.where(self._labelled.ravel(), self._comp.ravel(), np.int32(-1))
+        of = np.flatnonzero(self._src >= 0)
+        own[of] = self._comp.ravel()[self._src[of]]
+        self._owner = own.reshape(h, w)
         self._probes = {cp: self._probe(cp) for cp in cps}
         self._adjacency = _pair_counts(self._owner)
-        self._area: dict[int, int] = {}
-        self._scale: dict[int, float] = {}
-        own = self._owner.ravel()
         at = own >= 0
         ids, counts = np.unique(own[at], return_counts=True)
-        self._area = dict(zip(ids.tolist(), counts.tolist()))
+        self._area: dict[int, int] = dict(zip(ids.tolist(), counts.tolist()))
+        # each region's largest clearance, and a cell that has it
+        self._scale: dict[int, tuple[float, int]] = {}
         if len(ids):
-            mx = ndimage.maximum(self._dist.ravel()[at], own[at], ids)
-            self._scale = dict(zip(ids.tolist(), np.asarray(mx, float).tolist()))
+            dist = self._dist.ravel()
+            top = region_maxima(dist, own + 1, self._next_id)      # owner -1 -> 0
+            cells = np.flatnonzero(at & (dist == top[own + 1]))
+            u, first = np.unique(own[cells], return_index=True)
+            self._scale = {i: (float(top[i + 1]), int(cells[k]))
+                           for i, k in zip(u.tolist(), first.tolist())}
         self._in_wall: dict[tuple[int, int], bool] = {}
         if self.merge == "auto":
             obstacles, _ = ndimage.label(self._obstacle, structure=_EIGHT)
@@ -492,18 +501,12 @@ class LiveSegmentation:
         w = self._cells.shape[1]
         if sign > 0:
             rr, cc = doorway_line(cp, self._cells.shape)
-            flat = np.unique(rr * w + cc)
+            flat = rr * w + cc          # a cell twice counts once, in and out alike
             self._lines[cp] = flat
         else:
             flat = self._lines.pop(cp)
         self._cutcount.reshape(-1)[flat] += sign
         return flat
-
-    def _owner_grid(self, labelled: np.ndarray) -> np.ndarray:
-        own = np.where(labelled.ravel(), self._comp.ravel(), -1)
-        of = np.flatnonzero(self._src >= 0)
-        own[of] = self._comp.ravel()[self._src[of]]
-        return own.reshape(self._cells.shape)
 
     def _probe(self, cp: CriticalPoint) -> tuple[int, int]:
         w = self._cells.shape[1]
@@ -513,8 +516,7 @@ class LiveSegmentation:
     def _assemble(self, cps: list[CriticalPoint], clock: _Clock) -> Segmentation:
         """The Segmentation of the current state."""
         h, w = self._cells.shape
-        kept_ids = np.array(sorted((i for i in self._area if self._area[i] > 0),
-                                   key=lambda i: self._first[i]), np.int64)
+        kept_ids = np.array(sorted(self._area, key=lambda i: self._order[i]), np.int64)
         n = len(kept_ids)
         rank = np.zeros(self._next_id + 1, np.int32)   # index -1 (none) is the last: 0
         rank[kept_ids] = np.arange(1, n + 1, dtype=np.int32)
@@ -533,7 +535,7 @@ class LiveSegmentation:
         if self.merge == "auto":
             areas = np.zeros(n + 1, np.int64)
             areas[rank[kept_ids]] = [self._area[i] for i in kept_ids.tolist()]
-            scale = {int(rank[i]): self._scale[i] for i in kept_ids.tolist()}
+            scale = {int(rank[i]): self._scale[i][0] for i in kept_ids.tolist()}
             door_facts = [(d.regions, d.point.clearance, d.point.kind,
                            all(self._in_wall[e] for e in d.point.ends)) for d in doors]
             p = self._p
@@ -667,8 +669,8 @@ class LiveSegmentation:
             self._probes.pop(cp, None)
         base_changed = np.unique(np.concatenate([sealed_changed, *cut_cells]))
         old_owner = self._owner.copy()
-        self._update_components(base_changed)
-        self._update_orphans(base_changed, free_changed, old_owner)
+        comp_changed, crossed = self._update_components(base_changed)
+        self._update_owners(base_changed, comp_changed, crossed, free_changed)
         owner_changed = np.flatnonzero(old_owner.ravel() != self._owner.ravel())
         for cp in came:
             self._probes[cp] = self._probe(cp)
@@ -807,86 +809,130 @@ class LiveSegmentation:
             k *= 2
 
     # stage 4 -------------------------------------------------------------
-    def _update_components(self, base_changed: np.ndarray) -> None:
-        """Label the regions' components again and keep the old ids where a
-        component is still the one it was."""
-        if len(base_changed) == 0:
-            return
+    def _update_components(self, base_changed: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Label the regions' components again, keeping the old ids where a
+        component is still the one it was; returns the cells whose
+        component id changed, and the ids that became or stopped being
+        big enough for a region."""
         h, w = self._cells.shape
+        if len(base_changed) == 0:
+            return np.zeros(0, np.int64), np.zeros(0, np.int64)
         base = self._sealed & (self._cutcount == 0)
         lab, n = ndimage.label(base, _FOUR)
-        lab = lab.ravel()
-        size = np.bincount(lab, minlength=n + 1)
-        first = _first_cells(lab.reshape(h, w), n)
+        flat = lab.ravel()
+        size = np.bincount(flat, minlength=n + 1)
         old = self._comp.ravel()
-        # a new component keeps the id of the old one at its first cell (an
-        # old id goes to the largest new component that has it there); the
-        # others get new ids.  Any choice is right; this one keeps the ids
-        # of what the change did not touch, so few cells change owner.
-        rep = old[first]
+        # which old component each new one is: read at the old components'
+        # cells (away from the change, where they are unchanged) and at the
+        # cells around the change; a new component takes the largest old one
+        # it meets that no larger new one took (any choice would be right,
+        # this one keeps most cells' ids), the others get new ids
+        boxes = _boxes(base_changed, (h, w), 2)
+        near = np.concatenate([_flat_in(b, np.ones((b[1] - b[0], b[3] - b[2]), bool), w)
+                               for b in boxes])
+        alive = np.flatnonzero(self._size > 0)
+        cells = np.concatenate([self._rep[alive], near])
+        k_at, x_at = flat[cells], old[cells]
+        m = (k_at > 0) & (x_at >= 0)
+        pairs = np.unique(k_at[m].astype(np.int64) * (self._next_id + 1) + x_at[m])
+        meets: dict[int, list[int]] = {}
+        for key in pairs.tolist():
+            k, x = divmod(key, self._next_id + 1)
+            meets.setdefault(k, []).append(x)
         ids = np.full(n + 1, -1, np.int64)
         taken: set[int] = set()
-        for k in sorted(range(1, n + 1), key=lambda k: -size[k]):
-            old_id = int(rep[k - 1])
-            if old_id >= 0 and old_id not in taken:
-                ids[k] = old_id
-                taken.add(old_id)
-        for k in range(1, n + 1):
-            if ids[k] < 0:
-                ids[k] = self._next_id
-                self._next_id += 1
-        lut = np.concatenate([ids[1:], [-1]])        # lab 0 -> index -1 -> -1
-        self._comp = lut[lab - 1].reshape(h, w)
-        top = self._next_id
-        self._size = np.zeros(top, np.int64)
-        self._size[ids[1:]] = size[1:]
-        f = np.zeros(top, np.int64)
-        f[ids[1:]] = first
-        self._first = f
+        for k in sorted(meets, key=lambda k: -size[k]):
+            free_ids = [x for x in meets[k] if x not in taken]
+            if free_ids:
+                x = max(free_ids, key=lambda x: self._size[x])
+                ids[k] = x
+                taken.add(x)
+        missing = np.flatnonzero(ids[1:] < 0) + 1
+        found = {}
+        if len(missing):
+            kn = flat[near]
+            u, first = np.unique(kn, return_index=True)
+            found = dict(zip(u.tolist(), near[first].tolist()))
+        top = self._next_id + len(missing)
+        size_new = np.zeros(top, np.int64)
+        order = np.zeros(top, np.int64)
+        rep = np.zeros(top, np.int64)
+        rep[:len(self._rep)] = self._rep
+        for k in missing.tolist():
+            ids[k] = self._next_id
+            self._next_id += 1
+            rep[ids[k]] = found[k] if k in found else int(np.flatnonzero(flat == k)[0])
+        kept_ids = ids[1:]
+        size_new[kept_ids] = size[1:]
+        order[kept_ids] = np.arange(1, n + 1)
+        # a kept id whose cell left it gets one of its cells near the change
+        stale = kept_ids[flat[rep[kept_ids]] != np.arange(1, n + 1)]
+        if len(stale):
+            kn = flat[near]
+            u, first = np.unique(kn, return_index=True)
+            where = dict(zip(u.tolist(), near[first].tolist()))
+            inverse = {int(i): k for k, i in enumerate(kept_ids.tolist(), start=1)}
+            for i in stale.tolist():
+                k = inverse[i]
+                rep[i] = where[k] if k in where else int(np.flatnonzero(flat == k)[0])
+        min_region = self._p.min_region
+        was = np.zeros(top, bool)
+        was[:len(self._size)] = self._size >= min_region
+        crossed = np.flatnonzero(was != (size_new >= min_region))
+        self._size, self._order, self._rep = size_new, order, rep
+        lut = np.append(ids[1:], -1).astype(np.int32)     # label 0 -> index -1 -> none
+        comp = lut[flat - 1]
+        changed = np.flatnonzero(comp != old)
+        self._comp = comp.reshape(h, w)
+        return changed, crossed
 
-    def _update_orphans(self, base_changed: np.ndarray, free_changed: np.ndarray,
-                        old_owner: np.ndarray) -> None:
-        """Give the cells outside every region their nearest region again
-        where that can have changed."""
+    def _update_owners(self, base_changed: np.ndarray, comp_changed: np.ndarray,
+                       crossed: np.ndarray, free_changed: np.ndarray) -> None:
+        """Which cells are in a region (their component is one), and the
+        nearest region of the others, again where that can have changed."""
         h, w = self._cells.shape
         p = self._p
         comp = self._comp.ravel()
-        kept = self._size >= p.min_region
-        labelled = (comp >= 0) & kept[np.maximum(comp, 0)]
-        was = old_owner.ravel() >= 0
-        old_src = self._src
-        # cells whose labelled state changed: around them the nearest
-        # labelled cell can be another
-        was_labelled = was & (old_src < 0)
-        status = np.flatnonzero(labelled != was_labelled)
-        status = np.unique(np.concatenate([status, free_changed]))
+        labelled = self._labelled.reshape(-1)
+        kept = np.append(self._size >= p.min_region, False)
+        # cells whose labelled state can have changed: the change's, those
+        # whose component changed, and those of components that crossed the
+        # size of a region
+        cand = [base_changed, comp_changed]
+        cand += [np.flatnonzero(comp == i) for i in crossed.tolist() if self._size[i] > 0]
+        cand = np.unique(np.concatenate(cand))
+        new = self._sealed.reshape(-1)[cand] & (self._cutcount.reshape(-1)[cand] == 0) & kept[comp[cand]]
+        status = cand[new != labelled[cand]]
+        labelled[cand] = new
         if not labelled.any():
             raise MapError(self._meta.source or "map", "its free space is too small to hold a region")
-        orphan = self._free.ravel() & ~labelled
-        src = old_src.copy()
-        src[~orphan] = -1
+        status = np.unique(np.concatenate([status, free_changed]))
+        src = self._src
+        free = self._free.reshape(-1)
+        gone = status[(~free[status]) | labelled[status]]
+        src[gone] = -1
         if len(status):
             reach = max(self._orphan_reach, 1) + 1
             for box in _boxes(status, (h, w), reach):
-                self._orphans_in(box, labelled, orphan, src)
-        self._src = src
+                self._orphans_in(box, labelled, src)
         of = np.flatnonzero(src >= 0)
         if len(of):
             self._orphan_reach = max(self._orphan_reach,
                                      int(math.ceil(float(np.sqrt(((of // w - src[of] // w) ** 2
                                                                   + (of % w - src[of] % w) ** 2).max())))))
-        own = np.where(labelled, comp, -1)
+        own = self._owner.reshape(-1)
+        at = np.unique(np.concatenate([cand, status]))
+        own[at] = np.where(labelled[at], comp[at], np.int32(-1))
         own[of] = comp[src[of]]
-        self._owner = own.reshape(h, w)
 
     def _orphans_in(self, box: tuple[int, int, int, int], labelled: np.ndarray,
-                    orphan: np.ndarray, src: np.ndarray) -> None:
+                    src: np.ndarray) -> None:
         """The nearest labelled cell of every orphan in ``box``, from a window
         grown until it holds each one's disc."""
         h, w = self._cells.shape
         r0, r1, c0, c1 = box
         lab2 = labelled.reshape(h, w)
-        orph = orphan.reshape(h, w)[r0:r1, c0:c1]
+        orph = self._free[r0:r1, c0:c1] & ~lab2[r0:r1, c0:c1]
         if not orph.any():
             return
         k = max(self._orphan_reach, 2) + 2
@@ -924,17 +970,31 @@ class LiveSegmentation:
                 for i, n in zip(u.tolist(), k.tolist()):
                     self._area[i] = self._area.get(i, 0) + sign * n
             self._area = {i: a for i, a in self._area.items() if a > 0}
-        touched = set(old[changed].tolist()) | set(new[changed].tolist()) | set(new[dist_cells].tolist())
+        for i in [i for i in self._scale if i not in self._area]:
+            del self._scale[i]
+        # a region's largest clearance: the old one while its cell is still
+        # the region's with the same clearance, else measured again; and
+        # the changed cells' own
+        dist = self._dist.reshape(-1)
+        looked = np.unique(np.concatenate([changed, dist_cells]))
+        touched = set(old[looked].tolist()) | set(new[looked].tolist())
         touched.discard(-1)
-        for i in list(self._scale):
+        moved = np.zeros(h * w, bool)
+        moved[dist_cells] = True
+        for i in sorted(touched):
             if i not in self._area:
-                del self._scale[i]
-        touched = sorted(i for i in touched if i in self._area)
-        if touched:
-            ids = np.array(touched, np.int64)
-            at = np.isin(new, ids)
-            mx = ndimage.maximum(self._dist.ravel()[at], new[at], ids)
-            self._scale.update(zip(touched, np.asarray(mx, float).reshape(-1).tolist()))
+                continue
+            value, cell = self._scale.get(i, (-1.0, -1))
+            if cell < 0 or new[cell] != i or moved[cell]:
+                mine = np.flatnonzero(new == i)
+                k = int(np.argmax(dist[mine]))
+                self._scale[i] = (float(dist[mine[k]]), int(mine[k]))
+                continue
+            mine = looked[new[looked] == i]
+            if len(mine):
+                k = int(np.argmax(dist[mine]))
+                if dist[mine[k]] > value:
+                    self._scale[i] = (float(dist[mine[k]]), int(mine[k]))
 
     def _update_walls(self, sealed_changed: np.ndarray, cps: list[CriticalPoint]) -> None:
         """Whether each doorway end is on a wall (an obstacle of at least
@@ -1081,15 +1141,18 @@ def _pair_counts(owner: np.ndarray) -> dict[tuple[int, int], list[int]]:
     return out
 
 
+
 def _border_pairs(a: np.ndarray, b: np.ndarray) -> list[tuple[tuple[int, int], int]]:
     """The owner pairs (lower first) of the cell pairs ``a``-``b`` that lie
     in two regions, with how many cell pairs each."""
     m = (a != b) & (a >= 0) & (b >= 0)
     if not m.any():
         return []
-    lo, hi = np.minimum(a[m], b[m]), np.maximum(a[m], b[m])
-    keys, counts = np.unique(np.stack([lo, hi], axis=1), axis=0, return_counts=True)
-    return [((x, y), k) for (x, y), k in zip(keys.tolist(), counts.tolist())]
+    lo = np.minimum(a[m], b[m]).astype(np.int64)
+    hi = np.maximum(a[m], b[m]).astype(np.int64)
+    span = int(hi.max()) + 1
+    keys, counts = np.unique(lo * span + hi, return_counts=True)
+    return [(divmod(x, span), k) for x, k in zip(keys.tolist(), counts.tolist())]
 
 
 def _shifted(a: np.ndarray, dr: int, dc: int) -> tuple[np.ndarray, np.ndarray]:

@@ -1,0 +1,138 @@
+"""Bench: rooms that follow a changing map, against segmenting again.
+
+For each map, a :class:`pyengine.topo.update.LiveSegmentation` is built, then
+doors are closed and opened one at a time (``apply``, the call a robot
+makes): on the synthetic plans (1000 x 1000 cells, furnished) the plan's own
+doors; on the twelve benchmark maps and the two ROS maps the narrowest
+doorway lines of the segmentation, drawn as obstacles.  Every update is
+compared stage by stage with ``segment()`` of the changed map
+(:func:`~pyengine.topo.update.segmentations_equal`), and timed against it.
+Then changes of growing size (scattered obstacles, 10 to 100,000 cells)
+show where an update segments from scratch instead.  Prints one JSON object.
+
+    .venv/bin/python bench/topo_update.py [--doors 6] [--quick]
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import logging
+import statistics
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+from skimage.draw import line
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE.parent))
+
+from pyengine.topo.grid import FREE, OccupancyGrid, load_map  # noqa: E402
+from pyengine.topo.pipeline import segment  # noqa: E402
+from pyengine.topo.synth import generate_floor_plan  # noqa: E402
+from pyengine.topo.update import LiveSegmentation, segmentations_equal  # noqa: E402
+
+log = logging.getLogger("bench.topo_update")
+MAPS = HERE.parents[1] / "shared" / "maps"
+
+
+def _timed_segment(grid: OccupancyGrid) -> tuple[float, object]:
+    t = time.perf_counter()
+    seg = segment(grid)
+    return time.perf_counter() - t, seg
+
+
+def _door_lines(live: LiveSegmentation, k: int) -> list[np.ndarray]:
+    """The k narrowest doorway lines of the segmentation, as cells."""
+    doors = sorted(live.segmentation.regions.doors, key=lambda d: d.point.clearance)[:k]
+    out = []
+    for d in doors:
+        (r1, c1), (r2, c2) = d.point.ends
+        rr, cc = line(r1, c1, r2, c2)
+        out.append(np.stack([rr, cc], axis=1))
+    return out
+
+
+def run_map(name: str, grid: OccupancyGrid, doors: list[np.ndarray] | None, k: int) -> dict:
+    """Close and open k doors of one map; the times and whether each equals
+    segmenting again."""
+    t = time.perf_counter()
+    live = LiveSegmentation(grid)
+    build = time.perf_counter() - t
+    if doors is None:
+        doors = _door_lines(live, k)
+    updates, full, equal = [], [], True
+    for cells in doors[:k]:
+        for action in ("close", "open"):
+            report = (live.apply(set_cells=cells) if action == "close"
+                      else live.apply(clear_cells=cells))
+            seconds, ref = _timed_segment(live.grid)
+            same = segmentations_equal(live.segmentation, ref)
+            equal &= same
+            if not same:
+                log.error("%s: %s a door: not equal to segmenting again", name, action)
+            updates.append(report.seconds)
+            full.append(seconds)
+    med_u, med_f = statistics.median(updates), statistics.median(full)
+    log.info("%s: update %.4f s, segment %.3f s (%.1fx)", name, med_u, med_f, med_f / med_u)
+    return {"map": name, "cells": int(grid.cells.size), "doors": len(doors[:k]),
+            "build_seconds": round(build, 3), "update_seconds_median": round(med_u, 4),
+            "update_seconds_max": round(max(updates), 4),
+            "segment_seconds_median": round(med_f, 3), "speedup": round(med_f / med_u, 1),
+            "equal": bool(equal)}
+
+
+def run_sizes(grid: OccupancyGrid, sizes: list[int], seed: int = 0) -> list[dict]:
+    """Scattered obstacles of growing number on one map: update against segmenting."""
+    rng = np.random.default_rng(seed)
+    out = []
+    for n in sizes:
+        live = LiveSegmentation(grid)
+        free = np.argwhere(grid.cells == FREE)
+        cells = free[rng.choice(len(free), min(n, len(free) // 2), replace=False)]
+        report = live.apply(set_cells=cells)
+        seconds, ref = _timed_segment(live.grid)
+        out.append({"changed_cells": int(len(cells)), "update_seconds": round(report.seconds, 4),
+                    "segment_seconds": round(seconds, 3), "ratio": round(report.seconds / seconds, 3),
+                    "from_scratch": report.full,
+                    "equal": bool(segmentations_equal(live.segmentation, ref))})
+        log.info("%d scattered cells: update %.3f s, segment %.3f s%s", len(cells), report.seconds,
+                 seconds, " (from scratch)" if report.full else "")
+    return out
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--doors", type=int, default=6, help="doors closed and opened a map")
+    ap.add_argument("--quick", action="store_true", help="one synthetic plan and two maps")
+    args = ap.parse_args(argv)
+    logging.basicConfig(level=logging.INFO, format="%(message)s", stream=sys.stderr)
+    maps = []
+    for seed in ((0,) if args.quick else (0, 1, 2)):
+        plan = generate_floor_plan(seed, rows=1000, cols=1000, clutter=0.3)
+        maps.append(run_map(f"synthetic seed {seed} (1000 x 1000)", plan.grid,
+                            [d.cells for d in plan.doors], args.doors))
+    bench_maps = sorted((MAPS / "bormann").glob("*_furnitures.png"))
+    ros = sorted((MAPS / "ros").glob("*.yaml"))
+    for path in (bench_maps[:1] + ros[:1]) if args.quick else bench_maps + ros:
+        maps.append(run_map(path.name, load_map(path), None, args.doors))
+    plan = generate_floor_plan(0, rows=1000, cols=1000, clutter=0.3)
+    sizes = run_sizes(plan.grid, [10, 100, 1000, 10_000, 100_000])
+    one_door = [m for m in maps if m["map"].startswith("synthetic")]
+    result = {
+        "bench": "topo_update",
+        "maps": maps,
+        "scattered_changes": sizes,
+        "synthetic_1000_speedup_median": statistics.median(m["speedup"] for m in one_door),
+        "speedup_median": statistics.median(m["speedup"] for m in maps),
+        "speedup_min": min(m["speedup"] for m in maps),
+        "all_equal": all(m["equal"] for m in maps) and all(s["equal"] for s in sizes),
+        "never_slower": all(s["ratio"] <= 1.0 for s in sizes),
+    }
+    print(json.dumps(result, indent=1))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
