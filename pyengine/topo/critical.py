@@ -31,7 +31,7 @@ Examples
 """
 from __future__ import annotations
 
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -85,8 +85,7 @@ class Chain:
 
 
 def _neighbours(flat: int, w: int) -> list[int]:
-    r, c = divmod(flat, w)
-    return [(r + dr) * w + (c + dc) for dr, dc in _OFFSETS]
+    return [flat + dr * w + dc for dr, dc in _OFFSETS]
 
 
 def node_mask(padded: np.ndarray) -> np.ndarray:
@@ -96,19 +95,34 @@ def node_mask(padded: np.ndarray) -> np.ndarray:
     return padded & (count != 2)
 
 
-def walk_chain(on: np.ndarray, node: np.ndarray, w2: int, start: int, first: int) -> list[int]:
+def walk_chain(on: Sequence[int], node: Sequence[int], w2: int, start: int, first: int) -> list[int]:
     """The chain from the skeleton cell ``start`` through its neighbour
     ``first``, up to the next node cell (flat indices into the padded
-    skeleton ``on``, its node cells ``node``, ``w2`` columns)."""
+    skeleton ``on``, its node cells ``node``, ``w2`` columns; bytes index
+    fastest)."""
     path = [start, first]
     prev, cur = start, first
+    # the neighbours in _OFFSETS order, the 4-neighbours first (preferred;
+    # then the one continuing the direction), as a stable sort would
+    four = (-w2, -1, 1, w2)
+    diagonal = (-w2 - 1, -w2 + 1, w2 - 1, w2 + 1)
     while not node[cur]:
-        nxt = [n for n in _neighbours(cur, w2) if on[n] and n != prev and n not in path[-3:]]
-        if not nxt:
+        recent = path[-3:]
+        nxt = -1
+        for d in four:
+            n = cur + d
+            if on[n] and n != prev and n not in recent:
+                nxt = n
+                break
+        else:
+            for d in diagonal:
+                n = cur + d
+                if on[n] and n != prev and n not in recent:
+                    nxt = n
+                    break
+        if nxt < 0:
             break
-        # prefer 4-neighbours, then the one continuing the direction
-        nxt.sort(key=lambda n: abs(n - cur) not in (1, w2))
-        prev, cur = cur, nxt[0]
+        prev, cur = cur, nxt
         if cur == path[0] and not node[cur]:
             break
         path.append(cur)
@@ -135,11 +149,11 @@ def _chain_paths(skeleton: np.ndarray) -> list[list[int]]:
     node_m = node_mask(sk)
     node_labels, _ = ndimage.label(node_m, structure=_EIGHT)
     nodes = node_labels.ravel()
-    node = node_m.ravel()
-    on = sk.ravel()
+    node = node_m.ravel().tobytes()
+    on = sk.ravel().tobytes()
     visited: set[tuple[int, int]] = set()
     paths: list[list[int]] = []
-    node_cells = np.flatnonzero(node)
+    node_cells = np.flatnonzero(node_m)
     for start in node_cells.tolist():
         for n in _neighbours(start, w2):
             if not on[n] or nodes[n] == nodes[start]:
@@ -153,11 +167,11 @@ def _chain_paths(skeleton: np.ndarray) -> list[list[int]]:
                 visited.add((path[-1], path[-2]))
             paths.append(path)
     # loops with no node at all
-    seen = np.zeros(on.shape, bool)
+    seen = np.zeros(sk.size, bool)
     for path in paths:
         seen[path] = True
     seen[node_cells] = True
-    for cell in np.flatnonzero(on & ~seen).tolist():
+    for cell in np.flatnonzero(sk.ravel() & ~seen).tolist():
         if seen[cell]:
             continue
         nb = [n for n in _neighbours(cell, w2) if on[n]]

@@ -31,6 +31,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .windows import boxes_around
+
 __all__ = ["Thinning"]
 
 # skimage's table: 1 and 3 are deleted in a first pass, 2 and 3 in a second
@@ -131,14 +133,25 @@ class Thinning:
     def update(self, image: np.ndarray, changed: np.ndarray) -> np.ndarray:
         """Thin ``image``, which differs from the last one at the cells
         ``changed`` (flat indices of the grid); returns the flat indices of
-        the skeleton cells that changed."""
+        the skeleton cells that changed.  Changes far apart are followed
+        one cluster after the other."""
         h, w = self.shape
-        w2 = self._w2
+        changed = np.unique(np.asarray(changed, np.int64))
         if len(changed) == 0:
             return np.zeros(0, np.int64)
+        values = np.asarray(image, bool).ravel()[changed].astype(np.uint8)
+        out = []
+        for r0, r1, c0, c1 in boxes_around(changed, self.shape, 0):
+            rows, cols = changed // w, changed % w
+            mine = (rows >= r0) & (rows < r1) & (cols >= c0) & (cols < c1)
+            out.append(self._update_cluster(changed[mine], values[mine]))
+        return np.unique(np.concatenate(out))
+
+    def _update_cluster(self, changed: np.ndarray, new_in: np.ndarray) -> np.ndarray:
+        h, w = self.shape
+        w2 = self._w2
         rows, cols = changed // w, changed % w
         pc = (rows + 1) * w2 + cols + 1
-        new_in = np.asarray(image, bool).ravel()[changed].astype(np.uint8)
         margin = 4
         while True:
             box = (max(int(rows.min()) - margin, 0), min(int(rows.max()) + margin + 1, h),

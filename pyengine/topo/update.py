@@ -59,17 +59,19 @@ from typing import Literal
 
 import numpy as np
 from scipy import ndimage
+from skimage.morphology import skeletonize
 
 from .clean import drop_specks, resolve_unknown, seal_gaps
 from .critical import (CriticalPoint, _chain_paths, _neighbours, _unpad, chain_points, jamb_at,
                        node_mask, walk_chain, wall_tips)
-from .dynamic import DynamicGVD, _as_cells, _group_boxes
+from .dynamic import DynamicGVD, _as_cells
 from .grid import FREE, OCCUPIED, MapError, OccupancyGrid, check_usable
 from .gvd import DistanceMap
 from .merge import Rooms, merge_regions, region_maxima, room_labels
 from .pipeline import CellParameters, Parameters, Segmentation, _Clock, segment
 from .regions import Doorway, Regions, doorway_line, doorway_probes
 from .thinning import Thinning
+from .windows import boxes_around, cells_in, grow, mask_of
 
 __all__ = ["LiveSegmentation", "UpdateReport", "segmentations_equal"]
 
@@ -77,7 +79,6 @@ log = logging.getLogger(__name__)
 
 _FOUR = ndimage.generate_binary_structure(2, 1)
 _EIGHT = np.ones((3, 3), bool)
-_TILE = 16
 _DIRECTIONS = ((0, 1), (1, 0), (1, 1), (1, -1))   # the order of Regions.adjacency
 
 
@@ -123,39 +124,6 @@ def segmentations_equal(a: Segmentation, b: Segmentation) -> bool:
                 and a.rooms.names == b.rooms.names and a.rooms.members == b.rooms.members)
 
 
-def _boxes(flat: np.ndarray, shape: tuple[int, int], margin: int) -> list[tuple[int, int, int, int]]:
-    """Half-open boxes ``(r0, r1, c0, c1)`` covering the cells ``flat`` (flat
-    indices) with ``margin`` cells around them, one per cluster of cells
-    (cells whose margins could overlap share a box)."""
-    if len(flat) == 0:
-        return []
-    h, w = shape
-    rows, cols = flat // w, flat % w
-    th, tw = -(-h // _TILE), -(-w // _TILE)
-    tiles = np.zeros((th, tw), bool)
-    tiles[rows // _TILE, cols // _TILE] = True
-    k = 2 * margin // _TILE + 1
-    grown = ndimage.maximum_filter(tiles, size=2 * k + 1, mode="constant", cval=False)
-    lab, n = ndimage.label(grown, _EIGHT)
-    box = _group_boxes(lab[rows // _TILE, cols // _TILE] - 1, rows, cols, n)
-    out = []
-    for r0, r1, c0, c1 in box.tolist():
-        out.append((max(r0 - margin, 0), min(r1 + margin, h), max(c0 - margin, 0), min(c1 + margin, w)))
-    return out
-
-
-def _grow(box: tuple[int, int, int, int], k: int, shape: tuple[int, int]) -> tuple[int, int, int, int]:
-    r0, r1, c0, c1 = box
-    return max(r0 - k, 0), min(r1 + k, shape[0]), max(c0 - k, 0), min(c1 + k, shape[1])
-
-
-def _flat_in(box: tuple[int, int, int, int], mask: np.ndarray, w: int) -> np.ndarray:
-    """Flat grid indices of the cells of ``mask`` (a box-shaped array) in ``box``."""
-    r0, _, c0, _ = box
-    rr, cc = np.nonzero(mask)
-    return (rr + r0) * w + cc + c0
-
-
 class _Chains:
     """The chains of a GVD (as :func:`~pyengine.topo.critical.gvd_chains`
     finds them), kept up to date as GVD cells change."""
@@ -165,8 +133,12 @@ class _Chains:
         self.shape = (h, w)
         self.w2 = w + 2
         padded = np.pad(skeleton, 1)
-        self.on = padded.ravel().copy()
-        self.node = node_mask(padded).ravel().copy()
+        # bytes for the walks (fast to index one by one), numpy views of
+        # them for the vector steps
+        self._on = bytearray(padded.ravel().astype(np.uint8).tobytes())
+        self._node = bytearray(node_mask(padded).ravel().astype(np.uint8).tobytes())
+        self.on = np.frombuffer(self._on, np.uint8)
+        self.node = np.frombuffer(self._node, np.uint8)
         self.paths: dict[int, list[int]] = {}
         self.by_pair: dict[tuple[int, int], int] = {}
         self.by_cell: dict[int, set[int]] = {}
@@ -263,7 +235,7 @@ class _Chains:
             nb = ring_arr + dr * w2 + dc
             ok = (nb >= 0) & (nb < len(self.on))
             count[ok] += self.on[nb[ok]]
-        self.node[ring_arr] = self.on[ring_arr] & (count != 2)
+        self.node[ring_arr] = self.on[ring_arr] & (count != 2).astype(np.uint8)
         memo: dict[int, int] = {}
         new_cluster_cells: set[int] = set()
         for c in ring:
@@ -285,10 +257,10 @@ class _Chains:
                 pair = (s, n)
                 if pair in self.by_pair or not self._valid_start(pair, memo):
                     continue
-                path = walk_chain(self.on, self.node, w2, s, n)
+                path = walk_chain(self._on, self._node, w2, s, n)
                 tail = (path[-1], path[-2])
                 if self._valid_start(tail, memo):
-                    back = walk_chain(self.on, self.node, w2, *tail)
+                    back = walk_chain(self._on, self._node, w2, *tail)
                     if (back[-1], back[-2]) != pair:
                         return None             # not reversible: the caller starts again
                     if self._order(tail) < self._order(pair):
@@ -315,7 +287,7 @@ class _Chains:
                 nb = [n for n in _neighbours(cell, w2) if self.on[n]]
                 if not nb:
                     continue
-                path = walk_chain(self.on, self.node, w2, cell, nb[0])
+                path = walk_chain(self._on, self._node, w2, cell, nb[0])
                 seen.update(path)
                 added.add(self._add(path + [cell]))
         return affected, added
@@ -390,8 +362,11 @@ class LiveSegmentation:
         for pts in self._chain_cps.values():
             self._count_points(pts, +1)
         self._obstacle = ~self._sealed
-        self._wall_thinning = Thinning(self._obstacle)
-        self._walls = self._wall_thinning.view()
+        # the walls' skeleton; its thinning with deletion times, which an
+        # update needs, is made at the first update (it costs twice the
+        # skeleton, and a map may never change)
+        self._walls = skeletonize(self._obstacle)
+        self._wall_thinning: Thinning | None = None
         self._tips: dict[int, tuple[CriticalPoint | None, int]] = {}
         self._jamb_by_mid: dict[tuple[int, int], set[int]] = {}
         if p.max_jamb_gap > 0:
@@ -630,6 +605,9 @@ class LiveSegmentation:
         self._dist.reshape(-1)[dist_cells] = np.sqrt(self._dyn.dist2.reshape(-1)[dist_cells])
         clock.lap("gvd")
         # ---- stage 3
+        if p.max_jamb_gap > 0 and self._wall_thinning is None:
+            self._wall_thinning = Thinning(self._obstacle)
+            self._walls = self._wall_thinning.view()
         self._obstacle.reshape(-1)[sealed_changed] = ~self._sealed.reshape(-1)[sealed_changed]
         old_cps = set(self._critical())
         result = self._chains.update(st.gvd_cells, self._dyn.gvd) if len(st.gvd_cells) else (set(), set())
@@ -645,9 +623,9 @@ class LiveSegmentation:
             # doorway's ends are read from (end_window around a point)
             square = np.ones((2 * p.end_window + 1,) * 2, bool)
             cells = []
-            for box in _boxes(dist_cells, (h, w), p.end_window):
-                near = ndimage.binary_dilation(_mask_of(dist_cells, box, w), square)
-                cells.append(_flat_in(box, near & self._dyn.gvd[box[0]:box[1], box[2]:box[3]], w))
+            for box in boxes_around(dist_cells, (h, w), p.end_window):
+                near = ndimage.binary_dilation(mask_of(dist_cells, box, w), square)
+                cells.append(cells_in(box, near & self._dyn.gvd[box[0]:box[1], box[2]:box[3]], w))
             cells = np.concatenate(cells)
             padded = (cells // w + 1) * (w + 2) + cells % w + 1
             redo |= self._chains.chains_at(padded.tolist()) - set(added)
@@ -701,11 +679,11 @@ class LiveSegmentation:
             self._free.reshape(-1)[pre_changed] = self._pre.reshape(-1)[pre_changed]
             return pre_changed[diff]
         out = []
-        for box in _boxes(pre_changed, (h, w), min_free + 3):
+        for box in boxes_around(pre_changed, (h, w), min_free + 3):
             r0, r1, c0, c1 = box
             pre = self._pre[r0:r1, c0:c1]
             lab, n = ndimage.label(pre, _EIGHT)
-            touch = ndimage.binary_dilation(_mask_of(pre_changed, box, w), _EIGHT)
+            touch = ndimage.binary_dilation(mask_of(pre_changed, box, w), _EIGHT)
             redo = np.zeros(n + 1, bool)
             redo[lab[touch]] = True
             redo[0] = False
@@ -721,7 +699,7 @@ class LiveSegmentation:
             new[touch & ~pre] = False
             diff = new != cur
             if diff.any():
-                out.append(_flat_in(box, diff, w))
+                out.append(cells_in(box, diff, w))
                 cur[...] = new
         return np.unique(np.concatenate(out)) if out else np.zeros(0, np.int64)
 
@@ -762,19 +740,19 @@ class LiveSegmentation:
             tips = np.fromiter(self._tips, np.int64, len(self._tips))
             looked = np.array([self._tips[t][1] for t in tips.tolist()], np.int64)
             tr, tc = tips // w, tips % w
-            for box in _boxes(zone, (h, w), 0):
+            for box in boxes_around(zone, (h, w), 0):
                 r0, r1, c0, c1 = box
                 dist = np.maximum(np.maximum(r0 - tr, tr - (r1 - 1)), np.maximum(c0 - tc, tc - (c1 - 1)))
                 todo.update(tips[dist <= reach + 2 * looked + 2].tolist())
         # cells that may have become or stopped being tips
-        for box in _boxes(zone, (h, w), int(max_wall) + 2):
+        for box in boxes_around(zone, (h, w), int(max_wall) + 2):
             r0, r1, c0, c1 = box
-            ctx = _grow(box, 1, (h, w))
+            ctx = grow(box, 1, (h, w))
             walls = self._walls[ctx[0]:ctx[1], ctx[2]:ctx[3]]
             count = ndimage.convolve(walls.astype(np.uint8), _EIGHT.astype(np.uint8), mode="constant") - walls
             ends = walls & (count == 1)
             ends = ends[r0 - ctx[0]:r1 - ctx[0], c0 - ctx[2]:c1 - ctx[2]]
-            for f in _flat_in(box, ends, w).tolist():
+            for f in cells_in(box, ends, w).tolist():
                 todo.add(f)
             gone = [t for t in self._tips if r0 <= t // w < r1 and c0 <= t % w < c1]
             todo.update(gone)
@@ -827,8 +805,8 @@ class LiveSegmentation:
         # cells around the change; a new component takes the largest old one
         # it meets that no larger new one took (any choice would be right,
         # this one keeps most cells' ids), the others get new ids
-        boxes = _boxes(base_changed, (h, w), 2)
-        near = np.concatenate([_flat_in(b, np.ones((b[1] - b[0], b[3] - b[2]), bool), w)
+        boxes = boxes_around(base_changed, (h, w), 2)
+        near = np.concatenate([cells_in(b, np.ones((b[1] - b[0], b[3] - b[2]), bool), w)
                                for b in boxes])
         alive = np.flatnonzero(self._size > 0)
         cells = np.concatenate([self._rep[alive], near])
@@ -913,7 +891,7 @@ class LiveSegmentation:
         src[gone] = -1
         if len(status):
             reach = max(self._orphan_reach, 1) + 1
-            for box in _boxes(status, (h, w), reach):
+            for box in boxes_around(status, (h, w), reach):
                 self._orphans_in(box, labelled, src)
         of = np.flatnonzero(src >= 0)
         if len(of):
@@ -937,7 +915,7 @@ class LiveSegmentation:
             return
         k = max(self._orphan_reach, 2) + 2
         while True:
-            ctx = _grow(box, k, (h, w))
+            ctx = grow(box, k, (h, w))
             q0, q1, p0, p1 = ctx
             sub = ~lab2[q0:q1, p0:p1]
             whole = ctx == (0, h, 0, w)
@@ -1005,26 +983,32 @@ class LiveSegmentation:
         self._in_wall = {e: v for e, v in self._in_wall.items() if e in wanted}
         if len(sealed_changed) and min_wall > 0:
             # an end's component can change only if a changed cell lies
-            # within min_wall of it; one labelling a cluster of changes
+            # within min_wall of it: removed obstacle can make a wall
+            # small, added obstacle a small one a wall
+            freed = self._sealed.reshape(-1)[sealed_changed]
             ends = [e for e in self._in_wall if 0 <= e[0] < h and 0 <= e[1] < w]
             er = np.array([e[0] for e in ends], np.int64)
             ec = np.array([e[1] for e in ends], np.int64)
-            for box in _boxes(sealed_changed, (h, w), min_wall + 1):
-                r0, r1, c0, c1 = box
-                at = np.flatnonzero((er >= r0) & (er < r1) & (ec >= c0) & (ec < c1))
-                if len(at) == 0:
-                    continue
-                ctx = _grow(box, min_wall + 2, (h, w))
-                q0, q1, p0, p1 = ctx
-                lab, n = ndimage.label(self._obstacle[q0:q1, p0:p1], _EIGHT)
-                sizes = np.bincount(lab.ravel(), minlength=n + 1)
-                reach = _reaching(lab, n, ctx, (h, w))
-                for k in at.tolist():
-                    r, c = int(er[k]), int(ec[k])
-                    l = lab[r - q0, c - p0]
-                    # a component reaching the window's edge has more than
-                    # min_wall cells (a path from the end to it)
-                    self._in_wall[ends[k]] = bool(l) and bool(reach[l] or sizes[l] >= min_wall)
+            was = np.array([self._in_wall[e] for e in ends], bool)
+            for cells, doubtful in ((sealed_changed[freed], was), (sealed_changed[~freed], ~was)):
+                for box in boxes_around(cells, (h, w), min_wall + 1):
+                    r0, r1, c0, c1 = box
+                    at = np.flatnonzero((er >= r0) & (er < r1) & (ec >= c0) & (ec < c1) & doubtful)
+                    if len(at) <= 8:            # a few: each on its own (_on_wall)
+                        for k in at.tolist():
+                            self._in_wall.pop(ends[k], None)
+                        continue
+                    # many: one labelling of the window they need
+                    ctx = grow(box, min_wall + 2, (h, w))
+                    q0, q1, p0, p1 = ctx
+                    lab, n = ndimage.label(self._obstacle[q0:q1, p0:p1], _EIGHT)
+                    sizes = np.bincount(lab.ravel(), minlength=n + 1)
+                    reach = _reaching(lab, n, ctx, (h, w))
+                    for k in at.tolist():
+                        lk = lab[int(er[k]) - q0, int(ec[k]) - p0]
+                        # a component reaching the window's edge has more
+                        # than min_wall cells (a path from the end to it)
+                        self._in_wall[ends[k]] = bool(lk) and bool(reach[lk] or sizes[lk] >= min_wall)
         for cp in cps:
             for end in cp.ends:
                 if end not in self._in_wall:
@@ -1061,14 +1045,14 @@ def _redo(target: np.ndarray, source: np.ndarray, changed: np.ndarray, margin: i
     shape = target.shape
     w = shape[1]
     out = []
-    for box in _boxes(changed, shape, margin):
-        q0, q1, p0, p1 = _grow(box, context, shape)
+    for box in boxes_around(changed, shape, margin):
+        q0, q1, p0, p1 = grow(box, context, shape)
         r0, r1, c0, c1 = box
         new = stage(source[q0:q1, p0:p1])[r0 - q0:r1 - q0, c0 - p0:c1 - p0]
         cur = target[r0:r1, c0:c1]
         diff = new != cur
         if diff.any():
-            out.append(_flat_in(box, diff, w))
+            out.append(cells_in(box, diff, w))
             cur[...] = new
     return np.unique(np.concatenate(out)) if out else np.zeros(0, np.int64)
 
@@ -1105,16 +1089,6 @@ def _first_cells(lab: np.ndarray, n: int) -> np.ndarray:
     return firsts.astype(np.int64)
 
 
-def _mask_of(flat: np.ndarray, box: tuple[int, int, int, int], w: int) -> np.ndarray:
-    """A box-shaped mask of the cells ``flat`` (flat indices) that lie in ``box``."""
-    r0, r1, c0, c1 = box
-    rr, cc = flat // w, flat % w
-    inside = (rr >= r0) & (rr < r1) & (cc >= c0) & (cc < c1)
-    mask = np.zeros((r1 - r0, c1 - c0), bool)
-    mask[rr[inside] - r0, cc[inside] - c0] = True
-    return mask
-
-
 def _skeleton_degree(skel: np.ndarray, r: int, c: int) -> int:
     h, w = skel.shape
     return int(skel[max(r - 1, 0):min(r + 2, h), max(c - 1, 0):min(c + 2, w)].sum()) - int(skel[r, c])
@@ -1125,7 +1099,7 @@ def _near_points(cells: np.ndarray, shape: tuple[int, int], k: int,
     """The critical points within ``k`` cells (Chebyshev) of any of ``cells``."""
     h, w = shape
     out = []
-    for r0, r1, c0, c1 in _boxes(cells, shape, k):
+    for r0, r1, c0, c1 in boxes_around(cells, shape, k):
         out += [cp for cp in cps if r0 <= cp.row < r1 and c0 <= cp.col < c1]
     return out
 

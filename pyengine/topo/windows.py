@@ -1,0 +1,59 @@
+"""Windows around changed cells, for the updates of :mod:`pyengine.topo.update`
+and :mod:`pyengine.topo.thinning`: boxes ``(r0, r1, c0, c1)`` (half-open) of
+grid rows and columns."""
+from __future__ import annotations
+
+import numpy as np
+from scipy import ndimage
+
+from .dynamic import _group_boxes
+
+__all__ = ["Box", "boxes_around", "grow", "cells_in", "mask_of"]
+
+Box = tuple[int, int, int, int]
+
+_TILE = 16
+_EIGHT = np.ones((3, 3), bool)
+
+
+def boxes_around(flat: np.ndarray, shape: tuple[int, int], margin: int) -> list[Box]:
+    """Half-open boxes ``(r0, r1, c0, c1)`` covering the cells ``flat`` (flat
+    indices) with ``margin`` cells around them, one per cluster of cells
+    (cells whose margins could overlap share a box)."""
+    if len(flat) == 0:
+        return []
+    h, w = shape
+    rows, cols = flat // w, flat % w
+    th, tw = -(-h // _TILE), -(-w // _TILE)
+    tiles = np.zeros((th, tw), bool)
+    tiles[rows // _TILE, cols // _TILE] = True
+    k = 2 * margin // _TILE + 1
+    grown = ndimage.maximum_filter(tiles, size=2 * k + 1, mode="constant", cval=False)
+    lab, n = ndimage.label(grown, _EIGHT)
+    box = _group_boxes(lab[rows // _TILE, cols // _TILE] - 1, rows, cols, n)
+    out = []
+    for r0, r1, c0, c1 in box.tolist():
+        out.append((max(r0 - margin, 0), min(r1 + margin, h), max(c0 - margin, 0), min(c1 + margin, w)))
+    return out
+
+
+def grow(box: Box, k: int, shape: tuple[int, int]) -> Box:
+    r0, r1, c0, c1 = box
+    return max(r0 - k, 0), min(r1 + k, shape[0]), max(c0 - k, 0), min(c1 + k, shape[1])
+
+
+def cells_in(box: Box, mask: np.ndarray, w: int) -> np.ndarray:
+    """Flat grid indices of the cells of ``mask`` (a box-shaped array) in ``box``."""
+    r0, _, c0, _ = box
+    rr, cc = np.nonzero(mask)
+    return (rr + r0) * w + cc + c0
+
+
+def mask_of(flat: np.ndarray, box: Box, w: int) -> np.ndarray:
+    """A box-shaped mask of the cells ``flat`` (flat indices) that lie in ``box``."""
+    r0, r1, c0, c1 = box
+    rr, cc = flat // w, flat % w
+    inside = (rr >= r0) & (rr < r1) & (cc >= c0) & (cc < c1)
+    mask = np.zeros((r1 - r0, c1 - c0), bool)
+    mask[rr[inside] - r0, cc[inside] - c0] = True
+    return mask
