@@ -2,6 +2,8 @@
 from scratch, and the thinning with deletion times (pyengine.topo.thinning)."""
 from __future__ import annotations
 
+import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -45,7 +47,7 @@ def check(live: LiveSegmentation, what: str) -> None:
 def test_door_closings_openings_and_moved_furniture_equal_segmenting_again(seed: int,
                                                                             outside: bool) -> None:
     plan = generate_floor_plan(seed, rows=320, cols=420, clutter=0.4, unknown_outside=outside)
-    live = LiveSegmentation(plan.grid)
+    live = LiveSegmentation(plan.grid, full_fraction=1.0)     # always the update itself
     check(live, "at the start")
     rng = np.random.default_rng(seed)
     pieces = furniture(plan)
@@ -79,7 +81,7 @@ def test_door_closings_openings_and_moved_furniture_equal_segmenting_again(seed:
 
 def test_scattered_cells_and_a_large_change() -> None:
     plan = generate_floor_plan(3, rows=300, cols=400, clutter=0.3)
-    live = LiveSegmentation(plan.grid)
+    live = LiveSegmentation(plan.grid, full_fraction=0.2)
     rng = np.random.default_rng(3)
     free = np.argwhere(live.grid.cells == FREE)
     for step in range(4):
@@ -89,10 +91,15 @@ def test_scattered_cells_and_a_large_change() -> None:
         live.apply(clear_cells=cells[:15])
         check(live, f"scattered clear {step}")
     # a change of more than full_fraction of the grid: segmented from scratch
-    block = np.argwhere(np.ones((120, 120), bool)) + (40, 60)
+    block = np.argwhere(np.ones((160, 160), bool)) + (40, 60)
     report = live.apply(set_cells=block)
     assert report.full
     check(live, "after the large change")
+    # and one in more places than max_clusters
+    live = LiveSegmentation(plan.grid, max_clusters=5)
+    report = live.apply(set_cells=free[::997][:12])
+    assert report.full
+    check(live, "after changes in twelve places")
 
 
 def test_other_parameters_and_no_merge() -> None:
@@ -173,3 +180,63 @@ def test_thinning_equals_skeletonize_and_follows_changes() -> None:
             ref = skeletonize(img)
             assert np.array_equal(th.skeleton, ref)
             assert set(changed.tolist()) == set(np.flatnonzero(before != ref).tolist())
+
+
+def run(*args: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, "-m", "pyengine", *args],
+                          capture_output=True, text=True, timeout=600)
+
+
+def test_cli_update_rewrites_the_outputs_as_segmenting_the_changed_map(tmp_path: Path) -> None:
+    from PIL import Image
+
+    from pyengine.topo.synth import save_floor_plan
+
+    plan = generate_floor_plan(2, clutter=0.2)
+    files = save_floor_plan(plan, tmp_path, "plan")
+    out = tmp_path / "out"
+    assert run("topo", "segment", str(files["furnitures_yaml"]), "--out", str(out)).returncode == 0
+    assert load_map(out / "map.yaml").cells.tolist() == plan.grid.cells.tolist()
+    door = plan.doors[0].cells
+    (r0, c0), (r1, c1) = door.min(axis=0), door.max(axis=0) + 1
+    proc = run("topo", "update", str(out), "--set", f"{r0}:{r1},{c0}:{c1}",
+               "--memory", str(tmp_path / "mem"))
+    assert proc.returncode == 0, proc.stderr
+    assert "rooms stored" in proc.stdout
+    changed = plan.grid.cells.copy()
+    changed[r0:r1, c0:c1] = OCCUPIED
+    assert np.array_equal(load_map(out / "map.yaml").cells, changed)
+    ref = segment(OccupancyGrid(changed, plan.grid.resolution))
+    assert np.array_equal(np.asarray(Image.open(out / "rooms.png")), ref.rooms.labels)
+    # and back: the door opens again (one cell given twice, as a box and alone)
+    proc = run("topo", "update", str(out), "--clear", f"{r0}:{r1},{c0}:{c1};{r0},{c0}")
+    assert proc.returncode == 0, proc.stderr
+    ref = segment(plan.grid)
+    assert np.array_equal(np.asarray(Image.open(out / "rooms.png")), ref.rooms.labels)
+
+
+@pytest.mark.parametrize("args, needle", [
+    (["--set", "5000,3"], "outside"),
+    (["--set", "a,b"], "ROW,COL"),
+    (["--set", "3:1,4"], "ROW,COL"),
+    (["--set", "3,4", "--clear", "3,4"], "both"),
+    ([], "nothing to change"),
+])
+def test_cli_update_bad_cells_are_one_line_exit_2(tmp_path: Path, args: list[str], needle: str) -> None:
+    from pyengine.topo.synth import save_floor_plan
+
+    files = save_floor_plan(generate_floor_plan(1), tmp_path, "plan")
+    out = tmp_path / "out"
+    assert run("topo", "segment", str(files["yaml"]), "--out", str(out)).returncode == 0
+    before = (out / "map.png").read_bytes()
+    proc = run("topo", "update", str(out), *args)
+    assert proc.returncode == 2 and "Traceback" not in proc.stderr
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and needle in lines[0]
+    assert (out / "map.png").read_bytes() == before
+
+
+def test_cli_update_of_a_folder_without_a_segmentation(tmp_path: Path) -> None:
+    proc = run("topo", "update", str(tmp_path), "--set", "1,1")
+    assert proc.returncode == 2 and "no map.yaml" in proc.stderr
+    assert len(proc.stderr.strip().splitlines()) == 1

@@ -104,6 +104,7 @@ _TILE = 16                 # side of the tiles whose maxima bound the waves
 _THIN_MARGIN = 8           # cells added around the changed marks' components for thinning
 _FULL_THIN = 0.3           # thin the whole grid when the windows would cover more than this
 _FULL_FRACTION = 0.5       # by default, recompute when the windows cover more than this
+_EDITS_PER_FULL = 1000     # ... or the changes are more than full_fraction / this of the cells
 _BIG = np.int64(1) << 60
 
 Cells = np.ndarray | Sequence[Sequence[int]] | Iterable[tuple[int, int]] | None
@@ -180,6 +181,29 @@ def _merge_boxes(boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
     Returns the merged boxes and, for each input box, the index of its merged box.
     """
+    if len(boxes) > 64:
+        # many: first group the boxes that share a tile of 16 cells (the
+        # pairwise test below is quadratic), then merge the groups' boxes
+        t = 16
+        r0, r1 = boxes[:, 0] // t, (boxes[:, 1] - 1) // t + 1
+        c0, c1 = boxes[:, 2] // t, (boxes[:, 3] - 1) // t + 1
+        cover = np.zeros((int(r1.max()) + 1, int(c1.max()) + 1), np.int64)
+        np.add.at(cover, (r0, c0), 1)
+        np.add.at(cover, (r0, c1), -1)
+        np.add.at(cover, (r1, c0), -1)
+        np.add.at(cover, (r1, c1), 1)
+        tiles, _ = ndimage.label(cover.cumsum(0).cumsum(1) > 0)
+        group = tiles[r0, c0] - 1
+        n = int(group.max()) + 1
+        grouped = np.empty((n, 4), np.int64)
+        grouped[:, [0, 2]] = np.iinfo(np.int64).max
+        grouped[:, [1, 3]] = np.iinfo(np.int64).min
+        np.minimum.at(grouped[:, 0], group, boxes[:, 0])
+        np.maximum.at(grouped[:, 1], group, boxes[:, 1])
+        np.minimum.at(grouped[:, 2], group, boxes[:, 2])
+        np.maximum.at(grouped[:, 3], group, boxes[:, 3])
+        merged, label = _merge_boxes(grouped)
+        return merged, label[group]
     label = np.arange(len(boxes))
     cur = boxes
     while len(cur) > 1:
@@ -252,9 +276,12 @@ class DynamicGVD:
     full_fraction : float
         An update recomputes everything when the boxes its changes can reach,
         or the windows it would transform, cover more than this fraction of
-        the grid, and thins the whole grid when its thinning windows would
-        cover more than 0.6 times this fraction (then that is about as fast).
-        ``float('inf')`` never does either.
+        the grid, or when it changes more than this fraction of a
+        thousandth of the grid's cells (each costs a few numpy calls of
+        its own: 500 cells of a million cost about a recomputation), and
+        thins the whole grid when its thinning windows would cover more
+        than 0.6 times this fraction (then that is about as fast).
+        ``float('inf')`` never does any of it.
 
     Attributes
     ----------
@@ -376,6 +403,8 @@ class DynamicGVD:
         edits = np.concatenate([s_cells, r_cells])
         full_area = (h + 2) * (w + 2)
 
+        if len(edits) > self.full_fraction * full_area / _EDITS_PER_FULL:
+            return self._full_update(s_cells, r_cells, -1, t_start)
         # raise and lower (algorithms 6 and 7): the cells each change can reach
         reach = self._radii(edits)
         if self._union_area(edits, reach) > self.full_fraction * full_area:

@@ -28,7 +28,7 @@ from ..errors import EngineError
 
 __all__ = ["FREE", "OCCUPIED", "UNKNOWN", "OccupancyGrid", "MapError", "load_map", "check_usable", "read_json",
            "resample", "resample_factor",
-           "grid_from_image", "PLAIN_FREE_MIN", "PLAIN_UNKNOWN"]
+           "grid_from_image", "PLAIN_FREE_MIN", "PLAIN_UNKNOWN", "grey_image", "map_yaml", "save_map"]
 
 log = logging.getLogger(__name__)
 
@@ -309,6 +309,42 @@ def read_json(path: str | os.PathLike[str], what: str) -> object:
         return json.loads(p.read_text())
     except (json.JSONDecodeError, UnicodeDecodeError) as err:
         raise MapError(p, f"not valid JSON ({err})") from None
+
+
+def grey_image(cells: np.ndarray) -> np.ndarray:
+    """Grid codes as map-image grey values: free 255, occupied 0, unknown 205
+    (what :func:`load_map` reads back, as ROS map_server's trinary mode)."""
+    grey = np.zeros(cells.shape, np.uint8)
+    grey[cells == FREE] = 255
+    grey[cells == UNKNOWN] = PLAIN_UNKNOWN
+    return grey
+
+
+def map_yaml(image: str, resolution: float, origin: tuple[float, float, float]) -> str:
+    """The text of a ROS map_server YAML for the map image ``image``."""
+    return (f"image: {image}\n"
+            f"resolution: {resolution!r}\n"
+            f"origin: [{origin[0]!r}, {origin[1]!r}, {origin[2]!r}]\n"
+            "negate: 0\n"
+            "occupied_thresh: 0.65\n"
+            "free_thresh: 0.196\n")
+
+
+def save_map(grid: OccupancyGrid, path: str | os.PathLike[str]) -> Path:
+    """Write ``grid`` as a ROS map: ``path`` (a ``.yaml``) and the image it
+    names beside it (the same name, ``.png``).  Each file is written whole
+    or not at all (a temporary file renamed).  Returns the YAML's path."""
+    from PIL import Image
+
+    yaml_path = Path(path)
+    png = yaml_path.with_suffix(".png")
+    tmp_png = png.with_name(png.name + ".tmp")
+    tmp_yaml = yaml_path.with_name(yaml_path.name + ".tmp")
+    Image.fromarray(grey_image(grid.cells), mode="L").save(tmp_png, format="PNG")
+    tmp_yaml.write_text(map_yaml(png.name, grid.resolution, grid.origin))
+    os.replace(tmp_png, png)
+    os.replace(tmp_yaml, yaml_path)
+    return yaml_path
 
 
 def check_usable(grid: OccupancyGrid, name: str | os.PathLike[str] = "map") -> None:

@@ -33,7 +33,7 @@ from pathlib import Path
 import numpy as np
 from scipy import ndimage
 
-from .grid import FREE, OCCUPIED, UNKNOWN, OccupancyGrid
+from .grid import FREE, OCCUPIED, UNKNOWN, OccupancyGrid, grey_image, map_yaml
 
 __all__ = ["Door", "PlacedObject", "FloorPlan", "ROOM_OBJECTS", "MIN_ROOM_SIDE",
            "generate_floor_plan", "save_floor_plan"]
@@ -70,7 +70,7 @@ _MORE_TYPES = ("office", "bedroom", "bathroom", "office", "kitchen", "bedroom", 
 _TYPICAL_AREA = {"living_room": 28.0, "kitchen": 14.0, "bedroom": 15.0, "office": 13.0,
                  "hall": 9.0, "bathroom": 7.0}
 
-_GREY_FREE, _GREY_OCCUPIED, _GREY_UNKNOWN = 255, 0, 205
+_GREY_FREE, _GREY_OCCUPIED = 255, 0
 
 
 @dataclass(frozen=True, eq=False)
@@ -735,14 +735,6 @@ def generate_floor_plan(seed: int = 0, *, rows: int = 400, cols: int = 600, reso
     return plan
 
 
-def _grey(cells: np.ndarray) -> np.ndarray:
-    """Grid codes as benchmark grey values: free 255, occupied 0, unknown 205."""
-    grey = np.full(cells.shape, _GREY_OCCUPIED, np.uint8)
-    grey[cells == FREE] = _GREY_FREE
-    grey[cells == UNKNOWN] = _GREY_UNKNOWN
-    return grey
-
-
 def _write_png(array: np.ndarray, path: Path) -> None:
     from PIL import Image
 
@@ -750,12 +742,7 @@ def _write_png(array: np.ndarray, path: Path) -> None:
 
 
 def _write_yaml(path: Path, image: str, resolution: float) -> None:
-    path.write_text(f"image: {image}\n"
-                    f"resolution: {resolution!r}\n"
-                    "origin: [0.0, 0.0, 0.0]\n"
-                    "negate: 0\n"
-                    "occupied_thresh: 0.65\n"
-                    "free_thresh: 0.196\n")
+    path.write_text(map_yaml(image, resolution, (0.0, 0.0, 0.0)))
 
 
 def save_floor_plan(plan: FloorPlan, directory: str | os.PathLike[str],
@@ -791,8 +778,8 @@ def save_floor_plan(plan: FloorPlan, directory: str | os.PathLike[str],
         "furnitures_yaml": out / f"{name}_furnitures.yaml",
         "labels": out / f"{name}_labels.json",
     }
-    _write_png(_grey(plan.empty.cells), paths["map"])
-    _write_png(_grey(plan.grid.cells), paths["furnitures"])
+    _write_png(grey_image(plan.empty.cells), paths["map"])
+    _write_png(grey_image(plan.grid.cells), paths["furnitures"])
     gt = np.where(plan.rooms > 0, _GREY_FREE, _GREY_OCCUPIED).astype(np.uint8)
     _write_png(gt, paths["gt_segmentation"])
     _write_yaml(paths["yaml"], paths["map"].name, plan.empty.resolution)

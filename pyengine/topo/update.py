@@ -306,8 +306,14 @@ class LiveSegmentation:
         Stage 5's mode (the others take labels that name regions of one
         segmentation).
     full_fraction : float
-        An update that changes more than this fraction of the grid's cells
-        segments from scratch.
+        An update whose changes, with 8 cells around each, cover more than
+        this fraction of the grid segments from scratch ...
+    max_clusters : int
+        ... and so does one whose changes lie in more than this many places
+        (clusters of cells near each other): each place costs about a
+        hundredth of segmenting a million cells from scratch, on the
+        machine of ``bench/topo_update.py``, whose scattered changes show
+        where an update stops paying.
 
     Raises
     ------
@@ -318,11 +324,15 @@ class LiveSegmentation:
     """
 
     def __init__(self, grid: OccupancyGrid, *, params: Parameters = Parameters(),
-                 merge: Literal["auto", "none"] = "auto", full_fraction: float = 0.05) -> None:
+                 merge: Literal["auto", "none"] = "auto", full_fraction: float = 0.02,
+                 max_clusters: int = 24) -> None:
         if merge not in ("auto", "none"):
             raise ValueError(f"merge={merge!r}: a live segmentation merges 'auto' or 'none'")
         if not 0 < full_fraction <= 1:
             raise ValueError(f"full_fraction={full_fraction}: a fraction in (0, 1]")
+        if max_clusters < 1:
+            raise ValueError(f"max_clusters={max_clusters}: one or more")
+        self.max_clusters = int(max_clusters)
         check_usable(grid, grid.source or "map")
         self.params = params
         self.merge: Literal["auto", "none"] = merge
@@ -387,8 +397,9 @@ class LiveSegmentation:
         self._comp = (lab - 1).astype(np.int32)
         self._next_id = n
         self._size = np.bincount(lab.ravel(), minlength=n + 1)[1:].astype(np.int64)
-        self._order = np.arange(1, n + 1, dtype=np.int64)
-        self._rep = _first_cells(lab, n)
+        self._order = _first_cells(lab, n)          # raster order: the first cell
+        self._rep = self._order.copy()
+        self._bbox = _label_boxes(lab, n)
         kept = self._size >= p.min_region
         if not kept.any():
             raise MapError(self._meta.source or "map", "its free space is too small to hold a "
@@ -564,7 +575,9 @@ class LiveSegmentation:
         flat[cf] = FREE
         changed = np.concatenate([sf, cf])
         try:
-            if len(changed) > self.full_fraction * h * w:
+            places = boxes_around(changed, (h, w), 8)
+            area = sum((r1 - r0) * (c1 - c0) for r0, r1, c0, c1 in places)
+            if (area > self.full_fraction * h * w or len(places) > self.max_clusters):
                 self._rebuild()
                 full = True
             else:
@@ -788,13 +801,149 @@ class LiveSegmentation:
 
     # stage 4 -------------------------------------------------------------
     def _update_components(self, base_changed: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Label the regions' components again, keeping the old ids where a
-        component is still the one it was; returns the cells whose
-        component id changed, and the ids that became or stopped being
-        big enough for a region."""
+        """The regions' components after the cells ``base_changed`` changed,
+        keeping the old ids where a component is still the one it was;
+        returns the cells whose component id changed, and the ids that
+        became or stopped being big enough for a region.  Each cluster of
+        changes is labelled on a window, unless an old component meets it
+        at two places (it may or may not go round outside): then the whole
+        grid is labelled again."""
         h, w = self._cells.shape
         if len(base_changed) == 0:
             return np.zeros(0, np.int64), np.zeros(0, np.int64)
+        was_kept = self._size >= self._p.min_region
+        old_ids = len(self._size)
+        before = (self._comp.copy(), self._size.copy(), self._order.copy(), self._rep.copy(),
+                  self._bbox.copy(), self._next_id)
+        changed = []
+        for box in boxes_around(base_changed, (h, w), 2):
+            cells = self._components_in(box)
+            if cells is None:
+                (self._comp, self._size, self._order, self._rep, self._bbox,
+                 self._next_id) = before
+                return self._relabel_components(base_changed)
+            changed.append(cells)
+        kept = self._size >= self._p.min_region
+        was = np.zeros(len(kept), bool)
+        was[:old_ids] = was_kept
+        return np.unique(np.concatenate(changed)), np.flatnonzero(was != kept)
+
+    def _components_in(self, box: tuple[int, int, int, int]) -> np.ndarray | None:
+        """Label the components on ``box`` (a cluster of changes with two
+        cells around it, so that its outermost cells are unchanged) and
+        join them to the old components they meet there; the cells whose
+        id changed, or None when that is ambiguous."""
+        h, w = self._cells.shape
+        r0, r1, c0, c1 = box
+        base = self._sealed[r0:r1, c0:c1] & (self._cutcount[r0:r1, c0:c1] == 0)
+        lab, n = ndimage.label(base, _FOUR)
+        old = self._comp[r0:r1, c0:c1]
+        ring = np.zeros(base.shape, bool)      # the sides that go on outside the box
+        if r0 > 0:
+            ring[0] = True
+        if r1 < h:
+            ring[-1] = True
+        if c0 > 0:
+            ring[:, 0] = True
+        if c1 < w:
+            ring[:, -1] = True
+        at = ring & (lab > 0)
+        meets: dict[int, set[int]] = {}        # window component -> old ids it meets
+        met_by: dict[int, set[int]] = {}
+        for j, x in set(zip(lab[at].tolist(), old[at].tolist())):
+            meets.setdefault(j, set()).add(x)
+            met_by.setdefault(x, set()).add(j)
+        if any(len(js) > 1 for js in met_by.values()):
+            return None
+        inside_old = old[old >= 0]
+        ids_in, counts_in = np.unique(inside_old, return_counts=True)
+        in_box = dict(zip(ids_in.tolist(), counts_in.tolist()))
+        sizes = np.bincount(lab.ravel(), minlength=n + 1)
+        flat_box = (np.arange(r0, r1)[:, None] * w + np.arange(c0, c1)[None, :])
+        firsts = _first_cells(lab, n)          # box-flat, raster order of the box
+        lut = np.full(n + 1, -1, np.int64)
+        relabel: list[tuple[int, int]] = []    # (absorbed id, kept id)
+        for j in range(1, n + 1):
+            first_j = int(flat_box.ravel()[firsts[j - 1]])
+            xs = sorted(meets.get(j, ()), key=lambda x: -self._size[x])
+            if not xs:
+                i = self._new_id()
+                self._size[i] = int(sizes[j])
+                self._order[i] = first_j
+                self._rep[i] = first_j
+                self._bbox[i] = (r0, r1, c0, c1)
+                lut[j] = i
+                continue
+            keep = xs[0]
+            total = int(sizes[j])
+            order = first_j
+            bb = list(self._bbox[keep])
+            for x in xs:
+                total += int(self._size[x]) - in_box.get(x, 0)
+                fx = int(self._order[x])
+                if r0 <= fx // w < r1 and c0 <= fx % w < c1:
+                    fx = self._first_outside(x, box)
+                if fx >= 0:
+                    order = min(order, fx)
+                xb = self._bbox[x]
+                bb = [min(bb[0], xb[0]), max(bb[1], xb[1]), min(bb[2], xb[2]), max(bb[3], xb[3])]
+                if x != keep:
+                    relabel.append((x, keep))
+            self._size[keep] = total
+            self._order[keep] = order
+            self._bbox[keep] = [min(bb[0], r0), max(bb[1], r1), min(bb[2], c0), max(bb[3], c1)]
+            rep_cell = int(self._rep[keep])
+            if r0 <= rep_cell // w < r1 and c0 <= rep_cell % w < c1:
+                self._rep[keep] = first_j
+            lut[j] = keep
+        # old components entirely in the box, and those joined to others, are gone
+        for x in in_box:
+            if x not in met_by:
+                self._size[x] = 0
+        new = lut[lab]
+        diff = new != old
+        out = [flat_box[diff]]
+        old[...] = new
+        for x, keep in relabel:
+            q0, q1, p0, p1 = self._bbox[x]
+            sub = self._comp[q0:q1, p0:p1]
+            mine = sub == x
+            out.append(((np.nonzero(mine)[0] + q0) * w + np.nonzero(mine)[1] + p0))
+            sub[mine] = keep
+            self._size[x] = 0
+        return np.concatenate(out)
+
+    def _new_id(self) -> int:
+        """A new component id, the per-id arrays grown to hold it."""
+        i = self._next_id
+        self._next_id += 1
+        if i >= len(self._size):
+            more = max(64, len(self._size))
+            self._size = np.concatenate([self._size, np.zeros(more, np.int64)])
+            self._order = np.concatenate([self._order, np.zeros(more, np.int64)])
+            self._rep = np.concatenate([self._rep, np.zeros(more, np.int64)])
+            self._bbox = np.concatenate([self._bbox, np.zeros((more, 4), np.int64)])
+        return i
+
+    def _first_outside(self, x: int, box: tuple[int, int, int, int]) -> int:
+        """The first cell (raster order) of component ``x`` outside ``box``, or -1."""
+        w = self._cells.shape[1]
+        q0, q1, p0, p1 = (int(v) for v in self._bbox[x])
+        r0, r1, c0, c1 = box
+        mine = self._comp[q0:q1, p0:p1] == x
+        rr0, rr1 = max(r0, q0) - q0, min(r1, q1) - q0
+        cc0, cc1 = max(c0, p0) - p0, min(c1, p1) - p0
+        if rr0 < rr1 and cc0 < cc1:
+            mine[rr0:rr1, cc0:cc1] = False
+        at = np.flatnonzero(mine)
+        if len(at) == 0:
+            return -1
+        r, c = divmod(int(at[0]), p1 - p0)
+        return (r + q0) * w + c + p0
+
+    def _relabel_components(self, base_changed: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """:meth:`_update_components` with the whole grid labelled again."""
+        h, w = self._cells.shape
         base = self._sealed & (self._cutcount == 0)
         lab, n = ndimage.label(base, _FOUR)
         flat = lab.ravel()
@@ -831,7 +980,7 @@ class LiveSegmentation:
             kn = flat[near]
             u, first = np.unique(kn, return_index=True)
             found = dict(zip(u.tolist(), near[first].tolist()))
-        top = self._next_id + len(missing)
+        top = max(self._next_id + len(missing), len(self._rep))
         size_new = np.zeros(top, np.int64)
         order = np.zeros(top, np.int64)
         rep = np.zeros(top, np.int64)
@@ -842,7 +991,7 @@ class LiveSegmentation:
             rep[ids[k]] = found[k] if k in found else int(np.flatnonzero(flat == k)[0])
         kept_ids = ids[1:]
         size_new[kept_ids] = size[1:]
-        order[kept_ids] = np.arange(1, n + 1)
+        order[kept_ids] = _first_cells(lab, n)
         # a kept id whose cell left it gets one of its cells near the change
         stale = kept_ids[flat[rep[kept_ids]] != np.arange(1, n + 1)]
         if len(stale):
@@ -857,7 +1006,9 @@ class LiveSegmentation:
         was = np.zeros(top, bool)
         was[:len(self._size)] = self._size >= min_region
         crossed = np.flatnonzero(was != (size_new >= min_region))
-        self._size, self._order, self._rep = size_new, order, rep
+        bbox = np.zeros((top, 4), np.int64)
+        bbox[kept_ids] = _label_boxes(lab, n)
+        self._size, self._order, self._rep, self._bbox = size_new, order, rep, bbox
         lut = np.append(ids[1:], -1).astype(np.int32)     # label 0 -> index -1 -> none
         comp = lut[flat - 1]
         changed = np.flatnonzero(comp != old)
@@ -1087,6 +1238,15 @@ def _first_cells(lab: np.ndarray, n: int) -> np.ndarray:
     run = np.maximum.accumulate(vals)
     firsts = at[np.flatnonzero(np.diff(run, prepend=0) > 0)]
     return firsts.astype(np.int64)
+
+
+def _label_boxes(lab: np.ndarray, n: int) -> np.ndarray:
+    """The half-open bounding box (r0, r1, c0, c1) of each label 1..n."""
+    out = np.zeros((n, 4), np.int64)
+    for k, sl in enumerate(ndimage.find_objects(lab, n)):
+        if sl is not None:
+            out[k] = (sl[0].start, sl[0].stop, sl[1].start, sl[1].stop)
+    return out
 
 
 def _skeleton_degree(skel: np.ndarray, r: int, c: int) -> int:
