@@ -181,9 +181,10 @@ def _merge_boxes(boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
     Returns the merged boxes and, for each input box, the index of its merged box.
     """
-    if len(boxes) > 64:
+    if len(boxes) > 1024:
         # many: first group the boxes that share a tile of 16 cells (the
-        # pairwise test below is quadratic), then merge the groups' boxes
+        # pairwise test below is quadratic; the groups' boxes are larger
+        # than the boxes' own union), then merge the groups' boxes
         t = 16
         r0, r1 = boxes[:, 0] // t, (boxes[:, 1] - 1) // t + 1
         c0, c1 = boxes[:, 2] // t, (boxes[:, 3] - 1) // t + 1
