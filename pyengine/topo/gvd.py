@@ -65,7 +65,10 @@ def distance_map(free: np.ndarray) -> DistanceMap:
     """The exact distance map of ``free`` and each cell's nearest obstacle."""
     padded = np.pad(free, 1, constant_values=False)
     dist, (ir, ic) = ndimage.distance_transform_edt(padded, return_indices=True)
-    dist2 = np.rint(dist * dist).astype(np.int64)   # exact: a sum of two squares
+    np.multiply(dist, dist, out=dist)               # in place: a map of 36 M cells
+    np.rint(dist, out=dist)                         # holds 288 MB of them
+    dist2 = dist.astype(np.int64)                   # exact: a sum of two squares
+    del dist
     return DistanceMap(dist2[1:-1, 1:-1], (ir[1:-1, 1:-1] - 1).astype(np.int32),
                        (ic[1:-1, 1:-1] - 1).astype(np.int32))
 

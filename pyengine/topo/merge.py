@@ -41,7 +41,7 @@ from scipy import ndimage
 from .grid import MapError, OccupancyGrid, read_json
 from .regions import Regions
 
-__all__ = ["room_labels", "region_maxima", "Rooms", "merge_regions", "read_label_file", "read_objects_file", "labels_from_objects",
+__all__ = ["room_labels", "region_maxima", "ComponentSizes", "Rooms", "merge_regions", "read_label_file", "read_objects_file", "labels_from_objects",
            "oracle_labels", "auto_labels", "name_rooms", "OBJECT_ROOMS"]
 
 OBJECT_ROOMS: dict[str, str] = {
@@ -239,7 +239,8 @@ def oracle_labels(regions: Regions, rooms: np.ndarray) -> dict[int, str | None]:
 
 
 def auto_labels(regions: Regions, dist: np.ndarray, *, door_ratio: float = 0.6,
-                min_room_area: float = 1500.0, obstacle_size: np.ndarray | None = None,
+                min_room_area: float = 1500.0,
+                obstacle_size: np.ndarray | ComponentSizes | None = None,
                 min_wall: int = 300, jamb_door: float = 20.0,
                 adjacency: Mapping[tuple[int, int], int] | None = None) -> dict[int, str]:
     """Labels from geometry alone: one label per room the geometry suggests.
@@ -257,7 +258,7 @@ def auto_labels(regions: Regions, dist: np.ndarray, *, door_ratio: float = 0.6,
     min_room_area : float
         Rooms (after the doorway test) smaller than this many cells join
         the neighbour they share the longest border with.
-    obstacle_size : ndarray of int, optional
+    obstacle_size : ndarray of int or ComponentSizes, optional
         For every obstacle cell, the size of its 8-connected obstacle
         component.  A doorway is in a wall: a line that ends on an obstacle
         of fewer than ``min_wall`` cells (a chair, a table) is a gap between
@@ -287,6 +288,19 @@ def auto_labels(regions: Regions, dist: np.ndarray, *, door_ratio: float = 0.6,
     return room_labels(n, dict(zip(ids.tolist(), np.asarray(scale, float).tolist())), doors,
                        adjacency, regions.areas, door_ratio=door_ratio,
                        min_room_area=min_room_area, jamb_door=jamb_door)
+
+
+class ComponentSizes:
+    """The size of the component of each cell, looked up from a labelling
+    (``labels``) and the sizes of its labels, without an array of the
+    grid's size: ``sizes_of[r, c]``."""
+
+    def __init__(self, labels: np.ndarray, sizes: np.ndarray) -> None:
+        self.labels = labels
+        self.sizes = sizes
+
+    def __getitem__(self, cell: tuple[int, int]) -> int:
+        return int(self.sizes[self.labels[cell]])
 
 
 def region_maxima(values: np.ndarray, labels: np.ndarray, n: int) -> np.ndarray:

@@ -115,7 +115,7 @@ def room_graph(seg: Segmentation, polygons: dict[int, Any] | None = None) -> nx.
     g = nx.Graph()
     ids = list(seg.rooms.names)
     areas = np.bincount(lab.ravel(), minlength=max(ids, default=0) + 1)
-    centres = ndimage.center_of_mass(np.ones_like(lab), lab, ids) if ids else []
+    centres = _centres(lab, ids)
     for room, (r, c) in zip(ids, centres):
         x, y = _to_world(grid, np.array([r]), np.array([c]))[0]
         g.add_node(room, name=seg.rooms.names[room],
@@ -234,14 +234,37 @@ def palette(n: int, seed: int = 7) -> np.ndarray:
     return pal
 
 
+def _centres(lab: np.ndarray, ids: list[int]) -> list[tuple[float, float]]:
+    """The mean (row, col) of the cells of each label in ``ids``."""
+    if not ids:
+        return []
+    n = max(ids) + 1
+    flat = lab.ravel()
+    counts = np.bincount(flat, minlength=n).astype(float)
+    w = lab.shape[1]
+    at = np.arange(flat.size, dtype=np.int64)
+    rows = np.bincount(flat, weights=at // w, minlength=n)
+    cols = np.bincount(flat, weights=at % w, minlength=n)
+    return [(rows[i] / counts[i], cols[i] / counts[i]) for i in ids]
+
+
+_PICTURE_SIDE = 3000
+"""The stage picture's panels are sampled down to at most this many pixels a side."""
+
+
 def stage_picture(seg: Segmentation, *, crop: bool = True) -> np.ndarray:
     """The five stages side by side as an RGB image (figures 6.3 to 6.11).
 
     Raw map; cleaned map; GVD with critical points; regions; merged rooms.
-    With ``crop`` every panel shows only the free space's bounding box.
+    With ``crop`` every panel shows only the free space's bounding box.  A
+    map larger than :data:`_PICTURE_SIDE` cells a side is sampled down
+    (every k-th cell; doorway lines and points are drawn at that scale).
     """
     from skimage.draw import disk, line
 
+    step = max(1, -(-max(seg.grid.shape) // _PICTURE_SIDE))
+    if step > 1:
+        seg = _sampled(seg, step)
     grid = seg.grid
     h, w = grid.shape
     raw = np.full((h, w, 3), 0, np.uint8)
@@ -275,6 +298,29 @@ def stage_picture(seg: Segmentation, *, crop: bool = True) -> np.ndarray:
     for p in panels[1:]:
         out += [gap, p]
     return np.concatenate(out, axis=1)
+
+
+def _sampled(seg: Segmentation, k: int) -> Segmentation:
+    """``seg`` with every ``k``-th cell, for a picture: its grids sampled,
+    its critical points scaled (a GVD cell kept when any of its k x k is
+    one, so that the GVD stays drawn)."""
+    from dataclasses import replace
+
+    from .critical import CriticalPoint
+    from .merge import Rooms
+    from .regions import Regions
+
+    def s(a: np.ndarray) -> np.ndarray:
+        return a[::k, ::k]
+
+    gvd = ndimage.maximum_filter(seg.gvd, size=k)[::k, ::k]
+    cps = [CriticalPoint(p.row // k, p.col // k, p.clearance / k,
+                         ((p.ends[0][0] // k, p.ends[0][1] // k), (p.ends[1][0] // k, p.ends[1][1] // k)),
+                         p.kind) for p in seg.critical]
+    regions = Regions(s(seg.regions.labels), seg.regions.count, [], s(seg.regions.cut))
+    rooms = Rooms(s(seg.rooms.labels), seg.rooms.names, seg.rooms.members)
+    return replace(seg, grid=replace(seg.grid, cells=s(seg.grid.cells)), free=s(seg.free),
+                   sealed=s(seg.sealed), gvd=gvd, critical=cps, regions=regions, rooms=rooms)
 
 
 def write_label_image(labels: np.ndarray, path: str | os.PathLike[str]) -> None:
@@ -331,7 +377,7 @@ def _region_summary(seg: Segmentation) -> list[dict[str, Any]]:
     ids = list(range(1, seg.regions.count + 1))
     if not ids:
         return []
-    centres = ndimage.center_of_mass(np.ones_like(lab), lab, ids)
+    centres = _centres(lab, ids)
     room_of = seg.rooms.room_of_region()
     out = []
     for i, (r, c) in zip(ids, centres):

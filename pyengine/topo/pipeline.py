@@ -23,8 +23,8 @@ from .clean import clean_grid, seal_gaps
 from .critical import CriticalPoint, critical_points, gvd_chains, jamb_points
 from .grid import OccupancyGrid, check_usable
 from .gvd import DistanceMap, distance_map, gvd
-from .merge import (OBJECT_ROOMS, Rooms, auto_labels, labels_from_objects, merge_regions,
-                    oracle_labels)
+from .merge import (OBJECT_ROOMS, ComponentSizes, Rooms, auto_labels, labels_from_objects,
+                    merge_regions, oracle_labels)
 from .regions import Regions, build_regions
 
 __all__ = ["Segmentation", "Parameters", "CellParameters", "segment", "remerge", "MergeMode"]
@@ -290,7 +290,7 @@ def remerge(seg: Segmentation, *, merge: MergeMode = "auto",
         sizes[0] = 0
         region_names: Mapping[int, str | None] = auto_labels(
             regions, seg.distance.dist, door_ratio=cells.door_ratio,
-            min_room_area=cells.min_room_area, obstacle_size=sizes[obstacles],
+            min_room_area=cells.min_room_area, obstacle_size=ComponentSizes(obstacles, sizes),
             min_wall=cells.min_wall, jamb_door=cells.jamb_door, adjacency=adjacency)
     elif merge == "labels":
         assert labels is not None

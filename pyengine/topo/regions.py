@@ -155,7 +155,8 @@ def build_regions(free: np.ndarray, cps: list[CriticalPoint], *, min_region: int
     # cut cells and specks join the nearest region
     orphans = cover & (parts == 0)
     if n and orphans.any():
-        _, (ir, ic) = ndimage.distance_transform_edt(parts == 0, return_indices=True)
+        ir, ic = ndimage.distance_transform_edt(parts == 0, return_distances=False,
+                                                return_indices=True)
         parts = np.where(orphans, parts[ir, ic], parts)
     parts[~cover] = 0
     present = parts > 0
