@@ -492,3 +492,16 @@ def test_small_rooms_join_as_a_round_a_join_would(seed: int) -> None:
     _join_small_rooms(ufs[0], ids, areas, adjacency, 60)
     _join_small_rooms_by_rounds(ufs[1], ids, areas, adjacency, 60)
     assert [ufs[0].find(i) for i in ids] == [ufs[1].find(i) for i in ids]
+
+
+def test_voronoi_marks_in_row_blocks_equal_one_block(monkeypatch: pytest.MonkeyPatch) -> None:
+    import pyengine.topo.gvd as gvd_module
+    from pyengine.topo.gvd import voronoi_marks
+
+    plan = generate_floor_plan(6, rows=1200, cols=260, clutter=0.3)
+    free = clean_grid(plan.grid.cells)
+    d = distance_map(free)
+    blocks = voronoi_marks(free, d)
+    for rows in (10 ** 6, 7):
+        monkeypatch.setattr(gvd_module, "_ROWS", rows)
+        assert np.array_equal(voronoi_marks(free, d), blocks)

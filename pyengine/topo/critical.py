@@ -40,7 +40,7 @@ from scipy import ndimage
 from .gvd import DistanceMap
 
 __all__ = ["CriticalPoint", "Chain", "gvd_chains", "critical_points", "chain_points", "jamb_points",
-           "jamb_at", "wall_tips", "walk_chain", "node_mask"]
+           "jamb_at", "wall_tips", "walk_chain", "node_mask", "thickness"]
 
 _EIGHT = np.ones((3, 3), bool)
 _OFFSETS = [(-1, -1), (-1, 0), (-1, 1), (0, -1), (0, 1), (1, -1), (1, 0), (1, 1)]
@@ -221,7 +221,7 @@ def critical_points(skeleton: np.ndarray, dmap: DistanceMap, *, min_rise: float 
     """
     if chains is None:
         chains = gvd_chains(skeleton)
-    dist = np.sqrt(dmap.dist2)
+    dist = _Clearance(dmap.dist2)
     found: dict[tuple[int, int], CriticalPoint] = {}
     for chain in chains:
         for p in chain_points(chain.cells, dist, dmap, min_rise=min_rise, rel_rise=rel_rise,
@@ -231,7 +231,18 @@ def critical_points(skeleton: np.ndarray, dmap: DistanceMap, *, min_rise: float 
     return [found[k] for k in sorted(found)]
 
 
-def chain_points(cells: np.ndarray, dist: np.ndarray, dmap: DistanceMap, *, min_rise: float,
+class _Clearance:
+    """``sqrt(dist2)`` read at the cells asked for (no array of the grid's size)."""
+
+    def __init__(self, dist2: np.ndarray) -> None:
+        self.dist2 = dist2
+
+    def __getitem__(self, at: tuple[np.ndarray, np.ndarray]) -> np.ndarray:
+        return np.sqrt(self.dist2[at])
+
+
+def chain_points(cells: np.ndarray, dist: np.ndarray | _Clearance, dmap: DistanceMap, *,
+                 min_rise: float,
                  rel_rise: float, side_rise: float, reach: float, min_reach: float,
                  min_clearance: float, end_window: int) -> list[CriticalPoint]:
     """The critical points of one chain's ``cells`` (see :func:`critical_points`)."""
@@ -316,10 +327,9 @@ def jamb_points(free: np.ndarray, *, max_gap: float = 60.0, max_wall: float = 5.
 
     obstacle = ~free
     walls = skeletonize(obstacle)
-    thickness = ndimage.distance_transform_edt(obstacle)
     out: dict[tuple[int, int], CriticalPoint] = {}
-    for r, c in wall_tips(walls, thickness <= max_wall):
-        p, _ = jamb_at(int(r), int(c), free, walls, lambda q: float(thickness[q]),
+    for r, c in wall_tips(walls, obstacle, max_wall):
+        p, _ = jamb_at(int(r), int(c), free, walls, lambda q: thickness(obstacle, q, max_wall),
                        max_gap=max_gap, max_wall=max_wall, min_stub=min_stub)
         if p is not None:
             out[(p.row, p.col)] = p
@@ -330,11 +340,54 @@ def _position(p: CriticalPoint) -> tuple[int, int]:
     return p.row, p.col
 
 
-def wall_tips(walls: np.ndarray, thin: np.ndarray) -> np.ndarray:
-    """The ends of the walls' skeleton ``walls`` (one skeleton neighbour) where
-    ``thin`` holds, as (K, 2) rows and columns in raster order."""
+def wall_tips(walls: np.ndarray, obstacle: np.ndarray, max_wall: float) -> np.ndarray:
+    """The ends of the walls' skeleton ``walls`` (one skeleton neighbour) at
+    most ``max_wall`` from a free cell (``distance_transform_edt(obstacle)
+    <= max_wall``), as (K, 2) rows and columns in raster order."""
     count = ndimage.convolve(walls.astype(np.uint8), _EIGHT.astype(np.uint8), mode="constant") - walls
-    return np.argwhere(walls & (count == 1) & thin)
+    ends = np.argwhere(walls & (count == 1))
+    return ends[_near_free(obstacle, ends, max_wall)]
+
+
+def _near_free(obstacle: np.ndarray, cells: np.ndarray, radius: float) -> np.ndarray:
+    """For each of ``cells``, whether a free cell (not ``obstacle``) lies
+    within Euclidean ``radius`` of it, inside the grid."""
+    h, w = obstacle.shape
+    k = int(np.floor(radius))
+    out = np.zeros(len(cells), bool)
+    for dr in range(-k, k + 1):
+        for dc in range(-k, k + 1):
+            if dr * dr + dc * dc > radius * radius:
+                continue
+            r, c = cells[:, 0] + dr, cells[:, 1] + dc
+            ok = (r >= 0) & (r < h) & (c >= 0) & (c < w)
+            hit = np.zeros(len(cells), bool)
+            hit[ok] = ~obstacle[r[ok], c[ok]]
+            out |= hit
+    return out
+
+
+def thickness(obstacle: np.ndarray, q: tuple[int, int], start: float = 4.0) -> float:
+    """The distance of the cell ``q`` to the nearest free cell (not
+    ``obstacle``), exactly as ``distance_transform_edt(obstacle)`` gives it
+    there, from a window around ``q`` that grows until it holds that cell."""
+    h, w = obstacle.shape
+    r, c = q
+    if not obstacle[r, c]:
+        return 0.0
+    k = int(start) + 4
+    while True:
+        r0, r1, c0, c1 = max(r - k, 0), min(r + k + 1, h), max(c - k, 0), min(c + k + 1, w)
+        sub = obstacle[r0:r1, c0:c1]
+        whole = (r0, r1, c0, c1) == (0, h, 0, w)
+        if not sub.all() or whole:
+            d = float(ndimage.distance_transform_edt(sub)[r - r0, c - c0])
+            # exact when every free cell that near lies in the window
+            edge = min(r - r0 if r0 > 0 else k + 1, r1 - 1 - r if r1 < h else k + 1,
+                       c - c0 if c0 > 0 else k + 1, c1 - 1 - c if c1 < w else k + 1)
+            if d <= edge or whole:
+                return d
+        k *= 2
 
 
 def jamb_at(r: int, c: int, free: np.ndarray, walls: np.ndarray,

@@ -69,8 +69,10 @@ def distance_map(free: np.ndarray) -> DistanceMap:
     np.rint(dist, out=dist)                         # holds 288 MB of them
     dist2 = dist.astype(np.int64)                   # exact: a sum of two squares
     del dist
-    return DistanceMap(dist2[1:-1, 1:-1], (ir[1:-1, 1:-1] - 1).astype(np.int32),
-                       (ic[1:-1, 1:-1] - 1).astype(np.int32))
+    ir -= 1                                         # to the grid's own coordinates
+    ic -= 1
+    return DistanceMap(dist2[1:-1, 1:-1], ir[1:-1, 1:-1].astype(np.int32, copy=False),
+                       ic[1:-1, 1:-1].astype(np.int32, copy=False))
 
 
 # The four neighbour directions that cover each 8-neighbour pair once.
@@ -94,9 +96,25 @@ def voronoi_marks(free: np.ndarray, dmap: DistanceMap, *, separation: float = 1.
     bisectors into corners (about 1.4 times) remain.  0 gives Lau's test.
     """
     h, w = free.shape
-    rows = np.broadcast_to(np.arange(h, dtype=np.int32)[:, None], (h, w))
-    cols = np.broadcast_to(np.arange(w, dtype=np.int32)[None, :], (h, w))
     marks = np.zeros((h, w), bool)
+    # a pair of neighbours lies in two rows: row blocks that overlap by one
+    # see every pair, and bound the temporaries on a large map
+    for a in range(0, max(h - 1, 1), _ROWS):
+        b = min(h, a + _ROWS + 1)
+        _mark_rows(free[a:b], DistanceMap(dmap.dist2[a:b], dmap.obst_r[a:b], dmap.obst_c[a:b]),
+                   separation, a, marks[a:b])
+    return marks
+
+
+_ROWS = 1024
+
+
+def _mark_rows(free: np.ndarray, dmap: DistanceMap, separation: float, first: int,
+               marks: np.ndarray) -> None:
+    """:func:`voronoi_marks` of rows ``first`` onwards, into ``marks``."""
+    h, w = free.shape
+    rows = np.broadcast_to(np.arange(first, first + h, dtype=np.int32)[:, None], (h, w))
+    cols = np.broadcast_to(np.arange(w, dtype=np.int32)[None, :], (h, w))
     d2 = dmap.dist2.astype(np.int32)
     orr, occ = dmap.obst_r, dmap.obst_c
     for dr, dc in _PAIRS:
@@ -118,7 +136,6 @@ def voronoi_marks(free: np.ndarray, dmap: DistanceMap, *, separation: float = 1.
         ma, mb = _views(marks, dr, dc)
         ma |= ok & (stab_a <= stab_b) & (da > 2)
         mb |= ok & (stab_b <= stab_a) & (db > 2)
-    return marks
 
 
 def gvd(free: np.ndarray, dmap: DistanceMap | None = None, *, separation: float = 1.0) -> np.ndarray:

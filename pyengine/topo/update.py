@@ -64,6 +64,7 @@ from skimage.morphology import skeletonize
 from .clean import drop_specks, resolve_unknown, seal_gaps
 from .critical import (CriticalPoint, _chain_paths, _neighbours, _unpad, chain_points, jamb_at,
                        node_mask, walk_chain, wall_tips)
+from .critical import thickness as thickness_at
 from .dynamic import DynamicGVD, _as_cells
 from .grid import FREE, OCCUPIED, MapError, OccupancyGrid, check_usable
 from .gvd import DistanceMap
@@ -380,10 +381,12 @@ class LiveSegmentation:
         self._tips: dict[int, tuple[CriticalPoint | None, int]] = {}
         self._jamb_by_mid: dict[tuple[int, int], set[int]] = {}
         if p.max_jamb_gap > 0:
-            thickness = ndimage.distance_transform_edt(self._obstacle)
-            for r, c in wall_tips(self._walls, thickness <= p.max_jamb_wall).tolist():
-                self._set_tip(r * w + c, jamb_at(r, c, self._sealed, self._walls,
-                                                 lambda q: float(thickness[q]), **self._jamb_args()))
+            def thick(q: tuple[int, int]) -> float:
+                return thickness_at(self._obstacle, q, p.max_jamb_wall)
+
+            for r, c in wall_tips(self._walls, self._obstacle, p.max_jamb_wall).tolist():
+                self._set_tip(r * w + c, jamb_at(r, c, self._sealed, self._walls, thick,
+                                                 **self._jamb_args()))
         clock.lap("critical")
         cps = self._critical()
         self._cutcount = np.zeros((h, w), np.int32)
@@ -743,7 +746,7 @@ class LiveSegmentation:
 
         def thickness(q: tuple[int, int]) -> float:
             if q not in cache:
-                cache[q] = self._thickness(q)
+                cache[q] = thickness_at(self._obstacle, q, max_wall)
             return cache[q]
 
         zr, zc = zone // w, zone % w
@@ -777,27 +780,6 @@ class LiveSegmentation:
             else:
                 self._set_tip(t, jamb_at(r, c, self._sealed, self._walls, thickness, **self._jamb_args()))
         del zr, zc
-
-    def _thickness(self, q: tuple[int, int]) -> float:
-        """The distance of the obstacle cell ``q`` to the nearest free cell,
-        as ``distance_transform_edt(obstacle)`` gives it, from a window."""
-        h, w = self._cells.shape
-        r, c = q
-        if not self._obstacle[r, c]:
-            return 0.0
-        k = int(self._p.max_jamb_wall) + 4
-        while True:
-            r0, r1, c0, c1 = max(r - k, 0), min(r + k + 1, h), max(c - k, 0), min(c + k + 1, w)
-            sub = self._obstacle[r0:r1, c0:c1]
-            whole = (r0, r1, c0, c1) == (0, h, 0, w)
-            if not sub.all() or whole:
-                d = float(ndimage.distance_transform_edt(sub)[r - r0, c - c0])
-                # exact when every free cell that near lies in the window
-                edge = min(r - r0 if r0 > 0 else k + 1, r1 - 1 - r if r1 < h else k + 1,
-                           c - c0 if c0 > 0 else k + 1, c1 - 1 - c if c1 < w else k + 1)
-                if d <= edge or whole:
-                    return d
-            k *= 2
 
     # stage 4 -------------------------------------------------------------
     def _update_components(self, base_changed: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
