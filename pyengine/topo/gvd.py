@@ -64,11 +64,17 @@ class DistanceMap:
 def distance_map(free: np.ndarray) -> DistanceMap:
     """The exact distance map of ``free`` and each cell's nearest obstacle."""
     padded = np.pad(free, 1, constant_values=False)
-    dist, (ir, ic) = ndimage.distance_transform_edt(padded, return_indices=True)
-    np.multiply(dist, dist, out=dist)               # in place: a map of 36 M cells
-    np.rint(dist, out=dist)                         # holds 288 MB of them
-    dist2 = dist.astype(np.int64)                   # exact: a sum of two squares
-    del dist
+    ir, ic = ndimage.distance_transform_edt(padded, return_distances=False, return_indices=True)
+    # the squared distance from the nearest obstacle's cell itself: exact,
+    # and without the transform's float distances (288 MB on 36 M cells)
+    hp, wp = padded.shape
+    dist2 = np.empty((hp, wp), np.int64)
+    cols = np.arange(wp, dtype=np.int64)[None, :]
+    for r0 in range(0, hp, 512):
+        r1 = min(hp, r0 + 512)
+        dr = ir[r0:r1].astype(np.int64) - np.arange(r0, r1, dtype=np.int64)[:, None]
+        dc = ic[r0:r1].astype(np.int64) - cols
+        dist2[r0:r1] = dr * dr + dc * dc
     ir -= 1                                         # to the grid's own coordinates
     ic -= 1
     return DistanceMap(dist2[1:-1, 1:-1], ir[1:-1, 1:-1].astype(np.int32, copy=False),

@@ -239,12 +239,19 @@ def _centres(lab: np.ndarray, ids: list[int]) -> list[tuple[float, float]]:
     if not ids:
         return []
     n = max(ids) + 1
-    flat = lab.ravel()
-    counts = np.bincount(flat, minlength=n).astype(float)
-    w = lab.shape[1]
-    at = np.arange(flat.size, dtype=np.int64)
-    rows = np.bincount(flat, weights=at // w, minlength=n)
-    cols = np.bincount(flat, weights=at % w, minlength=n)
+    h, w = lab.shape
+    counts = np.zeros(n)
+    rows = np.zeros(n)
+    cols = np.zeros(n)
+    col_index = np.tile(np.arange(w, dtype=float), 256)
+    for r0 in range(0, h, 256):          # in blocks of rows: no map-sized temporaries
+        block = lab[r0:r0 + 256]
+        flat = block.ravel()
+        k = len(flat)
+        counts += np.bincount(flat, minlength=n)[:n]
+        rows += np.bincount(flat, weights=np.repeat(np.arange(r0, r0 + block.shape[0], dtype=float), w),
+                            minlength=n)[:n]
+        cols += np.bincount(flat, weights=col_index[:k], minlength=n)[:n]
     return [(rows[i] / counts[i], cols[i] / counts[i]) for i in ids]
 
 

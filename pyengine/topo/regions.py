@@ -150,18 +150,21 @@ def build_regions(free: np.ndarray, cps: list[CriticalPoint], *, min_region: int
         keep[0] = False
         remap = np.zeros(n + 1, np.int32)
         remap[keep] = np.arange(1, int(keep.sum()) + 1, dtype=np.int32)
-        parts = remap[parts]
+        np.take(remap, parts, out=parts)            # in place: maps are large
         n = int(keep.sum())
+    parts = parts.astype(np.int32, copy=False)
     # cut cells and specks join the nearest region
-    orphans = cover & (parts == 0)
-    if n and orphans.any():
+    orphans = np.flatnonzero(cover & (parts == 0))
+    if n and len(orphans):
         ir, ic = ndimage.distance_transform_edt(parts == 0, return_distances=False,
                                                 return_indices=True)
-        parts = np.where(orphans, parts[ir, ic], parts)
+        flat = parts.reshape(-1)
+        flat[orphans] = parts[ir.reshape(-1)[orphans], ic.reshape(-1)[orphans]]
+        del ir, ic
     parts[~cover] = 0
     present = parts > 0
     doors = [d for p in cps if (d := _doorway(p, parts, present)) is not None]
-    return Regions(parts.astype(np.int32), n, doors, cut)
+    return Regions(parts, n, doors, cut)
 
 
 def _doorway(p: CriticalPoint, labels: np.ndarray, present: np.ndarray) -> Doorway | None:
