@@ -36,7 +36,6 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
-from scipy import ndimage
 
 from .grid import MapError, OccupancyGrid, read_json
 from .regions import Regions

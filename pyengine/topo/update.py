@@ -53,7 +53,7 @@ from __future__ import annotations
 import logging
 import math
 import time
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field, replace
 from typing import Literal
 
@@ -62,14 +62,15 @@ from scipy import ndimage
 from skimage.morphology import skeletonize
 
 from .clean import drop_specks, resolve_unknown, seal_gaps
-from .critical import (CriticalPoint, _chain_paths, _neighbours, _unpad, chain_points, jamb_at,
-                       node_mask, walk_chain, wall_tips)
+from .chains import ChainIndex
+from .critical import CriticalPoint, chain_points, jamb_at, wall_tips
 from .critical import thickness as thickness_at
 from .dynamic import DynamicGVD, _as_cells
 from .grid import FREE, OCCUPIED, MapError, OccupancyGrid, check_usable
 from .gvd import DistanceMap
 from .merge import Rooms, merge_regions, region_maxima, room_labels
-from .pipeline import CellParameters, Parameters, Segmentation, _Clock, segment
+from .pipeline import CellParameters, Parameters, Segmentation, _Clock
+from .pipeline import segment  # noqa: F401 (the examples)
 from .regions import Doorway, Regions, doorway_line, doorway_probes
 from .thinning import Thinning
 from .windows import boxes_around, cells_in, grow, mask_of
@@ -123,175 +124,6 @@ def segmentations_equal(a: Segmentation, b: Segmentation) -> bool:
                 and a.regions.doors == b.regions.doors
                 and np.array_equal(a.rooms.labels, b.rooms.labels)
                 and a.rooms.names == b.rooms.names and a.rooms.members == b.rooms.members)
-
-
-class _Chains:
-    """The chains of a GVD (as :func:`~pyengine.topo.critical.gvd_chains`
-    finds them), kept up to date as GVD cells change."""
-
-    def __init__(self, skeleton: np.ndarray) -> None:
-        h, w = skeleton.shape
-        self.shape = (h, w)
-        self.w2 = w + 2
-        padded = np.pad(skeleton, 1)
-        # bytes for the walks (fast to index one by one), numpy views of
-        # them for the vector steps
-        self._on = bytearray(padded.ravel().astype(np.uint8).tobytes())
-        self._node = bytearray(node_mask(padded).ravel().astype(np.uint8).tobytes())
-        self.on = np.frombuffer(self._on, np.uint8)
-        self.node = np.frombuffer(self._node, np.uint8)
-        self.paths: dict[int, list[int]] = {}
-        self.by_pair: dict[tuple[int, int], int] = {}
-        self.by_cell: dict[int, set[int]] = {}
-        self._next = 0
-        for path in _chain_paths(skeleton):
-            self._add(path)
-
-    def cells(self, cid: int) -> np.ndarray:
-        """A chain's cells as (K, 2) rows and columns of the grid."""
-        return _unpad(self.paths[cid], self.w2)
-
-    def _add(self, path: list[int]) -> int:
-        cid = self._next
-        self._next += 1
-        self.paths[cid] = path
-        for c in path:
-            self.by_cell.setdefault(c, set()).add(cid)
-        if self.node[path[0]]:
-            self.by_pair[(path[0], path[1])] = cid
-            if len(path) >= 2 and self.node[path[-1]]:
-                self.by_pair.setdefault((path[-1], path[-2]), cid)
-        return cid
-
-    def _remove(self, cid: int) -> list[int]:
-        path = self.paths.pop(cid)
-        for c in path:
-            ids = self.by_cell.get(c)
-            if ids is not None:
-                ids.discard(cid)
-                if not ids:
-                    del self.by_cell[c]
-        for key in ((path[0], path[1]), (path[-1], path[-2])):
-            if self.by_pair.get(key) == cid:
-                del self.by_pair[key]
-        return path
-
-    def chains_at(self, flat_padded: Iterable[int]) -> set[int]:
-        """The chains through any of these (padded, flat) cells."""
-        out: set[int] = set()
-        for c in flat_padded:
-            ids = self.by_cell.get(c)
-            if ids:
-                out |= ids
-        return out
-
-    def _cluster(self, cell: int, memo: dict[int, int]) -> int:
-        """An id of the node cluster (8-connected node cells) of ``cell``."""
-        if cell in memo:
-            return memo[cell]
-        todo, seen = [cell], {cell}
-        while todo:
-            c = todo.pop()
-            for n in _neighbours(c, self.w2):
-                if self.node[n] and n not in seen:
-                    seen.add(n)
-                    todo.append(n)
-        key = min(seen)
-        for c in seen:
-            memo[c] = key
-        return key
-
-    def _order(self, pair: tuple[int, int]) -> tuple[int, int]:
-        s, n = pair
-        return s, _neighbours(s, self.w2).index(n)
-
-    def _valid_start(self, pair: tuple[int, int], memo: dict[int, int]) -> bool:
-        s, n = pair
-        if not (self.node[s] and self.on[n]):
-            return False
-        return not (self.node[n] and self._cluster(n, memo) == self._cluster(s, memo))
-
-    def update(self, changed: np.ndarray, skeleton: np.ndarray) -> tuple[set[int], set[int]] | None:
-        """Take the new ``skeleton`` whose cells ``changed`` (flat grid
-        indices) flipped.  Returns the ids of the chains removed and added,
-        or None when a walk is not reversible here (then the caller builds
-        the chains again)."""
-        h, w = self.shape
-        w2 = self.w2
-        pc = (changed // w + 1) * w2 + changed % w + 1
-        memo_old: dict[int, int] = {}
-        ring = {n for c in pc.tolist() for n in _neighbours(c, w2)} | set(pc.tolist())
-        # old node clusters around the change (a cluster that merges or
-        # splits changes the chains between its cells)
-        touched = {c for c in ring if self.node[c]}
-        old_cluster_cells: set[int] = set()
-        for c in touched:
-            key = self._cluster(c, memo_old)
-            old_cluster_cells |= {x for x, k in memo_old.items() if k == key}
-        self.on[pc] = skeleton.ravel()[changed]
-        ring_arr = np.fromiter(ring, np.int64, len(ring))
-        ring_arr = ring_arr[(ring_arr >= 0) & (ring_arr < len(self.on))]
-        count = np.zeros(len(ring_arr), np.int64)
-        for dr, dc in ((-1, -1), (-1, 0), (-1, 1), (0, -1), (0, 1), (1, -1), (1, 0), (1, 1)):
-            nb = ring_arr + dr * w2 + dc
-            ok = (nb >= 0) & (nb < len(self.on))
-            count[ok] += self.on[nb[ok]]
-        self.node[ring_arr] = self.on[ring_arr] & (count != 2).astype(np.uint8)
-        memo: dict[int, int] = {}
-        new_cluster_cells: set[int] = set()
-        for c in ring:
-            if self.node[c]:
-                key = self._cluster(c, memo)
-                new_cluster_cells |= {x for x, k in memo.items() if k == key}
-        affected = self.chains_at(ring | old_cluster_cells | new_cluster_cells)
-        starts = {c for c in ring | old_cluster_cells | new_cluster_cells if self.node[c]}
-        loose: set[int] = set(c for c in ring if self.on[c])
-        for cid in affected:
-            path = self._remove(cid)
-            for end in (path[0], path[-1]):
-                if self.node[end]:
-                    starts.add(end)
-            loose.update(c for c in path if self.on[c])
-        added: set[int] = set()
-        for s in sorted(starts):
-            for n in _neighbours(s, w2):
-                pair = (s, n)
-                if pair in self.by_pair or not self._valid_start(pair, memo):
-                    continue
-                path = walk_chain(self._on, self._node, w2, s, n)
-                tail = (path[-1], path[-2])
-                if self._valid_start(tail, memo):
-                    back = walk_chain(self._on, self._node, w2, *tail)
-                    if (back[-1], back[-2]) != pair:
-                        return None             # not reversible: the caller starts again
-                    if self._order(tail) < self._order(pair):
-                        path = back
-                if (path[0], path[1]) in self.by_pair:
-                    continue
-                added.add(self._add(path))
-        # loops without a node, among the cells no chain covers now
-        loose = {c for c in loose if self.on[c] and not self.node[c] and c not in self.by_cell}
-        while loose:
-            first = min(loose)
-            todo, comp = [first], {first}
-            while todo:
-                c = todo.pop()
-                for n in _neighbours(c, w2):
-                    if self.on[n] and not self.node[n] and n not in comp:
-                        comp.add(n)
-                        todo.append(n)
-            loose -= comp
-            seen: set[int] = set()
-            for cell in sorted(comp):
-                if cell in seen or cell in self.by_cell:
-                    continue
-                nb = [n for n in _neighbours(cell, w2) if self.on[n]]
-                if not nb:
-                    continue
-                path = walk_chain(self._on, self._node, w2, cell, nb[0])
-                seen.update(path)
-                added.add(self._add(path + [cell]))
-        return affected, added
 
 
 class LiveSegmentation:
@@ -367,7 +199,7 @@ class LiveSegmentation:
         self._dyn = DynamicGVD(self._sealed, separation=p.separation)
         self._dist = np.sqrt(self._dyn.dist2)
         clock.lap("gvd")
-        self._chains = _Chains(self._dyn.gvd)
+        self._chains = ChainIndex(self._dyn.gvd)
         self._chain_cps = {cid: self._points_of(cid) for cid in self._chains.paths}
         self._gvd_cps: dict[tuple[int, int], list] = {}
         for pts in self._chain_cps.values():
@@ -511,13 +343,10 @@ class LiveSegmentation:
         rank[kept_ids] = np.arange(1, n + 1, dtype=np.int32)
         labels = rank[self._owner]
         own = self._owner.ravel()
-        doors = []
-        for cp in cps:
-            pa, pb = self._probes[cp]
-            a = int(rank[own[pa]]) if pa >= 0 else 0
-            b = int(rank[own[pb]]) if pb >= 0 else 0
-            if a and b and a != b:
-                doors.append(Doorway(cp, (min(a, b), max(a, b))))
+        probes = np.array([self._probes[cp] for cp in cps], np.int64).reshape(-1, 2)
+        sides = np.where(probes >= 0, rank[own[np.maximum(probes, 0)]], 0)
+        doors = [Doorway(cp, (min(a, b), max(a, b)))
+                 for cp, (a, b) in zip(cps, sides.tolist()) if a and b and a != b]
         cut = self._sealed & (self._cutcount > 0)
         regions = Regions(labels, n, doors, cut)
         adjacency = _ordered_adjacency(self._adjacency, rank)
@@ -526,7 +355,8 @@ class LiveSegmentation:
             areas[rank[kept_ids]] = [self._area[i] for i in kept_ids.tolist()]
             scale = {int(rank[i]): self._scale[i][0] for i in kept_ids.tolist()}
             door_facts = [(d.regions, d.point.clearance, d.point.kind,
-                           all(self._in_wall[e] for e in d.point.ends)) for d in doors]
+                           self._wall_at(d.point.ends[0]) and self._wall_at(d.point.ends[1]))
+                          for d in doors]
             p = self._p
             names = room_labels(n, scale, door_facts, adjacency, areas, door_ratio=p.door_ratio,
                                 min_room_area=p.min_room_area, jamb_door=p.jamb_door)
@@ -1112,18 +942,24 @@ class LiveSegmentation:
         ``min_wall`` cells), again for the ends a change can reach."""
         h, w = self._cells.shape
         min_wall = self._p.min_wall
-        wanted = {end for cp in cps for end in cp.ends}
-        self._in_wall = {e: v for e, v in self._in_wall.items() if e in wanted}
-        if len(sealed_changed) and min_wall > 0:
+        if len(self._in_wall) > 4 * (2 * len(cps) + 64):       # ends of points long gone
+            wanted = {end for cp in cps for end in cp.ends}
+            self._in_wall = {e: v for e, v in self._in_wall.items() if e in wanted}
+        # every end known stays right: the ends a change can reach are
+        # asked again (the ones a doorway needs, when it needs them)
+        if len(sealed_changed) and min_wall > 0 and self._in_wall:
             # an end's component can change only if a changed cell lies
             # within min_wall of it: removed obstacle can make a wall
             # small, added obstacle a small one a wall
             freed = self._sealed.reshape(-1)[sealed_changed]
-            ends = [e for e in self._in_wall if 0 <= e[0] < h and 0 <= e[1] < w]
-            er = np.array([e[0] for e in ends], np.int64)
-            ec = np.array([e[1] for e in ends], np.int64)
-            was = np.array([self._in_wall[e] for e in ends], bool)
-            for cells, doubtful in ((sealed_changed[freed], was), (sealed_changed[~freed], ~was)):
+            ends = list(self._in_wall)
+            rc = np.array(ends, np.int64).reshape(-1, 2)
+            er, ec = rc[:, 0], rc[:, 1]
+            was = np.fromiter(self._in_wall.values(), bool, len(ends))
+            inside = (er >= 0) & (er < h) & (ec >= 0) & (ec < w)
+            was_in = was & inside
+            was = was_in | ~inside
+            for cells, doubtful in ((sealed_changed[freed], was_in), (sealed_changed[~freed], ~was)):
                 for box in boxes_around(cells, (h, w), min_wall + 1):
                     r0, r1, c0, c1 = box
                     at = np.flatnonzero((er >= r0) & (er < r1) & (ec >= c0) & (ec < c1) & doubtful)
@@ -1142,10 +978,13 @@ class LiveSegmentation:
                         # a component reaching the window's edge has more
                         # than min_wall cells (a path from the end to it)
                         self._in_wall[ends[k]] = bool(lk) and bool(reach[lk] or sizes[lk] >= min_wall)
-        for cp in cps:
-            for end in cp.ends:
-                if end not in self._in_wall:
-                    self._in_wall[end] = self._on_wall(end, min_wall)
+
+    def _wall_at(self, end: tuple[int, int]) -> bool:
+        """Whether the doorway end ``end`` is on a wall (kept once known)."""
+        known = self._in_wall.get(end)
+        if known is None:
+            known = self._in_wall[end] = self._on_wall(end, self._p.min_wall)
+        return known
 
     def _on_wall(self, end: tuple[int, int], min_wall: int) -> bool:
         """Whether the obstacle component of ``end`` has ``min_wall`` cells or
