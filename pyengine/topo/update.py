@@ -26,10 +26,11 @@ Stage by stage, what an update recomputes:
    a window around the change (:class:`~pyengine.topo.thinning.Thinning`);
    a jamb line is redone for the wall tips within its reach of a change.
 4. *Regions*: the doorway lines of changed critical points are cut in or
-   out; the components are labelled again (one pass) and matched to the
-   old ones, so that a region keeps its identity where the change does not
-   touch it; the cells left out (cuts, specks) are given their nearest
-   region on windows around the change.
+   out; the components are labelled again on a window around each change
+   and joined to the old components they meet at its edge (on the box of
+   those components when one meets it twice), so that a region keeps its
+   identity where the change does not touch it; the cells left out (cuts,
+   specks) are given their nearest region on windows around the change.
 5. *Rooms*: the measures of the merge (borders between regions, their
    clearances and areas, whether a doorway ends on a wall) are kept per
    region and per pair and redone where the regions changed; the merge
@@ -228,12 +229,12 @@ class LiveSegmentation:
         base = self._sealed & (self._cutcount == 0)
         lab, n = ndimage.label(base, _FOUR)
         # components have stable ids (-1: none); for each, its size, its
-        # place in raster order (the label ndimage gave it last) and a cell
+        # first cell in raster order (the order of the regions' ids) and a
+        # bounding box that holds it
         self._comp = (lab - 1).astype(np.int32)
         self._next_id = n
         self._size = np.bincount(lab.ravel(), minlength=n + 1)[1:].astype(np.int64)
         self._order = _first_cells(lab, n)          # raster order: the first cell
-        self._rep = self._order.copy()
         self._bbox = _label_boxes(lab, n)
         kept = self._size >= p.min_region
         if not kept.any():
@@ -617,34 +618,25 @@ class LiveSegmentation:
         keeping the old ids where a component is still the one it was;
         returns the cells whose component id changed, and the ids that
         became or stopped being big enough for a region.  Each cluster of
-        changes is labelled on a window, unless an old component meets it
-        at two places (it may or may not go round outside): then the whole
-        grid is labelled again."""
+        changes is labelled on a window; where an old component meets it at
+        two places (it may or may not go round outside), on the box of the
+        old components it meets (:meth:`_components_around`)."""
         h, w = self._cells.shape
         if len(base_changed) == 0:
             return np.zeros(0, np.int64), np.zeros(0, np.int64)
         was_kept = self._size >= self._p.min_region
         old_ids = len(self._size)
-        before = (self._comp.copy(), self._size.copy(), self._order.copy(), self._rep.copy(),
-                  self._bbox.copy(), self._next_id)
-        changed = []
-        for box in boxes_around(base_changed, (h, w), 2):
-            cells = self._components_in(box)
-            if cells is None:
-                (self._comp, self._size, self._order, self._rep, self._bbox,
-                 self._next_id) = before
-                return self._relabel_components(base_changed)
-            changed.append(cells)
+        changed = [self._components_in(box) for box in boxes_around(base_changed, (h, w), 2)]
         kept = self._size >= self._p.min_region
         was = np.zeros(len(kept), bool)
         was[:old_ids] = was_kept
         return np.unique(np.concatenate(changed)), np.flatnonzero(was != kept)
 
-    def _components_in(self, box: tuple[int, int, int, int]) -> np.ndarray | None:
+    def _components_in(self, box: tuple[int, int, int, int]) -> np.ndarray:
         """Label the components on ``box`` (a cluster of changes with two
         cells around it, so that its outermost cells are unchanged) and
         join them to the old components they meet there; the cells whose
-        id changed, or None when that is ambiguous."""
+        id changed."""
         h, w = self._cells.shape
         r0, r1, c0, c1 = box
         base = self._sealed[r0:r1, c0:c1] & (self._cutcount[r0:r1, c0:c1] == 0)
@@ -666,7 +658,7 @@ class LiveSegmentation:
             meets.setdefault(j, set()).add(x)
             met_by.setdefault(x, set()).add(j)
         if any(len(js) > 1 for js in met_by.values()):
-            return None
+            return self._components_around(box, set(met_by))
         inside_old = old[old >= 0]
         ids_in, counts_in = np.unique(inside_old, return_counts=True)
         in_box = dict(zip(ids_in.tolist(), counts_in.tolist()))
@@ -682,7 +674,6 @@ class LiveSegmentation:
                 i = self._new_id()
                 self._size[i] = int(sizes[j])
                 self._order[i] = first_j
-                self._rep[i] = first_j
                 self._bbox[i] = (r0, r1, c0, c1)
                 lut[j] = i
                 continue
@@ -704,9 +695,6 @@ class LiveSegmentation:
             self._size[keep] = total
             self._order[keep] = order
             self._bbox[keep] = [min(bb[0], r0), max(bb[1], r1), min(bb[2], c0), max(bb[3], c1)]
-            rep_cell = int(self._rep[keep])
-            if r0 <= rep_cell // w < r1 and c0 <= rep_cell % w < c1:
-                self._rep[keep] = first_j
             lut[j] = keep
         # old components entirely in the box, and those joined to others, are gone
         for x in in_box:
@@ -725,6 +713,58 @@ class LiveSegmentation:
             self._size[x] = 0
         return np.concatenate(out)
 
+    def _components_around(self, box: tuple[int, int, int, int], met: set[int]) -> np.ndarray:
+        """:meth:`_components_in` when an old component meets the box at two
+        places: the new components of the cells of the old ones met and of
+        the box, labelled together on the box holding them all (another
+        component can join them only through the box, which it would meet);
+        the cells whose id changed."""
+        w = self._cells.shape[1]
+        r0, r1, c0, c1 = box
+        bb = [r0, r1, c0, c1]
+        for x in met:
+            q = self._bbox[x]
+            bb = [min(bb[0], int(q[0])), max(bb[1], int(q[1])), min(bb[2], int(q[2])),
+                  max(bb[3], int(q[3]))]
+        q0, q1, p0, p1 = bb
+        comp = self._comp[q0:q1, p0:p1]
+        involved = np.isin(comp, np.fromiter(met, np.int64, len(met)))
+        involved[r0 - q0:r1 - q0, c0 - p0:c1 - p0] = True
+        base = self._sealed[q0:q1, p0:p1] & (self._cutcount[q0:q1, p0:p1] == 0) & involved
+        lab, n = ndimage.label(base, _FOUR)
+        sizes = np.bincount(lab.ravel(), minlength=n + 1)
+        firsts = _first_cells(lab, n)
+        boxes = _label_boxes(lab, n)
+        old_in = comp[r0 - q0:r1 - q0, c0 - p0:c1 - p0]
+        gone = set(np.unique(old_in[old_in >= 0]).tolist()) | met
+        # an old id goes to the largest new component that has one of its cells
+        at = (lab > 0) & (comp >= 0)
+        span = self._next_id + 1
+        had: dict[int, list[int]] = {}
+        for key in np.unique(lab[at].astype(np.int64) * span + comp[at]).tolist():
+            k, x = divmod(key, span)
+            had.setdefault(k, []).append(x)
+        lut = np.full(n + 1, -1, np.int64)
+        taken: set[int] = set()
+        for k in sorted(range(1, n + 1), key=lambda k: -sizes[k]):
+            free_ids = [x for x in had.get(k, ()) if x in gone and x not in taken]
+            lut[k] = max(free_ids, key=lambda x: self._size[x]) if free_ids else self._new_id()
+            taken.add(int(lut[k]))
+        for x in gone - taken:
+            self._size[x] = 0
+        for k in range(1, n + 1):
+            i = int(lut[k])
+            fr, fc = divmod(int(firsts[k - 1]), p1 - p0)
+            self._size[i] = int(sizes[k])
+            self._order[i] = (fr + q0) * w + fc + p0
+            b0, b1, b2, b3 = boxes[k - 1]
+            self._bbox[i] = (b0 + q0, b1 + q0, b2 + p0, b3 + p0)
+        new = np.where(involved, lut[lab], comp)
+        diff = new != comp
+        comp[...] = new
+        rr, cc = np.nonzero(diff)
+        return (rr + q0) * w + cc + p0
+
     def _new_id(self) -> int:
         """A new component id, the per-id arrays grown to hold it."""
         i = self._next_id
@@ -733,7 +773,6 @@ class LiveSegmentation:
             more = max(64, len(self._size))
             self._size = np.concatenate([self._size, np.zeros(more, np.int64)])
             self._order = np.concatenate([self._order, np.zeros(more, np.int64)])
-            self._rep = np.concatenate([self._rep, np.zeros(more, np.int64)])
             self._bbox = np.concatenate([self._bbox, np.zeros((more, 4), np.int64)])
         return i
 
@@ -752,80 +791,6 @@ class LiveSegmentation:
             return -1
         r, c = divmod(int(at[0]), p1 - p0)
         return (r + q0) * w + c + p0
-
-    def _relabel_components(self, base_changed: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """:meth:`_update_components` with the whole grid labelled again."""
-        h, w = self._cells.shape
-        base = self._sealed & (self._cutcount == 0)
-        lab, n = ndimage.label(base, _FOUR)
-        flat = lab.ravel()
-        size = np.bincount(flat, minlength=n + 1)
-        old = self._comp.ravel()
-        # which old component each new one is: read at the old components'
-        # cells (away from the change, where they are unchanged) and at the
-        # cells around the change; a new component takes the largest old one
-        # it meets that no larger new one took (any choice would be right,
-        # this one keeps most cells' ids), the others get new ids
-        boxes = boxes_around(base_changed, (h, w), 2)
-        near = np.concatenate([cells_in(b, np.ones((b[1] - b[0], b[3] - b[2]), bool), w)
-                               for b in boxes])
-        alive = np.flatnonzero(self._size > 0)
-        cells = np.concatenate([self._rep[alive], near])
-        k_at, x_at = flat[cells], old[cells]
-        m = (k_at > 0) & (x_at >= 0)
-        pairs = np.unique(k_at[m].astype(np.int64) * (self._next_id + 1) + x_at[m])
-        meets: dict[int, list[int]] = {}
-        for key in pairs.tolist():
-            k, x = divmod(key, self._next_id + 1)
-            meets.setdefault(k, []).append(x)
-        ids = np.full(n + 1, -1, np.int64)
-        taken: set[int] = set()
-        for k in sorted(meets, key=lambda k: -size[k]):
-            free_ids = [x for x in meets[k] if x not in taken]
-            if free_ids:
-                x = max(free_ids, key=lambda x: self._size[x])
-                ids[k] = x
-                taken.add(x)
-        missing = np.flatnonzero(ids[1:] < 0) + 1
-        found = {}
-        if len(missing):
-            kn = flat[near]
-            u, first = np.unique(kn, return_index=True)
-            found = dict(zip(u.tolist(), near[first].tolist()))
-        top = max(self._next_id + len(missing), len(self._rep))
-        size_new = np.zeros(top, np.int64)
-        order = np.zeros(top, np.int64)
-        rep = np.zeros(top, np.int64)
-        rep[:len(self._rep)] = self._rep
-        for k in missing.tolist():
-            ids[k] = self._next_id
-            self._next_id += 1
-            rep[ids[k]] = found[k] if k in found else int(np.flatnonzero(flat == k)[0])
-        kept_ids = ids[1:]
-        size_new[kept_ids] = size[1:]
-        order[kept_ids] = _first_cells(lab, n)
-        # a kept id whose cell left it gets one of its cells near the change
-        stale = kept_ids[flat[rep[kept_ids]] != np.arange(1, n + 1)]
-        if len(stale):
-            kn = flat[near]
-            u, first = np.unique(kn, return_index=True)
-            where = dict(zip(u.tolist(), near[first].tolist()))
-            inverse = {int(i): k for k, i in enumerate(kept_ids.tolist(), start=1)}
-            for i in stale.tolist():
-                k = inverse[i]
-                rep[i] = where[k] if k in where else int(np.flatnonzero(flat == k)[0])
-        min_region = self._p.min_region
-        was = np.zeros(top, bool)
-        was[:len(self._size)] = self._size >= min_region
-        crossed = np.flatnonzero(was != (size_new >= min_region))
-        bbox = np.zeros((top, 4), np.int64)
-        bbox[kept_ids] = _label_boxes(lab, n)
-        self._size, self._order, self._rep, self._bbox = size_new, order, rep, bbox
-        lut = np.append(ids[1:], -1).astype(np.int32)     # label 0 -> index -1 -> none
-        comp = lut[flat - 1]
-        changed = np.flatnonzero(comp != old)
-        self._comp = comp.reshape(h, w)
-        return changed, crossed
 
     def _update_owners(self, base_changed: np.ndarray, comp_changed: np.ndarray,
                        crossed: np.ndarray, free_changed: np.ndarray) -> None:
