@@ -505,3 +505,46 @@ def test_voronoi_marks_in_row_blocks_equal_one_block(monkeypatch: pytest.MonkeyP
     for rows in (10 ** 6, 7):
         monkeypatch.setattr(gvd_module, "_ROWS", rows)
         assert np.array_equal(voronoi_marks(free, d), blocks)
+
+
+def test_wall_tips_and_thickness_equal_a_distance_transform() -> None:
+    from scipy import ndimage
+    from skimage.morphology import skeletonize
+
+    from pyengine.topo.critical import thickness, wall_tips
+
+    rng = np.random.default_rng(11)
+    for _ in range(5):
+        obstacle = ndimage.binary_closing(rng.random((70, 90)) < rng.uniform(0.3, 0.7))
+        edt = ndimage.distance_transform_edt(obstacle)
+        walls = skeletonize(obstacle)
+        count = ndimage.convolve(walls.astype(np.uint8), np.ones((3, 3), np.uint8), mode="constant") - walls
+        for radius in (2.0, 3.5, 5.0):
+            expected = np.argwhere(walls & (count == 1) & (edt <= radius))
+            assert np.array_equal(wall_tips(walls, obstacle, radius), expected)
+        for q in map(tuple, np.argwhere(obstacle)[:: 37]):
+            assert thickness(obstacle, q) == edt[q]
+
+
+def test_distance_map_is_the_transform_squared() -> None:
+    from scipy import ndimage
+
+    rng = np.random.default_rng(12)
+    for _ in range(4):
+        free = rng.random((60, 45)) < rng.uniform(0.6, 0.97)
+        d = distance_map(free)
+        dist, (ir, ic) = ndimage.distance_transform_edt(np.pad(free, 1), return_indices=True)
+        assert np.array_equal(d.dist2, np.rint(dist * dist).astype(np.int64)[1:-1, 1:-1])
+        assert np.array_equal(d.obst_r, ir[1:-1, 1:-1] - 1) and d.obst_r.dtype == np.int32
+
+
+def test_a_map_saved_loads_as_it_was(tmp_path: Path) -> None:
+    from pyengine.topo.grid import save_map
+
+    cells = np.random.default_rng(13).integers(0, 3, (30, 40)).astype(np.uint8)
+    grid = OccupancyGrid(cells, 0.025, (-3.5, 12.25, 0.5))
+    path = save_map(grid, tmp_path / "m.yaml")
+    back = load_map(path)
+    assert np.array_equal(back.cells, cells)
+    assert (back.resolution, back.origin) == (0.025, (-3.5, 12.25, 0.5))
+    assert not list(tmp_path.glob("*.tmp"))
