@@ -38,6 +38,7 @@ from pathlib import Path
 import numpy as np
 
 from .grid import MapError, OccupancyGrid, read_json
+from .gvd import DistanceMap
 from .regions import Regions
 
 __all__ = ["room_labels", "region_maxima", "ComponentSizes", "Rooms", "merge_regions", "read_label_file", "read_objects_file", "labels_from_objects",
@@ -237,7 +238,7 @@ def oracle_labels(regions: Regions, rooms: np.ndarray) -> dict[int, str | None]:
     return out
 
 
-def auto_labels(regions: Regions, dist: np.ndarray, *, door_ratio: float = 0.6,
+def auto_labels(regions: Regions, dist: np.ndarray | DistanceMap, *, door_ratio: float = 0.6,
                 min_room_area: float = 1500.0,
                 obstacle_size: np.ndarray | ComponentSizes | None = None,
                 min_wall: int = 300, jamb_door: float = 20.0,
@@ -248,8 +249,9 @@ def auto_labels(regions: Regions, dist: np.ndarray, *, door_ratio: float = 0.6,
     ----------
     regions : Regions
         Stage 4.
-    dist : ndarray of float
-        The clearance of every cell (stage 2's distance map).
+    dist : ndarray of float, or DistanceMap
+        The clearance of every cell, or stage 2's distance map (then no
+        array of clearances the map's size is made).
     door_ratio : float
         The passage between two touching regions is a doorway when its
         clearance is at most ``door_ratio`` times the larger of the two
@@ -276,7 +278,10 @@ def auto_labels(regions: Regions, dist: np.ndarray, *, door_ratio: float = 0.6,
     if adjacency is None:
         adjacency = regions.adjacency()
     ids = np.arange(1, n + 1)
-    scale = region_maxima(dist, regions.labels, n)[1:]
+    if isinstance(dist, DistanceMap):       # the largest distance is the root of the largest square
+        scale = np.sqrt(region_maxima(dist.dist2, regions.labels, n)[1:].astype(float))
+    else:
+        scale = region_maxima(dist, regions.labels, n)[1:]
     h, w = regions.labels.shape
     doors = []
     for door in regions.doors:
@@ -303,10 +308,13 @@ class ComponentSizes:
 
 
 def region_maxima(values: np.ndarray, labels: np.ndarray, n: int) -> np.ndarray:
-    """The largest of ``values`` in each region 1..n of ``labels`` (index 0:
-    outside every region; -inf for a region without cells)."""
-    out = np.full(n + 1, -np.inf)
-    np.maximum.at(out, labels.ravel(), np.asarray(values, float).ravel())
+    """The largest of ``values`` in each region 1..n of ``labels``, of their
+    dtype (index 0: outside every region; the dtype's least value, -inf for
+    floats, for a region without cells)."""
+    values = np.asarray(values)
+    low = -np.inf if values.dtype.kind == "f" else np.iinfo(values.dtype).min
+    out = np.full(n + 1, low, values.dtype)
+    np.maximum.at(out, labels.ravel(), values.ravel())
     return out
 
 

@@ -289,7 +289,7 @@ def remerge(seg: Segmentation, *, merge: MergeMode = "auto",
         sizes = np.bincount(obstacles.ravel())
         sizes[0] = 0
         region_names: Mapping[int, str | None] = auto_labels(
-            regions, seg.distance.dist, door_ratio=cells.door_ratio,
+            regions, seg.distance, door_ratio=cells.door_ratio,
             min_room_area=cells.min_room_area, obstacle_size=ComponentSizes(obstacles, sizes),
             min_wall=cells.min_wall, jamb_door=cells.jamb_door, adjacency=adjacency)
     elif merge == "labels":
