@@ -150,14 +150,13 @@ def _border_cells(lab: np.ndarray) -> dict[tuple[int, int], tuple[float, float, 
     h, w = lab.shape
     n = int(lab.max()) + 1
     keys, where = [], []
-    flat = np.arange(h * w).reshape(h, w)
     for dr, dc in ((0, 1), (1, 0), (1, 1), (1, -1)):
         a = lab[max(0, -dr):h - max(0, dr), max(0, -dc):w - max(0, dc)]
         b = lab[max(0, dr):h - max(0, -dr) or None, max(0, dc):w - max(0, -dc) or None]
-        ia = flat[max(0, -dr):h - max(0, dr), max(0, -dc):w - max(0, dc)]
-        ib = flat[max(0, dr):h - max(0, -dr) or None, max(0, dc):w - max(0, -dc) or None]
-        m = (a != b) & (a > 0) & (b > 0)
-        a, b, ia, ib = a[m].astype(np.int64), b[m].astype(np.int64), ia[m], ib[m]
+        rr, cc = np.nonzero((a != b) & (a > 0) & (b > 0))
+        ia = (rr + max(0, -dr)) * w + cc + max(0, -dc)       # the cells' flat indices
+        ib = (rr + max(0, dr)) * w + cc + max(0, dc)
+        a, b = a[rr, cc].astype(np.int64), b[rr, cc].astype(np.int64)
         low_first = a < b
         keys.append(np.where(low_first, a * n + b, b * n + a))
         where.append(np.where(low_first, ia, ib))      # the cell of the lower label
@@ -277,7 +276,7 @@ def stage_picture(seg: Segmentation, *, crop: bool = True) -> np.ndarray:
     raw = np.full((h, w, 3), 0, np.uint8)
     raw[grid.free] = 255
     raw[grid.unknown] = 180
-    cleaned = np.where(seg.free[..., None], 255, 0).astype(np.uint8).repeat(3, 2)
+    cleaned = (seg.free.astype(np.uint8) * 255)[..., None].repeat(3, 2)
     gvd_img = cleaned.copy()
     gvd_img[seg.free] = (235, 235, 235)
     gvd_img[seg.gvd] = (200, 30, 30)
@@ -295,7 +294,8 @@ def stage_picture(seg: Segmentation, *, crop: bool = True) -> np.ndarray:
         img[~seg.free] = 0
     panels = [raw, cleaned, gvd_img, regions, rooms]
     if crop and seg.free.any():
-        rows, cols = np.nonzero(seg.free)
+        rows = np.flatnonzero(seg.free.any(axis=1))
+        cols = np.flatnonzero(seg.free.any(axis=0))
         m = max(4, min(h, w) // 50)
         r0, r1 = max(0, rows.min() - m), min(h, rows.max() + m + 1)
         c0, c1 = max(0, cols.min() - m), min(w, cols.max() + m + 1)
