@@ -240,3 +240,25 @@ def test_cli_update_of_a_folder_without_a_segmentation(tmp_path: Path) -> None:
     proc = run("topo", "update", str(tmp_path), "--set", "1,1")
     assert proc.returncode == 2 and "no map.yaml" in proc.stderr
     assert len(proc.stderr.strip().splitlines()) == 1
+
+
+def test_windows_hold_each_change_with_its_margin_and_never_meet() -> None:
+    from pyengine.topo.windows import boxes_around
+
+    rng = np.random.default_rng(21)
+    shape = (400, 500)
+    # an L of changes, a change in its corner, and scattered ones
+    ell = [(r, 40) for r in range(40, 300, 20)] + [(300, c) for c in range(40, 400, 20)]
+    cells = np.array(ell + [(200, 200)] + [tuple(x) for x in rng.integers(0, 400, (30, 2))])
+    flat = np.unique(cells[:, 0] * shape[1] + cells[:, 1])
+    for margin in (2, 8, 40):
+        boxes = boxes_around(flat, shape, margin)
+        for r, c in zip(flat // shape[1], flat % shape[1]):
+            holding = [b for b in boxes if b[0] <= r < b[1] and b[2] <= c < b[3]]
+            assert len(holding) == 1
+            r0, r1, c0, c1 = holding[0]
+            assert min(r - r0 if r0 else margin, (r1 - 1 - r) if r1 < shape[0] else margin,
+                       c - c0 if c0 else margin, (c1 - 1 - c) if c1 < shape[1] else margin) >= margin
+        for i, a in enumerate(boxes):
+            for b in boxes[i + 1:]:
+                assert not (a[0] < b[1] and b[0] < a[1] and a[2] < b[3] and b[2] < a[3])

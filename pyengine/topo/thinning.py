@@ -124,7 +124,7 @@ class Thinning:
         return self._state.reshape(h + 2, w + 2)[1:-1, 1:-1].astype(bool)
 
     def view(self) -> np.ndarray:
-        """The thinned image as a read-only view (padded state, unpadded)."""
+        """The thinned image as a read-only view: later updates change it."""
         h, w = self.shape
         v = self._state.reshape(h + 2, w + 2)[1:-1, 1:-1].view(bool)
         v.flags.writeable = False

@@ -6,7 +6,7 @@ from __future__ import annotations
 import numpy as np
 from scipy import ndimage
 
-from .dynamic import _group_boxes
+from .dynamic import _group_boxes, _merge_boxes
 
 __all__ = ["Box", "boxes_around", "grow", "cells_in", "mask_of"]
 
@@ -19,7 +19,7 @@ _EIGHT = np.ones((3, 3), bool)
 def boxes_around(flat: np.ndarray, shape: tuple[int, int], margin: int) -> list[Box]:
     """Half-open boxes ``(r0, r1, c0, c1)`` covering the cells ``flat`` (flat
     indices) with ``margin`` cells around them, one per cluster of cells
-    (cells whose margins could overlap share a box)."""
+    (cells whose margins could overlap share a box); no two boxes meet."""
     if len(flat) == 0:
         return []
     h, w = shape
@@ -31,10 +31,15 @@ def boxes_around(flat: np.ndarray, shape: tuple[int, int], margin: int) -> list[
     grown = ndimage.maximum_filter(tiles, size=2 * k + 1, mode="constant", cval=False)
     lab, n = ndimage.label(grown, _EIGHT)
     box = _group_boxes(lab[rows // _TILE, cols // _TILE] - 1, rows, cols, n)
-    out = []
-    for r0, r1, c0, c1 in box.tolist():
-        out.append((max(r0 - margin, 0), min(r1 + margin, h), max(c0 - margin, 0), min(c1 + margin, w)))
-    return out
+    box[:, 0] = np.maximum(box[:, 0] - margin, 0)
+    box[:, 1] = np.minimum(box[:, 1] + margin, h)
+    box[:, 2] = np.maximum(box[:, 2] - margin, 0)
+    box[:, 3] = np.minimum(box[:, 3] + margin, w)
+    # a cluster's box can hold another cluster (an L and what sits in its
+    # corner): boxes that meet are one, so that every changed cell lies in
+    # one box, at least margin cells inside it
+    box, _ = _merge_boxes(box)
+    return [tuple(b) for b in box.tolist()]
 
 
 def grow(box: Box, k: int, shape: tuple[int, int]) -> Box:
