@@ -82,12 +82,8 @@ def _cmd_update(args: argparse.Namespace) -> int:
     if args.memory is not None and args.memory.exists() and not args.memory.is_dir():
         raise _usage(f"--memory {args.memory}: not a directory", "update")
     grid = load_map(yaml_path)
-    set_cells, clear_cells = _cells(args.set), _cells(args.clear)
-    for flag, cells in (("--set", set_cells), ("--clear", clear_cells)):
-        bad = [(r, c) for r, c in cells if not (0 <= r < grid.shape[0] and 0 <= c < grid.shape[1])]
-        if bad:
-            raise _usage(f"{flag}: cell {bad[0]} is outside the {grid.shape[0]} x "
-                         f"{grid.shape[1]} map", "update")
+    set_cells = _cells(args.set, "--set", grid.shape)
+    clear_cells = _cells(args.clear, "--clear", grid.shape)
     both = set(set_cells) & set(clear_cells)
     if both:
         raise _usage(f"cell {min(both)} is both in --set and in --clear", "update")
@@ -130,10 +126,10 @@ def _segmented_merge(directory: Path) -> str:
         raise _usage(f"{path}: not the summary a segment command writes", "update") from None
 
 
-def _cells(texts: list[str] | None) -> list[tuple[int, int]]:
+def _cells(texts: list[str] | None, flag: str, shape: tuple[int, int]) -> list[tuple[int, int]]:
     """Cells from ``--set``/``--clear`` texts: ``ROW,COL`` or the box
     ``R0:R1,C0:C1`` (rows R0 to R1-1, columns C0 to C1-1), several
-    separated by ``;``."""
+    separated by ``;``, each inside a map of ``shape``."""
     out: list[tuple[int, int]] = []
     for text in texts or []:
         for part in filter(None, (p.strip() for p in text.split(";"))):
@@ -142,6 +138,9 @@ def _cells(texts: list[str] | None) -> list[tuple[int, int]]:
             except ValueError:
                 raise _usage(f"{part!r}: cells are ROW,COL or R0:R1,C0:C1, whole numbers",
                              "update") from None
+            if rows.stop > shape[0] or cols.stop > shape[1]:
+                raise _usage(f"{flag}: cell {(rows.stop - 1, cols.stop - 1)} is outside the "
+                             f"{shape[0]} x {shape[1]} map", "update")
             out += [(r, c) for r in rows for c in cols]
     return out
 
