@@ -34,7 +34,7 @@ import numpy as np
 from scipy import ndimage
 from skimage.morphology import skeletonize
 
-__all__ = ["DistanceMap", "distance_map", "voronoi_marks", "gvd"]
+__all__ = ["DistanceMap", "distance_map", "voronoi_marks", "gvd", "neighbour_views", "DIRECTIONS"]
 
 
 @dataclass(frozen=True)
@@ -82,10 +82,12 @@ def distance_map(free: np.ndarray) -> DistanceMap:
 
 
 # The four neighbour directions that cover each 8-neighbour pair once.
-_PAIRS = ((0, 1), (1, 0), (1, 1), (1, -1))
+DIRECTIONS = ((0, 1), (1, 0), (1, 1), (1, -1))
 
 
-def _views(a: np.ndarray, dr: int, dc: int) -> tuple[np.ndarray, np.ndarray]:
+def neighbour_views(a: np.ndarray, dr: int, dc: int) -> tuple[np.ndarray, np.ndarray]:
+    """Two views of ``a`` whose elements at one index are neighbours (``dr``,
+    ``dc`` apart, ``dr`` >= 0)."""
     h, w = a.shape[:2]
     c0, c1 = (0, w - dc) if dc >= 0 else (-dc, w)
     return a[0:h - dr, c0:c1], a[dr:h, c0 + dc:c1 + dc]
@@ -123,14 +125,14 @@ def _mark_rows(free: np.ndarray, dmap: DistanceMap, separation: float, first: in
     cols = np.broadcast_to(np.arange(w, dtype=np.int32)[None, :], (h, w))
     d2 = dmap.dist2.astype(np.int32)
     orr, occ = dmap.obst_r, dmap.obst_c
-    for dr, dc in _PAIRS:
-        fa, fb = _views(free, dr, dc)
+    for dr, dc in DIRECTIONS:
+        fa, fb = neighbour_views(free, dr, dc)
         both = fa & fb
-        da, db = _views(d2, dr, dc)
-        ora, orb = _views(orr, dr, dc)
-        oca, ocb = _views(occ, dr, dc)
-        ra, rb = _views(rows, dr, dc)
-        ca, cb = _views(cols, dr, dc)
+        da, db = neighbour_views(d2, dr, dc)
+        ora, orb = neighbour_views(orr, dr, dc)
+        oca, ocb = neighbour_views(occ, dr, dc)
+        ra, rb = neighbour_views(rows, dr, dc)
+        ca, cb = neighbour_views(cols, dr, dc)
         sep2 = (ora - orb) ** 2 + (oca - ocb) ** 2
         far = (np.abs(ora - orb) > 1) | (np.abs(oca - ocb) > 1)
         if separation > 0:
@@ -139,7 +141,7 @@ def _mark_rows(free: np.ndarray, dmap: DistanceMap, separation: float, first: in
         stab_a = (ra - orb) ** 2 + (ca - ocb) ** 2 - da
         stab_b = (rb - ora) ** 2 + (cb - oca) ** 2 - db
         ok = cand & (stab_a >= 0) & (stab_b >= 0)
-        ma, mb = _views(marks, dr, dc)
+        ma, mb = neighbour_views(marks, dr, dc)
         ma |= ok & (stab_a <= stab_b) & (da > 2)
         mb |= ok & (stab_b <= stab_a) & (db > 2)
 

@@ -35,8 +35,10 @@ from scipy import ndimage
 from skimage.draw import line
 
 from .critical import CriticalPoint
+from .gvd import DIRECTIONS, neighbour_views
 
-__all__ = ["doorway_line", "doorway_probes", "Doorway", "Regions", "build_regions", "circles_respect_doorways"]
+__all__ = ["doorway_line", "doorway_probes", "border_pairs", "pair_counts",
+           "ordered_adjacency", "Doorway", "Regions", "build_regions", "circles_respect_doorways"]
 
 _FOUR = ndimage.generate_binary_structure(2, 1)
 _EIGHT = np.ones((3, 3), bool)
@@ -81,21 +83,50 @@ class Regions:
     def adjacency(self) -> dict[tuple[int, int], int]:
         """Pairs of regions that touch (8-neighbourhood), each with the number
         of 8-neighbour cell pairs across their border: a measure of its
-        length, about three pairs a cell of a straight border."""
-        lab = self.labels
-        pairs: dict[tuple[int, int], int] = {}
-        for a, b in ((lab[:, :-1], lab[:, 1:]), (lab[:-1, :], lab[1:, :]),
-                     (lab[:-1, :-1], lab[1:, 1:]), (lab[:-1, 1:], lab[1:, :-1])):
-            m = (a != b) & (a > 0) & (b > 0)
-            if not m.any():
-                continue
-            lo = np.minimum(a[m], b[m]).astype(np.int64)
-            hi = np.maximum(a[m], b[m]).astype(np.int64)
-            keys, counts = np.unique(lo * (self.count + 1) + hi, return_counts=True)
-            for k, n in zip(keys.tolist(), counts.tolist()):
-                key = divmod(k, self.count + 1)
-                pairs[key] = pairs.get(key, 0) + n
-        return pairs
+        length, about three pairs a cell of a straight border.  In the order
+        of :func:`ordered_adjacency`."""
+        return ordered_adjacency(pair_counts(self.labels))
+
+
+def border_pairs(a: np.ndarray, b: np.ndarray, none: int = 0) -> list[tuple[tuple[int, int], int]]:
+    """The region pairs (lower id first) of the cell pairs ``a``-``b`` that
+    lie in two regions (ids above ``none``), with how many cell pairs each."""
+    m = (a != b) & (a > none) & (b > none)
+    if not m.any():
+        return []
+    lo = np.minimum(a[m], b[m]).astype(np.int64)
+    hi = np.maximum(a[m], b[m]).astype(np.int64)
+    span = int(hi.max()) + 1
+    keys, counts = np.unique(lo * span + hi, return_counts=True)
+    return [(divmod(x, span), k) for x, k in zip(keys.tolist(), counts.tolist())]
+
+
+def pair_counts(labels: np.ndarray, none: int = 0) -> dict[tuple[int, int], list[int]]:
+    """For every pair of touching regions of ``labels`` (ids above ``none``,
+    lower first), the 8-neighbour cell pairs across their border, per
+    direction of :data:`DIRECTIONS`."""
+    out: dict[tuple[int, int], list[int]] = {}
+    for d, (dr, dc) in enumerate(DIRECTIONS):
+        for key, k in border_pairs(*neighbour_views(labels, dr, dc), none=none):
+            out.setdefault(key, [0, 0, 0, 0])[d] += k
+    return out
+
+
+def ordered_adjacency(pairs: dict[tuple[int, int], list[int]], rank: np.ndarray | None = None
+                      ) -> dict[tuple[int, int], int]:
+    """:func:`pair_counts` as a region adjacency: each pair with its cell
+    pairs, by the first direction it occurs in, then by ids; with ``rank``,
+    ids are renumbered through it first (pairs with an id it maps to 0 are
+    left out)."""
+    rows = []
+    for (x, y), counts in pairs.items():
+        a, b = (int(rank[x]), int(rank[y])) if rank is not None else (x, y)
+        if a == 0 or b == 0:
+            continue
+        first = next(d for d, k in enumerate(counts) if k)
+        rows.append((first, min(a, b), max(a, b), sum(counts)))
+    rows.sort()
+    return {(a, b): n for _, a, b, n in rows}
 
 
 def doorway_line(p: CriticalPoint, shape: tuple[int, int]) -> tuple[np.ndarray, np.ndarray]:

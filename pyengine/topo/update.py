@@ -68,11 +68,12 @@ from .critical import CriticalPoint, chain_points, jamb_at, wall_tips
 from .critical import thickness as thickness_at
 from .dynamic import DynamicGVD, _as_cells
 from .grid import FREE, OCCUPIED, MapError, OccupancyGrid, check_usable
-from .gvd import DistanceMap
+from .gvd import DIRECTIONS, DistanceMap
 from .merge import Rooms, merge_regions, region_maxima, room_labels
 from .pipeline import CellParameters, Parameters, Segmentation, _Clock
 from .pipeline import segment  # noqa: F401 (the examples)
-from .regions import Doorway, Regions, doorway_line, doorway_probes
+from .regions import (Doorway, Regions, border_pairs, doorway_line, doorway_probes,
+                      ordered_adjacency, pair_counts)
 from .thinning import Thinning
 from .windows import boxes_around, cells_in, grow, mask_of
 
@@ -82,7 +83,6 @@ log = logging.getLogger(__name__)
 
 _FOUR = ndimage.generate_binary_structure(2, 1)
 _EIGHT = np.ones((3, 3), bool)
-_DIRECTIONS = ((0, 1), (1, 0), (1, 1), (1, -1))   # the order of Regions.adjacency
 
 
 @dataclass(frozen=True)
@@ -254,7 +254,7 @@ class LiveSegmentation:
         own[of] = self._comp.ravel()[self._src[of]]
         self._owner = own.reshape(h, w)
         self._probes = {cp: self._probe(cp) for cp in cps}
-        self._adjacency = _pair_counts(self._owner)
+        self._adjacency = pair_counts(self._owner, none=-1)
         at = own >= 0
         ids, counts = np.unique(own[at], return_counts=True)
         self._area: dict[int, int] = dict(zip(ids.tolist(), counts.tolist()))
@@ -350,7 +350,7 @@ class LiveSegmentation:
                  for cp, (a, b) in zip(cps, sides.tolist()) if a and b and a != b]
         cut = self._sealed & (self._cutcount > 0)
         regions = Regions(labels, n, doors, cut)
-        adjacency = _ordered_adjacency(self._adjacency, rank)
+        adjacency = ordered_adjacency(self._adjacency, rank)
         if self.merge == "auto":
             areas = np.zeros(n + 1, np.int64)
             areas[rank[kept_ids]] = [self._area[i] for i in kept_ids.tolist()]
@@ -1050,37 +1050,6 @@ def _near_points(cells: np.ndarray, shape: tuple[int, int], k: int,
     return out
 
 
-def _pair_counts(owner: np.ndarray) -> dict[tuple[int, int], list[int]]:
-    """For every pair of touching owners (region ids, lower first), the
-    8-neighbour cell pairs across their border, per direction of
-    :data:`_DIRECTIONS`."""
-    out: dict[tuple[int, int], list[int]] = {}
-    for d, (dr, dc) in enumerate(_DIRECTIONS):
-        for key, k in _border_pairs(*_shifted(owner, dr, dc)):
-            out.setdefault(key, [0, 0, 0, 0])[d] += k
-    return out
-
-
-
-def _border_pairs(a: np.ndarray, b: np.ndarray) -> list[tuple[tuple[int, int], int]]:
-    """The owner pairs (lower first) of the cell pairs ``a``-``b`` that lie
-    in two regions, with how many cell pairs each."""
-    m = (a != b) & (a >= 0) & (b >= 0)
-    if not m.any():
-        return []
-    lo = np.minimum(a[m], b[m]).astype(np.int64)
-    hi = np.maximum(a[m], b[m]).astype(np.int64)
-    span = int(hi.max()) + 1
-    keys, counts = np.unique(lo * span + hi, return_counts=True)
-    return [(divmod(x, span), k) for x, k in zip(keys.tolist(), counts.tolist())]
-
-
-def _shifted(a: np.ndarray, dr: int, dc: int) -> tuple[np.ndarray, np.ndarray]:
-    h, w = a.shape
-    c0, c1 = (0, w - dc) if dc >= 0 else (-dc, w)
-    return a[0:h - dr, c0:c1], a[dr:h, c0 + dc:c1 + dc]
-
-
 def _pair_counts_diff(pairs: dict[tuple[int, int], list[int]], old: np.ndarray, new: np.ndarray,
                       changed: np.ndarray, shape: tuple[int, int]) -> None:
     """Update ``pairs`` for the cells ``changed`` (flat) whose owner went
@@ -1088,7 +1057,7 @@ def _pair_counts_diff(pairs: dict[tuple[int, int], list[int]], old: np.ndarray, 
     counted out with the old owners and in with the new."""
     h, w = shape
     rr, cc = changed // w, changed % w
-    for d, (dr, dc) in enumerate(_DIRECTIONS):
+    for d, (dr, dc) in enumerate(DIRECTIONS):
         # pairs (p, p + d) with p or p + d changed, each once: keyed by p
         starts = []
         for sign in (0, 1):
@@ -1099,23 +1068,8 @@ def _pair_counts_diff(pairs: dict[tuple[int, int], list[int]], old: np.ndarray, 
         ps = np.unique(np.concatenate(starts))
         qs = ps + dr * w + dc
         for grid, sign in ((old, -1), (new, +1)):
-            for key, k in _border_pairs(grid[ps], grid[qs]):
+            for key, k in border_pairs(grid[ps], grid[qs], none=-1):
                 entry = pairs.setdefault(key, [0, 0, 0, 0])
                 entry[d] += sign * k
                 if not any(entry):
                     del pairs[key]
-
-
-def _ordered_adjacency(pairs: dict[tuple[int, int], list[int]], rank: np.ndarray
-                       ) -> dict[tuple[int, int], int]:
-    """The pairs as region ids, in the order :meth:`Regions.adjacency` gives
-    them (by the first direction a pair occurs in, then by ids)."""
-    rows = []
-    for (x, y), counts in pairs.items():
-        a, b = int(rank[x]), int(rank[y])
-        if a == 0 or b == 0:
-            continue
-        first = next(d for d, k in enumerate(counts) if k)
-        rows.append((first, min(a, b), max(a, b), sum(counts)))
-    rows.sort()
-    return {(a, b): n for _, a, b, n in rows}
