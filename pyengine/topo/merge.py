@@ -41,8 +41,9 @@ from .grid import MapError, OccupancyGrid, read_json
 from .gvd import DistanceMap
 from .regions import Regions
 
-__all__ = ["room_labels", "region_maxima", "ComponentSizes", "Rooms", "merge_regions", "read_label_file", "read_objects_file", "labels_from_objects",
-           "oracle_labels", "auto_labels", "name_rooms", "OBJECT_ROOMS"]
+__all__ = ["Rooms", "merge_regions", "read_label_file", "read_objects_file", "labels_from_objects",
+           "oracle_labels", "auto_labels", "room_labels", "region_maxima", "ComponentSizes",
+           "name_rooms", "OBJECT_ROOMS"]
 
 OBJECT_ROOMS: dict[str, str] = {
     "fridge": "kitchen", "oven": "kitchen", "sink": "kitchen", "microwave": "kitchen",
