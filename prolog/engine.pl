@@ -1,6 +1,6 @@
 :- module(engine, []).
 :- reexport([kb, frames, ontology, topo, rdr, world, scenario, events, matching, recall,
-             induction, explain, episodic, replay, trainer, training,
+             induction, explain, episodic, episodes, replay, trainer, training,
              synth]).
 
 /** <module> The episodic-memory engine: the one module to load
@@ -22,6 +22,9 @@ Loading this module gives the whole Prolog API of the engine:
   - induction.pl: frame intersection, induction, exceptions (40 to 47);
   - explain.pl: why a recall came out as it did;
   - episodic.pl: training from labels, learned rules, forgetting;
+  - episodes.pl: asking about the episodes: queries, retrieval by cue,
+    navigation, expectations (episodes/2, episodes_retrieve/3,
+    episode_expect/2);
   - replay.pl: replaying a scenario into the memory;
   - trainer.pl: training a policy with a person (train_manual/4);
   - training.pl: training a policy on labelled frames, no timeline needed

@@ -9,6 +9,10 @@
             frame_rules/3,              % +Generic, +Title, -Lines
             generic_frames/2,           % +Generic, -Frames
             memory_label/2,             % ?Event, ?Label
+            memory_recalled/2,          % ?Event, ?Type
+            memory_episode_type/2,      % ?Event, ?Type
+            memory_typed_on/3,          % ?Type, ?Day, ?Event
+            memory_types_reindex/0,
             memory_forget_type/1,       % +Type
             memory_forget_about/2,      % +Object, -Count
             memory_forget_before/2      % +Iso, -Count
@@ -54,9 +58,12 @@ or generalised with it by frame intersection and induction.
 */
 
 :- dynamic
-    trained_/2.                     % Event, Label
+    trained_/2,                     % Event, Label
+    recalled_/2,                    % Event, Type recalled when it was made
+    typed_/3.                       % Type (label, else recalled), Day, Event
 
-:- journal_persistent([episodic:trained_/2]).
+:- journal_persistent([episodic:trained_/2, episodic:recalled_/2, episodic:typed_/3]).
+
 
 %!  memory_init is det.
 %
@@ -70,7 +77,9 @@ memory_init :-
 %
 %   Observe a snapshot at local time Iso (memory_observe/5) and, if it
 %   makes an event, recall it: Result is `none` or ev(Event, Critical,
-%   Kind, Recall, Lines), Lines the explanation of Recall.
+%   Kind, Recall, Lines), Lines the explanation of Recall.  The type
+%   recalled is kept with the event (memory_recalled/2), in the
+%   snapshot's transaction.
 %
 %   @error domain_error(iso_8601_time, Iso) for a time that is not one.
 
@@ -80,9 +89,18 @@ memory_observe_recall(Iso, Region, Atoms, Result) :-
     ->  true
     ;   domain_error(iso_8601_time, Iso)
     ),
+    journal_transaction(observe_recall(Iso, Secs, Region, Atoms, Result)).
+
+observe_recall(Iso, Secs, Region, Atoms, Result) :-
     memory_observe(Iso, Secs, Region, Atoms, R),
     (   R = event(E, C, K)
     ->  memory_recall(E, Recall),
+        recall_parts(Recall, _, Type, _, _, _),
+        (   Type == none
+        ->  true
+        ;   journal_assert(episodic:recalled_(E, Type)),
+            retype(E)
+        ),
         memory_explain(Recall, Lines),
         Result = ev(E, C, K, Recall, Lines)
     ;   Result = none
@@ -129,6 +147,7 @@ memory_train(E, Label, Recall) :-
     ),
     journal_transaction(
         ( journal_assert(episodic:trained_(E, Label)),
+          retype(E),
           forall(( member(T-Path, Matches), T \== Label, event_type(T, G, _) ),
                  specialise(G, E, Path)),
           (   event_type(Label, G, _)
@@ -147,6 +166,56 @@ memory_train(E, Label, Recall) :-
 
 memory_label(E, L) :-
     trained_(E, L).
+
+%!  memory_recalled(?Event, ?Type) is nondet.
+%
+%   Type was recalled for Event when it was made (memory_observe_recall/4);
+%   an event recalled as no type has none.
+
+memory_recalled(E, T) :-
+    recalled_(E, T).
+
+%!  memory_episode_type(?Event, ?Type) is nondet.
+%
+%   Type is the type of the episode Event: its label, else the type
+%   recalled for it when it was made.
+
+memory_episode_type(E, T) :-
+    (   nonvar(E)
+    ->  (   trained_(E, L) -> T = L ; recalled_(E, T) )
+    ;   typed_(T, _, E)
+    ).
+
+%!  memory_typed_on(?Type, ?Day, ?Event) is nondet.
+%
+%   As memory_episode_type/2, for an Event that ended on Day
+%   (event_on_day/2): the index a question about a type's latest episodes
+%   walks.
+
+memory_typed_on(T, D, E) :-
+    typed_(T, D, E).
+
+%!  memory_types_reindex is det.
+%
+%   Index the type of every episode that has one and no index entry (a
+%   memory written by a version before the index), in one transaction;
+%   nothing is written when every episode is indexed.
+
+memory_types_reindex :-
+    findall(E, ( ( trained_(E, _) ; recalled_(E, _) ), \+ typed_(_, _, E) ), Es0),
+    sort(Es0, Es),
+    (   Es == []
+    ->  true
+    ;   journal_transaction(forall(member(E, Es), retype(E)))
+    ).
+
+% The type index entry of E made again from its label or recalled type.
+retype(E) :-
+    forall(typed_(T, D, E), journal_retract(episodic:typed_(T, D, E))),
+    (   memory_episode_type(E, T), event_day(E, D)
+    ->  journal_assert(episodic:typed_(T, D, E))
+    ;   true
+    ).
 
 %!  memory_types(-Types) is det.
 %
@@ -239,7 +308,10 @@ memory_forget_type(T) :-
     generic_frames(G, Fs),
     journal_transaction(
         ( event_type_remove(T),
+          findall(E, typed_(T, _, E), Typed),
           forall(trained_(E, T), journal_retract(episodic:trained_(E, T))),
+          forall(recalled_(E, T), journal_retract(episodic:recalled_(E, T))),
+          forall(member(E, Typed), retype(E)),
           forall(( member(F, Fs), rdr_exists(F) ), rdr_delete(F)),
           forall(member(F, Fs), frame_delete(F))
         )),
@@ -275,7 +347,8 @@ generic_frames([F|Queue], Acc0, Acc) :-
 
 memory_forget_about(O, N) :-
     must_be(atom, O),
-    findall(E, ( memory_event(E, _, _, _, _), event_objects(E, Os), memberchk(O, Os) ), Es),
+    findall(E, event_about(O, E), Es0),
+    sort(Es0, Es),
     length(Es, N),
     journal_transaction(forall(member(E, Es), forget_episode(E, O))).
 
@@ -299,12 +372,16 @@ memory_forget_before(Iso, N) :-
 
 forget_episode(E, keep_cases) :- !,
     forall(trained_(E, L), journal_retract(episodic:trained_(E, L))),
+    forall(recalled_(E, T), journal_retract(episodic:recalled_(E, T))),
+    retype(E),
     (   rdr_cornerstone(_, _, E)
     ->  events_forget(E, keep_case)
     ;   events_forget(E, purge)
     ).
 forget_episode(E, About) :-
     forall(trained_(E, L), journal_retract(episodic:trained_(E, L))),
+    forall(recalled_(E, T), journal_retract(episodic:recalled_(E, T))),
+    retype(E),
     rdr_forget_case(E),
     (   frame_get(E, action, A)
     ->  forall(( ( F = A ; frame_get(A, preconditions, F) ; frame_get(A, effects, F) ),

@@ -4,8 +4,23 @@
             memory_event/5,             % ?Event, ?Seconds, ?Iso, ?Critical, ?Kind
             event_intermediate/2,       % ?Event, ?Actions
             event_objects/2,            % +Event, -Objects
+            event_about/2,              % ?Object, ?Event
+            event_about_on/3,           % ?Object, ?Day, ?Event
+            event_at/2,                 % ?Room, ?Event
+            event_at_on/3,              % ?Room, ?Day, ?Event
+            event_on_day/2,             % ?Day, ?Event
+            event_day/2,                % +Event, -Day
+            event_days/2,               % -First, -Last
+            events_made/1,              % -Count
+            event_link/3,               % ?Earlier, ?Later, ?Relation
+            event_literal/2,            % ?Literal, ?Event
+            event_literal_on/3,         % ?Literal, ?Day, ?Event
+            event_when/3,               % +Seconds, -Weekday, -PartOfDay
+            events_reindex/0,
+            event_suppose/2,            % +Supposed, :Goal
             events_forget/2,            % +Event, +How
-            object_frame/2              % +Object, -Frame
+            object_frame/2,             % +Object, -Frame
+            memory_place/2              % +Region, -Place
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
@@ -18,6 +33,8 @@
 :- use_module(ontology).
 :- use_module(world).
 :- use_module(topo).
+
+:- meta_predicate event_suppose(+, 1).
 
 /** <module> From observations to events (algorithms 15 to 20)
 
@@ -54,11 +71,19 @@ match.
     last_event_/1,                  % N of the last event_N
     intermediate_/2,                % Event, [Seconds-Effects]
     pending_/4,                     % N, Seconds, Region, Effects
-    open_state_/2.                  % Binding, Event
+    open_state_/2,                  % Binding, Event
+    about_/3,                       % Object, Day, Event
+    at_/3,                          % Room, Day, Event (its start and end place)
+    day_/2,                         % Day (Seconds // 86400), Event
+    days_/2,                        % First, Last: the days of the events
+    link_/3,                        % Earlier, Later, Relation
+    literal_/3.                     % Literal of the critical action, Day, Event
 
 :- journal_persistent([ events:event_/6, events:case_/3, events:last_event_/1,
                         events:intermediate_/2,
-                        events:pending_/4, events:open_state_/2 ]).
+                        events:pending_/4, events:open_state_/2,
+                        events:about_/3, events:at_/3, events:day_/2, events:days_/2,
+                        events:link_/3, events:literal_/3 ]).
 
 		 /*******************************
 		 *         BACKGROUND           *
@@ -170,6 +195,7 @@ make_event(Iso, Secs, Region, Action, change(B0, B1), event(E, Class, Kind)) :-
         append(Before, [Secs-REff], Inter)
     ),
     (   Inter == [] -> true ; journal_assert(events:intermediate_(E, Inter)) ),
+    index_event(E),
     forall(member(B, New), journal_assert(events:open_state_(B, E))),
     forall(pending_(N, S, R, X), journal_retract(events:pending_(N, S, R, X))).
 
@@ -214,8 +240,20 @@ critical_literal(Os, L) :-
     ->  true
     ).
 
-% Places are the rooms of the topological map when one is loaded, else the
-% region names of the observations.
+%!  memory_place(+Region, -Place) is det.
+%
+%   The place a snapshot's Region names: Region itself, or the room of the
+%   loaded topological map at at(X, Y) (the map's coordinates).  Places
+%   are the rooms of the topological map when one is loaded, else the
+%   region names of the observations.
+%
+%   @error existence_error(topological_map, at(X, Y)) with no map loaded
+%   @error existence_error(room_at, at(X, Y)) for a point in no room
+%   @error existence_error(room, Region) for a name the map does not have
+
+memory_place(Region, Place) :-
+    place(Region, Place).
+
 place(at(X, Y), Place) :- !,
     (   topo_region_at(X, Y, Id), topo_region(Id, Name)
     ->  Place = Name
@@ -389,22 +427,217 @@ event_intermediate(E, As) :-
 %   its intermediate actions, sorted.
 
 event_objects(E, Os) :-
-    findall(O, event_object(E, O), Os0),
+    findall(O, about_(O, _, E), Os0),
     sort(Os0, Os).
 
-event_object(E, O) :-
-    frame_get(E, action, A),
-    ( frame_get(A, preconditions, P) ; frame_get(A, effects, P) ),
-    frame_get(P, arguments, Args),
-    member(OF, Args),
-    frame_get(OF, name, O).
-event_object(E, O) :-
-    intermediate_(E, Xs),
-    member(_-Eff, Xs),
-    member(L, Eff),
-    ( L = not(P) -> true ; P = L ),
-    compound(P), P =.. [_|Args],
-    member(O, Args).
+		 /*******************************
+		 *           INDEXES            *
+		 *******************************/
+
+/* Every event is indexed when it is made, in its transaction, so that a
+   question about the episodes looks up what it names instead of walking
+   them all (episodes.pl): by the objects it involves, its places, its day,
+   the literals of its action's effects, and the links of its sequence.
+   An object's and a place's entries name the day too, so that a question
+   about the latest episodes walks back from the last day and stops when
+   it has enough (SWI-Prolog indexes the two arguments together).
+   A memory an earlier version wrote is indexed at open (events_reindex/0).
+*/
+
+%!  event_about(?Object, ?Event) is nondet.
+%
+%   Object is an argument of a literal of Event's action or of its
+%   intermediate actions.
+
+event_about(O, E) :-
+    about_(O, _, E).
+
+%!  event_about_on(?Object, ?Day, ?Event) is nondet.
+%
+%   As event_about/2, for an Event that ended on Day (event_on_day/2).
+
+event_about_on(O, D, E) :-
+    about_(O, D, E).
+
+%!  event_at(?Room, ?Event) is nondet.
+%
+%   Event started or ended in Room (the robot's place then).
+
+event_at(R, E) :-
+    at_(R, _, E).
+
+%!  event_at_on(?Room, ?Day, ?Event) is nondet.
+%
+%   As event_at/2, for an Event that ended on Day (event_on_day/2).
+
+event_at_on(R, D, E) :-
+    at_(R, D, E).
+
+%!  event_on_day(?Day, ?Event) is nondet.
+%
+%   Event ended on Day, a day number: its end time in seconds (local time
+%   read as UTC) divided by 86400, rounded down.
+
+event_on_day(D, E) :-
+    day_(D, E).
+
+%!  event_day(+Event, -Day) is semidet.
+%
+%   The day (as event_on_day/2) Event ended on; fails for no event.
+
+event_day(E, D) :-
+    day_(D, E), !.
+
+%!  event_days(-First, -Last) is semidet.
+%
+%   The days (as event_on_day/2) of the first and the last event the
+%   memory made; a forgotten event does not narrow them.  Fails when no
+%   event was made.
+
+event_days(F, L) :-
+    days_(F, L).
+
+%!  events_made(-Count) is det.
+%
+%   How many events the memory has made, those forgotten since included:
+%   the number of the last one (event_N).
+
+events_made(N) :-
+    (   last_event_(N0) -> N = N0 ; N = 0 ).
+
+%!  event_link(?Earlier, ?Later, ?Relation) is nondet.
+%
+%   Earlier is a connected event of Later, with their Allen Relation: the
+%   event that made a critical state appear and the one that resolved it.
+
+event_link(A, B, R) :-
+    link_(A, B, R).
+
+%!  event_literal(?Literal, ?Event) is nondet.
+%
+%   Literal (an atom as observed, or not(Atom)) is an effect of Event's
+%   action.
+
+event_literal(L, E) :-
+    literal_(L, _, E).
+
+%!  event_literal_on(?Literal, ?Day, ?Event) is nondet.
+%
+%   As event_literal/2, for an Event that ended on Day (event_on_day/2).
+
+event_literal_on(L, D, E) :-
+    literal_(L, D, E).
+
+%!  event_when(+Seconds, -Weekday, -PartOfDay) is det.
+%
+%   The weekday and part of the day of a time in seconds (local time read
+%   as UTC, as events keep it), as an event's time frame names them.
+
+event_when(Secs, Day, Part) :-
+    must_be(number, Secs),
+    stamp_date_time(Secs, date(Y, Mo, D, H, _, _, _, _, _), 'UTC'),
+    day_of_the_week(date(Y, Mo, D), WD),
+    nth1(WD, [monday, tuesday, wednesday, thursday, friday, saturday, sunday], Day),
+    part_of_day(H, Part0),
+    Part = Part0.
+
+%!  event_suppose(+Supposed, :Goal) is semidet.
+%
+%   Call Goal(Event) once on an event made from Supposed, a partial event
+%   supposed(Seconds, Place, Effects): its action has the literals Effects
+%   (atoms as observed, not(Atom) for one that stopped holding) and, as
+%   an observed action, their opposites as preconditions; its time is Seconds (or `none`: no time frame) and its
+%   place Place (or `none`).  The event and the frames made for it are
+%   undone when Goal returns, nothing is written to the store, and what
+%   was cached before stays valid (journal_hypothetical/1): a cue can be
+%   recalled like an event without becoming one.  Goal's bindings are
+%   kept.
+
+event_suppose(supposed(Secs, Place, Effs), Goal) :-
+    must_be(list, Effs),
+    maplist(check_observed, Effs),
+    (   Secs == none -> true ; must_be(number, Secs) ),
+    (   Place == none -> true ; must_be(atom, Place) ),
+    journal_hypothetical(suppose(Secs, Place, Effs, Goal)).
+
+suppose(Secs, Place, Effs, Goal) :-
+    maplist(opposite, Effs, Pre),
+    action_frame(action(Pre, Effs), A),
+    (   Secs == none -> T = none, S = 0 ; time_frame(Secs, T), S = Secs ),
+    (   Place == none -> L = none ; location_frame(Place, L) ),
+    new_event_name(E),
+    journal_assert(events:event_(E, S, none, none, appears, frame(A, T, T, L, L, []))),
+    frames_computed_new(E),
+    once(call(Goal, E)).
+
+%!  events_reindex is det.
+%
+%   Index every event that has no index entries (one made by a version
+%   before the indexes), in one transaction; nothing is written when
+%   every event is indexed.
+
+events_reindex :-
+    findall(E, ( event_(E, _, _, _, _, _), \+ day_(_, E) ), Es),
+    (   Es == []
+    ->  true
+    ;   journal_transaction(forall(member(E, Es), index_event(E)))
+    ).
+
+index_event(E) :-
+    event_(E, Secs, _, _, _, frame(A, _, _, L0, L1, CEs)),
+    findall(L, ( frame_get(A, effects, P), predicate_literal(P, L) ), Ls0),
+    sort(Ls0, Ls),
+    Day is floor(Secs / 86400),
+    forall(member(L, Ls), journal_assert(events:literal_(L, Day, E))),
+    findall(O, ( ( frame_get(A, preconditions, P), predicate_literal(P, L)
+                 ; member(L, Ls)
+                 ; intermediate_(E, Xs), member(_-Eff, Xs), member(L, Eff)
+                 ),
+                 literal_object(L, O) ), Os0),
+    sort(Os0, Os),
+    forall(member(O, Os), journal_assert(events:about_(O, Day, E))),
+    findall(R, ( member(Loc, [L0, L1]), atom_concat(location_, R, Loc) ), Rs0),
+    sort(Rs0, Rs),
+    forall(member(R, Rs), journal_assert(events:at_(R, Day, E))),
+    journal_assert(events:day_(Day, E)),
+    (   days_(F0, L0d)
+    ->  F is min(F0, Day), Ld is max(L0d, Day),
+        (   F-Ld == F0-L0d
+        ->  true
+        ;   journal_retract(events:days_(F0, L0d)),
+            journal_assert(events:days_(F, Ld))
+        )
+    ;   journal_assert(events:days_(Day, Day))
+    ),
+    forall(( member(CE, CEs), atomic_list_concat([connected, E0, Rel], ':', CE) ),
+           journal_assert(events:link_(E0, E, Rel))).
+
+% the literal a predicate frame was made from (predicate_frame/2)
+predicate_literal(P, L) :-
+    frame_slot_values(P, name, [N]),
+    frame_slot_values(P, arguments, Vs),
+    (   Vs = [Args], is_list(Args) -> true ; Args = Vs ),
+    maplist(argument_name, Args, Names),
+    Atom =.. [N|Names],
+    (   frame_slot_values(P, negated, [true]) -> L = not(Atom) ; L = Atom ).
+
+argument_name(F, N) :-
+    (   atom(F), frame_exists(F), frame_slot_values(F, name, [N0]) -> N = N0 ; N = F ).
+
+literal_object(L, O) :-
+    (   L = not(P) -> true ; P = L ),
+    compound(P),
+    P =.. [_|Args],
+    member(O, Args),
+    atom(O).
+
+unindex_event(E) :-
+    forall(literal_(L, D, E), journal_retract(events:literal_(L, D, E))),
+    forall(about_(O, D, E), journal_retract(events:about_(O, D, E))),
+    forall(at_(R, D, E), journal_retract(events:at_(R, D, E))),
+    forall(day_(D, E), journal_retract(events:day_(D, E))),
+    forall(link_(E, B, R), journal_retract(events:link_(E, B, R))),
+    forall(link_(A, E, R), journal_retract(events:link_(A, E, R))).
 
 %!  events_forget(+Event, +How) is det.
 %
@@ -428,6 +661,7 @@ events_forget(E, How) :-
           ->  forall(case_(E, S, F), journal_retract(events:case_(E, S, F)))
           ;   true
           ),
+          unindex_event(E),
           forall(intermediate_(E, X), journal_retract(events:intermediate_(E, X))),
           forall(open_state_(B, E), journal_retract(events:open_state_(B, E)))
         )),

@@ -8,6 +8,7 @@
             journal_retract/1,          % +Module:Fact
             journal_transaction/1,      % :Goal
             journal_suspended/1,        % :Goal
+            journal_hypothetical/1,     % :Goal
             journal_compact/0,
             journal_run_begin/0,
             journal_run_end/0,
@@ -55,7 +56,8 @@ by its first writer.
 
 :- meta_predicate
     journal_transaction(0),
-    journal_suspended(0).
+    journal_suspended(0),
+    journal_hypothetical(0).
 
 :- dynamic
     persistent_/2,                  % Module, Name/Arity
@@ -574,6 +576,26 @@ journal_suspended(Goal) :-
                            once(Goal),
                            retractall(suspended_))
     ).
+
+%!  journal_hypothetical(:Goal) is semidet.
+%
+%   Run Goal once as if its changes were made, then undo them: Goal sees
+%   its own changes to the database, nothing of them is written or kept
+%   (snapshot/1), and the numbers of the generation and of every watch
+%   are as they were before, as what they count is.  What a module
+%   cached before Goal stays valid; what it cached during Goal is undone
+%   with it.  Goal's bindings are kept.
+
+journal_hypothetical(Goal) :-
+    journal_generation(G0),
+    findall(W-V, ( watch_key_(W), journal_watch_generation(W, V) ), Ws),
+    setup_call_cleanup(true,
+                       snapshot(journal_suspended(Goal)),
+                       restore_generations(G0, Ws)).
+
+restore_generations(G0, Ws) :-
+    nb_setval(journal_generation, G0),
+    forall(member(W-V, Ws), nb_setval(W, V)).
 
 %!  journal_compact is det.
 %

@@ -15,6 +15,7 @@
 :- use_module(policies, [policies_reset/0]).
 :- use_module(induction, [induction_reset/0]).
 :- use_module(recall, [event_types_reindex/0]).
+:- use_module(events, [events_reindex/0]).
 :- use_module(synth, [synth_reset/0]).
 
 /** <module> Opening and closing a knowledge base
@@ -34,8 +35,9 @@ knowledge base is open in a Prolog process at a time.
 %
 %   Open the knowledge base kept in Directory (created if missing): load
 %   the core ontology and those named in Options, then the facts of the
-%   journal, and bring the type index of a memory an earlier version
-%   wrote up to date (event_types_reindex/0).  Options:
+%   journal, and bring the indexes of a memory an earlier version wrote
+%   up to date (event_types_reindex/0, events_reindex/0,
+%   memory_types_reindex/0).  Options:
 %
 %     - ontology(+Files): further ontology files, loaded in order;
 %     - sync(+How), read_only(+Bool): see journal_open/2 (a reader brings
@@ -48,10 +50,15 @@ kb_open(Dir, Options) :-
     load_ontologies(Options),
     catch(journal_open(Dir, Options), E, ( frames_reset, throw(E) )),
     derived_reset,          % the journal changed facts behind their backs
-    (   journal_read_only   % the index of a memory an earlier version wrote
-    ->  journal_suspended(event_types_reindex)
-    ;   event_types_reindex
+    (   journal_read_only   % the indexes of a memory an earlier version wrote
+    ->  journal_suspended(reindex)
+    ;   reindex
     ).
+
+reindex :-
+    event_types_reindex,
+    events_reindex,
+    memory_types_reindex.
 
 %!  kb_open_memory(+Options) is det.
 %

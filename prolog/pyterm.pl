@@ -1,12 +1,14 @@
 :- module(pyterm,
           [ py_encode/2,                % +Term, -Py
             py_decode/2,                % +Py, -Term
+            py_read/2,                  % +Text, -Py
             error_info/5,               % +Error, -Kind, -Formal, -Culprit, -Message
             py_frame/2,                 % +Frame, -Dict
             py_ask/2                    % +Question, -Answer
           ]).
 :- use_module(library(error)).
 :- use_module(library(apply)).
+:- use_module(library(yall)).
 :- use_module(frames).
 :- autoload(library(janus), [py_call/2]).
 
@@ -21,7 +23,8 @@ Prolog strings and are read as atoms: the engine's data are symbols.
 
 %!  py_encode(+Term, -Py) is det.
 %
-%   Py is Term in the form Python reads (see the module documentation).
+%   Py is Term in the form Python reads (see the module documentation);
+%   a dict becomes a Python dict of its encoded values.
 
 py_encode(T, P) :-
     (   var(T)
@@ -30,10 +33,29 @@ py_encode(T, P) :-
     ->  maplist(py_encode, T, P)
     ;   atomic(T)
     ->  P = T
+    ;   is_dict(T)
+    ->  dict_pairs(T, _, Pairs),
+        maplist([K-V, K-PV]>>py_encode(V, PV), Pairs, PPairs),
+        dict_pairs(P, py, PPairs)
     ;   compound_name_arguments(T, Name, Args),
         maplist(py_encode, Args, PArgs),
         P = py{'$c': Name, args: PArgs}
     ).
+
+%!  py_read(+Text, -Py) is det.
+%
+%   Py is the ground term written in Text (Prolog syntax, as a user types
+%   one on a command line), encoded as py_encode/2 does.  Nothing in it is
+%   run.
+%
+%   @error syntax_error(...) for text that is no term
+%   @error instantiation_error for a term with variables
+
+py_read(Text, Py) :-
+    must_be(text, Text),
+    term_string(T, Text, [syntax_errors(error)]),
+    must_be(ground, T),
+    py_encode(T, Py).
 
 %!  py_decode(+Py, -Term) is det.
 %

@@ -79,12 +79,10 @@ replay_step(I, Result) :-
     ->  true
     ;   existence_error(replay_step, I)
     ),
-    (   Step = snapshot(Line, T, Secs, Region, Atoms)
-    ->  memory_observe(T, Secs, Region, Atoms, R),
-        (   R = event(E, C, K)
-        ->  memory_recall(E, Recall),
-            memory_explain(Recall, Lines),
-            Result = snapshot(T, Line, event(E, C, K, Recall, Lines))
+    (   Step = snapshot(Line, T, _Secs, Region, Atoms)
+    ->  memory_observe_recall(T, Region, Atoms, R),
+        (   R = ev(E, C, K, Recall, Lines)
+        ->  Result = snapshot(T, Line, event(E, C, K, Recall, Lines))
         ;   Result = snapshot(T, Line, none)
         )
     ;   Step = label(Line, T, Type),

@@ -9,8 +9,10 @@
             world_superclass/2,         % +Class, -Ancestor
             world_critical/3,           % +Change, -Conclusion, -Path
             critical_priority/2,        % +Class, -Key
+            world_critical_isa/2,       % ?Class, +Ancestor
             world_primary_argument/2,   % +Name/Arity, -Index
             world_robot_region/1,       % ?Region
+            world_region/1,             % ?Region
             world_set_robot_region/1    % +Region
           ]).
 :- use_module(library(error)).
@@ -281,6 +283,26 @@ critical_holds(change(B0, B1), appears) :-
     ord_subtract(B1, B0, New), New \== [].
 critical_holds(change(B0, B1), resolves) :-
     ord_subtract(B0, B1, Gone), Gone \== [].
+
+%!  world_critical_isa(?Class, +Ancestor) is nondet.
+%
+%   Class is the critical class Ancestor or one below it in the hierarchy
+%   of critical-state types (critical_class/3 of the background).  An
+%   Ancestor the background does not declare is only itself.
+
+world_critical_isa(C, A) :-
+    must_be(atom, A),
+    (   C = A
+    ;   critical_class_(C1, _, A, _),
+        world_critical_isa(C, C1)
+    ).
+
+%!  world_region(?Region) is nondet.
+%
+%   Region is a region the background names (region/1 of a scenario).
+
+world_region(R) :-
+    region_(R).
 
 %!  critical_priority(+Class, -Key) is det.
 %

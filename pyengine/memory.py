@@ -27,7 +27,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+from . import episodes as _episodes
 from .bridge import query_once
+from .episodes import Episode, Expectation, Match
 from .errors import EngineError
 from .frames.terms import Compound, Value, from_prolog, to_prolog
 from .kb import KnowledgeBase
@@ -73,6 +75,10 @@ class Event:
     recall: Recall
     _term: Any = field(default=None, repr=False, compare=False)
     """The recall as Prolog gave it, to train with what was recalled."""
+
+
+def _id(event: "Event | Episode | str") -> str:
+    return event.id if isinstance(event, (Event, Episode)) else event
 
 
 def _recall(term: Any, lines: Any) -> Recall:
@@ -338,6 +344,123 @@ class Memory:
         assert answer is not None
         return int(answer["N"])
 
+    # -- asking about episodes -------------------------------------------
+
+    def episodes(self, *, type: str | None = None, since: str | None = None,
+                 until: str | None = None, weekday: str | None = None,
+                 part_of_day: str | None = None, where: str | tuple[float, float] | None = None,
+                 about: str | None = None, critical: str | None = None, kind: str | None = None,
+                 sequence: str | None = None, order: str = "asc", limit: int | None = None,
+                 offset: int = 0) -> list[Episode]:
+        """The stored episodes that pass every filter given, in time order.
+
+        Parameters
+        ----------
+        type : str, optional
+            Of this event type or a type below it (an episode's type is its
+            label, else the type recalled for it when it was made).
+        since, until : str, optional
+            Ended at or after ``since`` and before ``until`` (local ISO 8601
+            times, or dates ``YYYY-MM-DD``).
+        weekday, part_of_day : str, optional
+            Ended on this weekday (``monday``) or in this part of the day
+            (``morning``, ``afternoon``, ``evening``, ``night``).
+        where : str or (float, float), optional
+            Started or ended in this room, or in the room of the map at this
+            point (metres).
+        about : str, optional
+            This object or person is an argument of a literal of its action
+            or of its intermediate actions.
+        critical : str, optional
+            Made by a critical state of this class or a class below it.
+        kind : {"appears", "resolves"}, optional
+            The critical state appeared or was resolved.
+        sequence : str, optional
+            In the sequence of this episode (linked through connected events).
+        order : {"asc", "desc"}
+            Oldest first or newest first.
+        limit, offset : int, optional
+            At most ``limit`` episodes after skipping ``offset``.
+
+        Examples
+        --------
+        >>> memory.episodes(about="mia", where="kitchen", order="desc", limit=1)  # doctest: +SKIP
+        """
+        return _episodes.query(type=type, since=since, until=until, weekday=weekday,
+                               part_of_day=part_of_day, where=where, about=about,
+                               critical=critical, kind=kind, sequence=sequence, order=order,
+                               limit=limit, offset=offset)
+
+    def episode(self, episode: Event | Episode | str) -> Episode:
+        """The stored episode of an event (or of an episode's id)."""
+        return _episodes.episode(_id(episode))
+
+    def retrieve(self, effects: Sequence[Value] = (), *, time: str | None = None,
+                 weekday: str | None = None, part_of_day: str | None = None,
+                 where: str | tuple[float, float] | None = None, about: str | None = None,
+                 limit: int = 3, prohibit: Sequence[Event | Episode | str] = (),
+                 before: Event | Episode | str | None = None,
+                 after: Event | Episode | str | None = None) -> list[Match]:
+        """The stored episodes most like a partial event, best first.
+
+        The cue is what is known: ``effects`` (literals observed to start
+        holding, ``Compound("not", (atom,))`` for one that stopped), a
+        ``time``, a ``weekday`` or ``part_of_day``, a place ``where``, an
+        object ``about``.  Episodes of the types whose recall policy
+        matches the cue (recalled as an event would be) come first; within
+        them, the graded overlap of the cue with each episode ranks them,
+        and ties go to the most recent.  ``prohibit`` names episodes never
+        to return; ``before`` and ``after`` bound their end time (a time or
+        an episode).  Each :class:`~pyengine.episodes.Match` explains its
+        score slot by slot.
+        """
+        cue = _episodes.cue_terms(effects, time=time, weekday=weekday,
+                                  part_of_day=part_of_day, where=where, about=about)
+        return _episodes.retrieve(cue, limit=limit, prohibit=[_id(e) for e in prohibit],
+                                  before=None if before is None else _id(before),
+                                  after=None if after is None else _id(after))
+
+    def next(self, episode: Event | Episode | str, *, within: str = "time") -> str | None:
+        """The episode after this one in time (``within="time"``) or in its
+        sequence (``within="sequence"``); None after the last."""
+        return self._step(episode, within, 1)
+
+    def previous(self, episode: Event | Episode | str, *, within: str = "time") -> str | None:
+        """The episode before this one in time or in its sequence; None
+        before the first."""
+        return self._step(episode, within, -1)
+
+    def _step(self, episode: Event | Episode | str, within: str, step: int) -> str | None:
+        eid = _id(episode)
+        if within == "time":
+            return _episodes.neighbour(eid, step)
+        if within != "sequence":
+            raise EngineError(f"within must be 'time' or 'sequence', not {within!r}",
+                              "domain_error", within)
+        seq = _episodes.sequence(eid)
+        i = seq.index(eid) + step
+        return seq[i] if 0 <= i < len(seq) else None
+
+    def sequence(self, episode: Event | Episode | str) -> list[str]:
+        """The episodes of this one's sequence (linked through connected
+        events), in time order."""
+        return _episodes.sequence(_id(episode))
+
+    def expect(self, event: Event | Episode | str, *, window: int = 100) -> Expectation:
+        """What usually follows an event of this one's type: the types of the
+        later episodes of past occurrences' sequences (``follows``) and of
+        those that resolved their critical state (``resolved_by``), each
+        with how many past occurrences it followed and the median delay.
+        The past occurrences are the latest ``window`` of the type before
+        the event.
+
+        Examples
+        --------
+        >>> [f.type for f in memory.expect(event).follows]      # doctest: +SKIP
+        ['serve_tea']
+        """
+        return _episodes.expect(_id(event), window)
+
     # -- forgetting ------------------------------------------------------
 
     def forget(self, *, type: str | None = None, about: str | None = None,
@@ -384,8 +507,9 @@ class Memory:
         """Replay a scenario file, yielding one record per event.
 
         A record is ``{"time", "event", "recalled", "candidates", "label",
-        "critical", "explanation"}``: the type is recalled before the
-        event's label is read, and the memory is trained on the label
+        "critical", "explanation", "expect"}``: the type is recalled before
+        the event's label is read (``expect`` is :meth:`expect` of the
+        event then, as a dict), and the memory is trained on the label
         afterwards.  The whole file is checked before anything is fed in:
         a malformed one raises an EngineError naming the file and line and
         leaves the memory unchanged.  The replay is one run
@@ -418,7 +542,8 @@ class Memory:
                 pending_term = step["R"]["args"][2]["args"][3]
                 pending = {"time": str(r.args[0]), "event": str(e), "recalled": recall.type,
                            "candidates": recall.candidates, "label": None,
-                           "critical": str(critical), "explanation": recall.explanation}
+                           "critical": str(critical), "explanation": recall.explanation,
+                           "expect": _episodes.expect(str(e)).as_dict()}
             elif r.name == "label":
                 time, label = str(r.args[0]), str(r.args[2])
                 if pending is None or pending["time"] != time:

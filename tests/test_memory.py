@@ -64,8 +64,9 @@ def test_records_have_the_documented_fields() -> None:
     with Memory() as memory:
         first = next(iter(memory.replay(SCENARIOS / "friend_visits.pl")))
     assert set(first) == {"time", "event", "recalled", "candidates", "label", "critical",
-                          "explanation"}
+                          "explanation", "expect"}
     assert first["recalled"] is None and first["critical"] == "hospitality"
+    assert first["expect"] == {"type": None, "occurrences": 0, "follows": [], "resolved_by": []}
 
 
 @needs_scenarios

@@ -7,6 +7,7 @@ Examples
     episodic frames show event
     episodic frames show jack_visits --memory memory/
     episodic run ../shared/scenarios/household.scn --memory memory/
+    episodic query --type serve_tea --since 2026-03-01 --memory memory/
     episodic topo segment map.yaml --out rooms/
 
 Bad input (an unknown frame, a malformed file, a wrong argument) is reported
@@ -20,7 +21,7 @@ import sys
 from collections.abc import Sequence
 
 from ..errors import EngineError
-from . import experiments, frames, memory, topo
+from . import episodes, experiments, frames, memory, topo
 from .common import Parser, UsageError
 
 __all__ = ["main", "build_parser"]
@@ -33,7 +34,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser = Parser(prog="episodic", description="Episodic memory for cognitive robots.")
     parser.add_argument("-v", "--verbose", action="store_true", help="log progress to stderr")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=Parser)
-    for group in (frames, topo, memory, experiments):
+    for group in (frames, topo, memory, episodes, experiments):
         group.register(sub)
     return parser
 
