@@ -522,7 +522,7 @@ posting_candidates(c(Effs, _, _, _, _), Exact) :-
     group_pairs_by_key(Sorted, Groups),
     findall(E-W, ( member(E-Ws, Groups), sum_list(Ws, W) ), Exact).
 posting_candidates(c(Effs, _, _, _, _), Exact) :-
-    findall(O, ( member(L-_, Effs), literal_argument(L, O) ), Os0),
+    findall(O, ( member(L-_, Effs), literal_object(L, O) ), Os0),
     sort(Os0, Os),
     findall(E-0, ( member(O, Os), event_about(O, E) ), Exact0),
     Exact0 \== [],
@@ -663,13 +663,6 @@ cue_candidates(c(_, _, When, Place, About), Es) :-
     ->  findall(E, memory_event(E, _, _, _, _), Es)
     ;   Es = []
     ).
-
-literal_argument(L, O) :-
-    (   L = not(P) -> true ; P = L ),
-    compound(P),
-    P =.. [_|Args],
-    member(O, Args),
-    atom(O).
 
 cue_score(c(Effs, _, When, Place, About), E, Secs, Score, Slots) :-
     findall(X, event_literal(X, E), EpEffs),

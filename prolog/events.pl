@@ -16,6 +16,7 @@
             event_literal/2,            % ?Literal, ?Event
             event_literal_on/3,         % ?Literal, ?Day, ?Event
             event_when/3,               % +Seconds, -Weekday, -PartOfDay
+            literal_object/2,           % +Literal, -Object
             events_reindex/0,
             event_suppose/2,            % +Supposed, :Goal
             events_forget/2,            % +Event, +How
@@ -623,6 +624,11 @@ predicate_literal(P, L) :-
 
 argument_name(F, N) :-
     (   atom(F), frame_exists(F), frame_slot_values(F, name, [N0]) -> N = N0 ; N = F ).
+
+%!  literal_object(+Literal, -Object) is nondet.
+%
+%   Object is an atom argument of Literal (an atom as observed, or
+%   not(Atom)).
 
 literal_object(L, O) :-
     (   L = not(P) -> true ; P = L ),
