@@ -22,6 +22,7 @@
 :- use_module(scenario, [time_stamp/2]).
 :- use_module(world, [world_critical_isa/2, world_class/2, world_region/1]).
 :- use_module(events).
+:- use_module(topo, [topo_region/2]).
 :- use_module(recall, [event_type/3, memory_recall/2, recall_parts/6]).
 :- use_module(episodic, [memory_label/2, memory_recalled/2, memory_episode_type/2,
                          memory_typed_on/3]).
@@ -208,7 +209,7 @@ filter_ready(F, F).
 % map, a region of the background or of an episode.
 known_place(P0, P) :-
     memory_place(P0, P),
-    (   ( world_region(P) ; event_at(P, _) )
+    (   ( topo_region(_, P) ; world_region(P) ; event_at(P, _) )
     ->  true
     ;   existence_error(place, P)
     ).
@@ -457,14 +458,17 @@ linked([E|Queue], Seen0, Seen) :-
 %
 %   Options: limit(N) (default 3), prohibit(Episodes) (never these),
 %   before(T) and after(T) (ended before or after T, a time or an
-%   episode).
+%   episode), strategy(S) (`auto`, `bounds` or `walk`: how candidates are
+%   visited, below; the matches are the same).
 %
 %   Candidates are the episodes that share an effect with the cue, else
-%   an object of its effects, looked up day by day from the newest; the
-%   walk stops as soon as no older episode can enter the best Limit.  A
-%   cue whose effects and objects are in no episode compares the
-%   episodes of its object, date or place, and a cue of a weekday or part
-%   of the day only, every episode.
+%   an object of its effects.  Each gets a cheap upper bound of its score
+%   and full scores are computed in the order of the bounds until no
+%   later one can enter the best Limit; when more than 1000 share an
+%   effect, the days are walked from the newest instead, until no older
+%   episode can enter.  A cue whose effects and objects are in no episode
+%   compares the episodes of its object, date or place, and a cue of a
+%   weekday or part of the day only, every episode.
 %
 %   @error domain_error(cue, X) for an item that is none of the above
 
@@ -474,6 +478,8 @@ episodes_retrieve(Cue, Options, Matches) :-
     maplist(check_cue, Cue),
     option(limit(Limit), Options, 3),
     must_be(nonneg, Limit),
+    option(strategy(Strategy), Options, auto),
+    must_be(oneof([auto, bounds, walk]), Strategy),
     option(prohibit(Prohibited0), Options, []),
     must_be(list(atom), Prohibited0),
     sort(Prohibited0, Prohibited),
@@ -482,7 +488,9 @@ episodes_retrieve(Cue, Options, Matches) :-
     cue_ready(Cue, Ready),
     cue_types(Ready, Typed),
     R = r(Ready, Typed, Prohibited, Before, After),
-    (   posting_candidates(Ready, Exact)
+    (   walks(Strategy, Ready)
+    ->  walk_retrieve(R, Limit, Ranked)
+    ;   posting_candidates(Ready, Exact)
     ->  bounded(Exact, R, Bounded0),
         sort(1, @>=, Bounded0, Bounded),
         best_scored(Bounded, R, Limit, [], Ranked)
@@ -495,6 +503,77 @@ episodes_retrieve(Cue, Options, Matches) :-
     ),
     pairs_values(Ranked, Matches).
 
+% Whether to walk the days (walk_retrieve/3) rather than bound every
+% candidate: asked to, or, by default, when more than 1000 episodes share
+% an effect with the cue (fewer of them are looked at so).  Either gives
+% the same matches.
+walks(walk, c(Effs, _, _, _, _)) :-
+    member(L-_, Effs), event_literal_count(L, N), N > 0, !.
+walks(auto, c(Effs, _, _, _, _)) :-
+    Effs \== [],
+    aggregate_all(sum(N), ( member(L-_, Effs), event_literal_count(L, N) ), Total),
+    Total > 1000.
+
+% walk_retrieve(+R, +Limit, -Ranked): the episodes of the cue's own day
+% first, then those of every other day from the newest back, each day's
+% that share an effect with the cue scored into the best Limit so far,
+% until the Limit-th best can no longer be beaten by an older one: it is
+% typed if any type matched, and scores what an episode of another day
+% could at most (every effect, weekday, part of the day, place and
+% object of the cue).  An older one that ties loses on recency.
+walk_retrieve(R, Limit, Ranked) :-
+    R = r(c(Effs, _, When, Place, About), Typed, _, Before, After),
+    pairs_keys(Effs, Ls),
+    (   Limit =:= 0
+    ->  Ranked = []
+    ;   event_days(First0, Last0)
+    ->  ( Before == none -> Last = Last0 ; Last is min(Last0, floor(Before / 86400)) ),
+        ( After == none -> First = First0 ; First is max(First0, floor(After / 86400)) ),
+        foldl([_-W, S0, S1]>>(S1 is S0 + W), Effs, 0, EffMax),
+        aggregate_all(sum(W), ( member(X, When), when_weight(X, W) ), WhenMax),
+        ( Place == none -> PlaceMax = 0 ; PlaceMax = 1 ),
+        length(About, AboutMax),
+        Max is round((EffMax + WhenMax + PlaceMax + AboutMax) * 1000) / 1000.0,
+        ( Typed == [] -> TypedMax = 0 ; TypedMax = 1 ),
+        (   memberchk(day(CueDay, _), When), between(First, Last, CueDay)
+        ->  day_scored(Ls, CueDay, R, Limit, [], Top0)
+        ;   CueDay = none, Top0 = []
+        ),
+        walk_back(Last, First, CueDay, Ls, R, Limit, TypedMax-Max, Top0, Ranked)
+    ;   Ranked = []
+    ).
+
+when_weight(weekday(_), 1).
+when_weight(part_of_day(_), 1).
+
+walk_back(Day, First, _, _, _, _, _, Top, Top) :-
+    Day < First, !.
+walk_back(_, _, _, _, _, Limit, TypedMax-Max, Top, Top) :-
+    length(Top, Limit),
+    last(Top, k(T, S, _)-_),
+    (   T > TypedMax -> true ; T =:= TypedMax, S >= Max ),
+    !.
+walk_back(Day, First, CueDay, Ls, R, Limit, Bound, Top0, Top) :-
+    (   Day == CueDay
+    ->  Top1 = Top0
+    ;   day_scored(Ls, Day, R, Limit, Top0, Top1)
+    ),
+    Day1 is Day - 1,
+    walk_back(Day1, First, CueDay, Ls, R, Limit, Bound, Top1, Top).
+
+% the episodes of Day that share an effect with the cue, scored into Top
+day_scored(Ls, Day, R, Limit, Top0, Top) :-
+    findall(E, ( member(L, Ls), event_literal_on(L, Day, E) ), Es0),
+    (   Es0 == []
+    ->  Top = Top0
+    ;   sort(Es0, Es1),
+        include(admitted(R), Es1, Es),
+        maplist(scored(R), Es, Scored),
+        append(Scored, Top0, All),
+        sort(1, @>=, All, Sorted),
+        take(Limit, Sorted, Top)
+    ).
+
 % An episode the retrieval may return: not prohibited, within the bounds.
 admitted(r(_, _, Prohibited, Before, After), E) :-
     \+ memberchk(E, Prohibited),
@@ -502,12 +581,12 @@ admitted(r(_, _, Prohibited, Before, After), E) :-
     ( Before == none -> true ; Secs < Before ),
     ( After == none -> true ; Secs > After ).
 
-% Key-Match of an episode: ranked by typed first, then score, then recency.
-scored(r(Ready, Typed, _, _, _), E, k(T1, S, K)-match(E, S, T, Slots)) :-
+% Key-Match of an episode: ranked by typed first, then score, then recency
+% (its end time; at the same second, by name).
+scored(r(Ready, Typed, _, _, _), E, k(T1, S, Secs-E)-match(E, S, T, Slots)) :-
     memory_event(E, Secs, _, _, _),
     cue_score(Ready, E, Secs, S, Slots),
-    typed(Typed, E, T, T1),
-    episode_key(E, K).
+    typed(Typed, E, T, T1).
 
 typed(Typed, E, T, T1) :-
     (   episode_type(E, T0), memberchk(T0, Typed) -> T = T0, T1 = 1 ; T = none, T1 = 0 ).
@@ -533,33 +612,33 @@ posting_candidates(c(Effs, _, _, _, _), Exact) :-
 % half of every other effect's (the most an intermediate or like match
 % adds), the when, place and object items it matches, and recency.
 bounded(Exact, R, Bounded) :-
-    R = r(c(Effs, _, When, Place, About), Typed, _, _, _),
+    R = r(c(Effs, _, When, Place, About), Typed, Prohibited, Before, After),
     foldl([_-W, S0, S1]>>(S1 is S0 + W), Effs, 0, EffTotal),
-    findall(k(T1, Up, K)-E,
+    findall(k(T1, Up, Secs-E)-E,
             ( member(E-X, Exact),
-              admitted(R, E),
               memory_event(E, Secs, _, _, _),
+              ( Before == none -> true ; Secs < Before ),
+              ( After == none -> true ; Secs > After ),
+              \+ memberchk(E, Prohibited),
               Day is floor(Secs / 86400),
               cheap_when(When, Secs, Day, 0, WW),
-              ( Place \== none, event_at(Place, E) -> PW = 1 ; PW = 0 ),
-              aggregate_all(count, ( member(O, About), event_about(O, E) ), AW),
+              ( Place \== none, event_at_on(Place, Day, E) -> PW = 1 ; PW = 0 ),
+              (   About == [] -> AW = 0
+              ;   aggregate_all(count, ( member(O, About), event_about_on(O, Day, E) ), AW)
+              ),
               Up0 is X + (EffTotal - X) / 2 + WW + PW + AW,
               Up is round(Up0 * 1000) / 1000.0,     % rounded as scores are
-              typed(Typed, E, _, T1),
-              episode_key(E, K) ),
+              typed(Typed, E, _, T1) ),
             Bounded).
 
-% The when items an episode matches, from its end time's arithmetic
-% (day 0, 1 January 1970, was a Thursday).
+% The when items an episode matches.
 cheap_when([], _, _, W, W).
 cheap_when([X|Xs], Secs, Day, W0, W) :-
     (   X = day(D, _) -> ( D =:= Day -> W1 is W0 + 2 ; W1 = W0 )
     ;   X = weekday(Name)
-    ->  I is (Day + 3) mod 7,
-        nth0(I, [monday, tuesday, wednesday, thursday, friday, saturday, sunday], N),
-        ( N == Name -> W1 is W0 + 1 ; W1 = W0 )
+    ->  ( event_when(Secs, Name, _) -> W1 is W0 + 1 ; W1 = W0 )
     ;   X = part_of_day(Part)
-    ->  event_when(Secs, _, P), ( P == Part -> W1 is W0 + 1 ; W1 = W0 )
+    ->  ( event_when(Secs, _, Part) -> W1 is W0 + 1 ; W1 = W0 )
     ;   W1 = W0
     ),
     cheap_when(Xs, Secs, Day, W1, W).
@@ -633,7 +712,7 @@ cue_ready(Cue, c(Effs, Secs, When, Place, About)) :-
 
 % an effect of a cue weighs by how rare it is among the episodes' effects
 effect_weight(N, L, L-W) :-
-    aggregate_all(count, event_literal(L, _), Df),
+    event_literal_count(L, Df),
     W is 1 + log((N + 1) / (Df + 1)).
 
 % The types whose policy matches the cue recalled as an event.

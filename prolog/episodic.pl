@@ -13,6 +13,7 @@
             memory_episode_type/2,      % ?Event, ?Type
             memory_typed_on/3,          % ?Type, ?Day, ?Event
             memory_types_reindex/0,
+            memory_types_index_reset/0,
             memory_forget_type/1,       % +Type
             memory_forget_about/2,      % +Object, -Count
             memory_forget_before/2      % +Iso, -Count
@@ -59,10 +60,14 @@ or generalised with it by frame intersection and induction.
 
 :- dynamic
     trained_/2,                     % Event, Label
-    recalled_/2,                    % Event, Type recalled when it was made
-    typed_/3.                       % Type (label, else recalled), Day, Event
+    recalled_/2.                    % Event, Type recalled when it was made
 
-:- journal_persistent([episodic:trained_/2, episodic:recalled_/2, episodic:typed_/3]).
+:- journal_persistent([episodic:trained_/2, episodic:recalled_/2]).
+
+% The index of the episodes' types by day: computed, not stored (made at
+% open by memory_types_reindex/0, kept inside the transactions that label
+% and forget).
+:- dynamic typed_/3.                % Type (label, else recalled), Day, Event
 
 
 %!  memory_init is det.
@@ -197,23 +202,27 @@ memory_typed_on(T, D, E) :-
 
 %!  memory_types_reindex is det.
 %
-%   Index the type of every episode that has one and no index entry (a
-%   memory written by a version before the index), in one transaction;
-%   nothing is written when every episode is indexed.
+%   Make the index of the episodes' types again (run when a memory is
+%   opened; nothing is written).
 
 memory_types_reindex :-
-    findall(E, ( ( trained_(E, _) ; recalled_(E, _) ), \+ typed_(_, _, E) ), Es0),
+    memory_types_index_reset,
+    findall(E, ( trained_(E, _) ; recalled_(E, _) ), Es0),
     sort(Es0, Es),
-    (   Es == []
-    ->  true
-    ;   journal_transaction(forall(member(E, Es), retype(E)))
-    ).
+    maplist(retype, Es).
+
+%!  memory_types_index_reset is det.
+%
+%   Drop the index of the episodes' types (a memory is closed).
+
+memory_types_index_reset :-
+    retractall(typed_(_, _, _)).
 
 % The type index entry of E made again from its label or recalled type.
 retype(E) :-
-    forall(typed_(T, D, E), journal_retract(episodic:typed_(T, D, E))),
+    retractall(typed_(_, _, E)),
     (   memory_episode_type(E, T), event_day(E, D)
-    ->  journal_assert(episodic:typed_(T, D, E))
+    ->  assertz(typed_(T, D, E))
     ;   true
     ).
 

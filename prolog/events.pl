@@ -15,9 +15,11 @@
             event_link/3,               % ?Earlier, ?Later, ?Relation
             event_literal/2,            % ?Literal, ?Event
             event_literal_on/3,         % ?Literal, ?Day, ?Event
+            event_literal_count/2,      % +Literal, -Count
             event_when/3,               % +Seconds, -Weekday, -PartOfDay
             literal_object/2,           % +Literal, -Object
-            events_reindex/0,
+            events_index_ensure/0,
+            events_index_reset/0,
             event_suppose/2,            % +Supposed, :Goal
             events_forget/2,            % +Event, +How
             object_frame/2,             % +Object, -Frame
@@ -72,19 +74,25 @@ match.
     last_event_/1,                  % N of the last event_N
     intermediate_/2,                % Event, [Seconds-Effects]
     pending_/4,                     % N, Seconds, Region, Effects
-    open_state_/2,                  % Binding, Event
+    open_state_/2.                  % Binding, Event
+
+:- journal_persistent([ events:event_/6, events:case_/3, events:last_event_/1,
+                        events:intermediate_/2,
+                        events:pending_/4, events:open_state_/2 ]).
+
+% The indexes (see INDEXES): computed from the facts above, not stored;
+% made on first use (events_index_ensure/0) and from then on kept inside
+% the transactions that change the events, so that a transaction undone
+% undoes them too.
+:- dynamic
+    indexed_/0,                     % the indexes are made
     about_/3,                       % Object, Day, Event
     at_/3,                          % Room, Day, Event (its start and end place)
     day_/2,                         % Day (Seconds // 86400), Event
     days_/2,                        % First, Last: the days of the events
     link_/3,                        % Earlier, Later, Relation
-    literal_/3.                     % Literal of the critical action, Day, Event
-
-:- journal_persistent([ events:event_/6, events:case_/3, events:last_event_/1,
-                        events:intermediate_/2,
-                        events:pending_/4, events:open_state_/2,
-                        events:about_/3, events:at_/3, events:day_/2, events:days_/2,
-                        events:link_/3, events:literal_/3 ]).
+    literal_/3,                     % Literal of the critical action, Day, Event
+    literal_count_/2.               % Literal, how many events have it
 
 		 /*******************************
 		 *         BACKGROUND           *
@@ -196,7 +204,7 @@ make_event(Iso, Secs, Region, Action, change(B0, B1), event(E, Class, Kind)) :-
         append(Before, [Secs-REff], Inter)
     ),
     (   Inter == [] -> true ; journal_assert(events:intermediate_(E, Inter)) ),
-    index_event(E),
+    (   indexed_ -> index_event(E) ; true ),
     forall(member(B, New), journal_assert(events:open_state_(B, E))),
     forall(pending_(N, S, R, X), journal_retract(events:pending_(N, S, R, X))).
 
@@ -428,6 +436,7 @@ event_intermediate(E, As) :-
 %   its intermediate actions, sorted.
 
 event_objects(E, Os) :-
+    events_index_ensure,
     findall(O, about_(O, _, E), Os0),
     sort(Os0, Os).
 
@@ -439,10 +448,14 @@ event_objects(E, Os) :-
    question about the episodes looks up what it names instead of walking
    them all (episodes.pl): by the objects it involves, its places, its day,
    the literals of its action's effects, and the links of its sequence.
+   The indexes are not stored (an event's objects alone are a dozen
+   facts with clutter, more to load than to compute): they are made from
+   the events when they are first asked for after a memory is opened
+   (events_index_ensure/0; 0.7 s for 10,000 events), so that opening a
+   memory to observe does not wait for them.
    An object's and a place's entries name the day too, so that a question
    about the latest episodes walks back from the last day and stops when
    it has enough (SWI-Prolog indexes the two arguments together).
-   A memory an earlier version wrote is indexed at open (events_reindex/0).
 */
 
 %!  event_about(?Object, ?Event) is nondet.
@@ -451,6 +464,7 @@ event_objects(E, Os) :-
 %   intermediate actions.
 
 event_about(O, E) :-
+    events_index_ensure,
     about_(O, _, E).
 
 %!  event_about_on(?Object, ?Day, ?Event) is nondet.
@@ -458,6 +472,7 @@ event_about(O, E) :-
 %   As event_about/2, for an Event that ended on Day (event_on_day/2).
 
 event_about_on(O, D, E) :-
+    events_index_ensure,
     about_(O, D, E).
 
 %!  event_at(?Room, ?Event) is nondet.
@@ -465,6 +480,7 @@ event_about_on(O, D, E) :-
 %   Event started or ended in Room (the robot's place then).
 
 event_at(R, E) :-
+    events_index_ensure,
     at_(R, _, E).
 
 %!  event_at_on(?Room, ?Day, ?Event) is nondet.
@@ -472,6 +488,7 @@ event_at(R, E) :-
 %   As event_at/2, for an Event that ended on Day (event_on_day/2).
 
 event_at_on(R, D, E) :-
+    events_index_ensure,
     at_(R, D, E).
 
 %!  event_on_day(?Day, ?Event) is nondet.
@@ -480,6 +497,7 @@ event_at_on(R, D, E) :-
 %   read as UTC) divided by 86400, rounded down.
 
 event_on_day(D, E) :-
+    events_index_ensure,
     day_(D, E).
 
 %!  event_day(+Event, -Day) is semidet.
@@ -487,7 +505,8 @@ event_on_day(D, E) :-
 %   The day (as event_on_day/2) Event ended on; fails for no event.
 
 event_day(E, D) :-
-    day_(D, E), !.
+    (   event_(E, Secs, _, _, _, _) -> true ; case_(E, Secs, _) ),
+    D is floor(Secs / 86400).
 
 %!  event_days(-First, -Last) is semidet.
 %
@@ -496,6 +515,7 @@ event_day(E, D) :-
 %   event was made.
 
 event_days(F, L) :-
+    events_index_ensure,
     days_(F, L).
 
 %!  events_made(-Count) is det.
@@ -512,6 +532,7 @@ events_made(N) :-
 %   event that made a critical state appear and the one that resolved it.
 
 event_link(A, B, R) :-
+    events_index_ensure,
     link_(A, B, R).
 
 %!  event_literal(?Literal, ?Event) is nondet.
@@ -520,6 +541,7 @@ event_link(A, B, R) :-
 %   action.
 
 event_literal(L, E) :-
+    events_index_ensure,
     literal_(L, _, E).
 
 %!  event_literal_on(?Literal, ?Day, ?Event) is nondet.
@@ -527,7 +549,22 @@ event_literal(L, E) :-
 %   As event_literal/2, for an Event that ended on Day (event_on_day/2).
 
 event_literal_on(L, D, E) :-
+    events_index_ensure,
     literal_(L, D, E).
+
+%!  event_literal_count(+Literal, -Count) is det.
+%
+%   How many events have Literal as an effect (event_literal/2), without
+%   walking them.
+
+event_literal_count(L, N) :-
+    events_index_ensure,
+    (   literal_count_(L, N0) -> N = N0 ; N = 0 ).
+
+count_literal(L, Step) :-
+    (   retract(literal_count_(L, N0)) -> true ; N0 = 0 ),
+    N is N0 + Step,
+    (   N > 0 -> assertz(literal_count_(L, N)) ; true ).
 
 %!  event_when(+Seconds, -Weekday, -PartOfDay) is det.
 %
@@ -536,11 +573,11 @@ event_literal_on(L, D, E) :-
 
 event_when(Secs, Day, Part) :-
     must_be(number, Secs),
-    stamp_date_time(Secs, date(Y, Mo, D, H, _, _, _, _, _), 'UTC'),
-    day_of_the_week(date(Y, Mo, D), WD),
-    nth1(WD, [monday, tuesday, wednesday, thursday, friday, saturday, sunday], Day),
+    WD is (floor(Secs / 86400) + 3) mod 7,    % day 0, 1 January 1970, was a Thursday
+    nth0(WD, [monday, tuesday, wednesday, thursday, friday, saturday, sunday], Day0),
+    H is floor(Secs / 3600) mod 24,
     part_of_day(H, Part0),
-    Part = Part0.
+    Day = Day0, Part = Part0.
 
 %!  event_suppose(+Supposed, :Goal) is semidet.
 %
@@ -571,47 +608,59 @@ suppose(Secs, Place, Effs, Goal) :-
     frames_computed_new(E),
     once(call(Goal, E)).
 
-%!  events_reindex is det.
+%!  events_index_ensure is det.
 %
-%   Index every event that has no index entries (one made by a version
-%   before the indexes), in one transaction; nothing is written when
-%   every event is indexed.
+%   Make the indexes from the events unless they are made (nothing is
+%   written).  Every predicate of the indexes calls it.
 
-events_reindex :-
-    findall(E, ( event_(E, _, _, _, _, _), \+ day_(_, E) ), Es),
-    (   Es == []
+events_index_ensure :-
+    (   indexed_
     ->  true
-    ;   journal_transaction(forall(member(E, Es), index_event(E)))
+    ;   events_index_reset,
+        forall(event_(E, _, _, _, _, _), index_event(E)),
+        assertz(indexed_)
     ).
+
+%!  events_index_reset is det.
+%
+%   Drop the indexes (a memory is closed or opened: they are made again
+%   when next asked for).
+
+events_index_reset :-
+    retractall(indexed_),
+    retractall(literal_(_, _, _)), retractall(literal_count_(_, _)),
+    retractall(about_(_, _, _)),
+    retractall(at_(_, _, _)), retractall(day_(_, _)), retractall(days_(_, _)),
+    retractall(link_(_, _, _)).
 
 index_event(E) :-
     event_(E, Secs, _, _, _, frame(A, _, _, L0, L1, CEs)),
     findall(L, ( frame_get(A, effects, P), predicate_literal(P, L) ), Ls0),
     sort(Ls0, Ls),
     Day is floor(Secs / 86400),
-    forall(member(L, Ls), journal_assert(events:literal_(L, Day, E))),
+    forall(member(L, Ls), ( assertz(literal_(L, Day, E)), count_literal(L, 1) )),
     findall(O, ( ( frame_get(A, preconditions, P), predicate_literal(P, L)
                  ; member(L, Ls)
                  ; intermediate_(E, Xs), member(_-Eff, Xs), member(L, Eff)
                  ),
                  literal_object(L, O) ), Os0),
     sort(Os0, Os),
-    forall(member(O, Os), journal_assert(events:about_(O, Day, E))),
+    forall(member(O, Os), assertz(about_(O, Day, E))),
     findall(R, ( member(Loc, [L0, L1]), atom_concat(location_, R, Loc) ), Rs0),
     sort(Rs0, Rs),
-    forall(member(R, Rs), journal_assert(events:at_(R, Day, E))),
-    journal_assert(events:day_(Day, E)),
+    forall(member(R, Rs), assertz(at_(R, Day, E))),
+    assertz(day_(Day, E)),
     (   days_(F0, L0d)
     ->  F is min(F0, Day), Ld is max(L0d, Day),
         (   F-Ld == F0-L0d
         ->  true
-        ;   journal_retract(events:days_(F0, L0d)),
-            journal_assert(events:days_(F, Ld))
+        ;   retract(days_(F0, L0d)),
+            assertz(days_(F, Ld))
         )
-    ;   journal_assert(events:days_(Day, Day))
+    ;   assertz(days_(Day, Day))
     ),
     forall(( member(CE, CEs), atomic_list_concat([connected, E0, Rel], ':', CE) ),
-           journal_assert(events:link_(E0, E, Rel))).
+           assertz(link_(E0, E, Rel))).
 
 % the literal a predicate frame was made from (predicate_frame/2)
 predicate_literal(P, L) :-
@@ -638,12 +687,12 @@ literal_object(L, O) :-
     atom(O).
 
 unindex_event(E) :-
-    forall(literal_(L, D, E), journal_retract(events:literal_(L, D, E))),
-    forall(about_(O, D, E), journal_retract(events:about_(O, D, E))),
-    forall(at_(R, D, E), journal_retract(events:at_(R, D, E))),
-    forall(day_(D, E), journal_retract(events:day_(D, E))),
-    forall(link_(E, B, R), journal_retract(events:link_(E, B, R))),
-    forall(link_(A, E, R), journal_retract(events:link_(A, E, R))).
+    forall(literal_(L, D, E), ( retract(literal_(L, D, E)), count_literal(L, -1) )),
+    forall(about_(O, D, E), retract(about_(O, D, E))),
+    forall(at_(R, D, E), retract(at_(R, D, E))),
+    forall(day_(D, E), retract(day_(D, E))),
+    forall(link_(E, B, R), retract(link_(E, B, R))),
+    forall(link_(A, E, R), retract(link_(A, E, R))).
 
 %!  events_forget(+Event, +How) is det.
 %

@@ -15,7 +15,7 @@
 :- use_module(policies, [policies_reset/0]).
 :- use_module(induction, [induction_reset/0]).
 :- use_module(recall, [event_types_reindex/0]).
-:- use_module(events, [events_reindex/0]).
+:- use_module(events, [events_index_reset/0]).
 :- use_module(synth, [synth_reset/0]).
 
 /** <module> Opening and closing a knowledge base
@@ -35,9 +35,11 @@ knowledge base is open in a Prolog process at a time.
 %
 %   Open the knowledge base kept in Directory (created if missing): load
 %   the core ontology and those named in Options, then the facts of the
-%   journal, and bring the indexes of a memory an earlier version wrote
-%   up to date (event_types_reindex/0, events_reindex/0,
-%   memory_types_reindex/0).  Options:
+%   journal; bring the type index of a memory an earlier version wrote up
+%   to date (event_types_reindex/0) and make the index of the episodes'
+%   types, which is not stored (memory_types_reindex/0; the events'
+%   indexes are made when first asked for, events_index_ensure/0).
+%   Options:
 %
 %     - ontology(+Files): further ontology files, loaded in order;
 %     - sync(+How), read_only(+Bool): see journal_open/2 (a reader brings
@@ -50,14 +52,13 @@ kb_open(Dir, Options) :-
     load_ontologies(Options),
     catch(journal_open(Dir, Options), E, ( frames_reset, throw(E) )),
     derived_reset,          % the journal changed facts behind their backs
-    (   journal_read_only   % the indexes of a memory an earlier version wrote
+    (   journal_read_only   % a reader brings the type index up to date in memory only
     ->  journal_suspended(reindex)
     ;   reindex
     ).
 
 reindex :-
     event_types_reindex,
-    events_reindex,
     memory_types_reindex.
 
 %!  kb_open_memory(+Options) is det.
@@ -90,12 +91,15 @@ kb_close :-
     derived_reset.
 
 % Forget what is computed from the facts and kept beside them: frame
-% ancestors, compiled policies, intersections made, synthesised origins.
+% ancestors, compiled policies, intersections made, synthesised origins,
+% the episodes' indexes.
 derived_reset :-
     frames_cache_reset,
     policies_reset,
     induction_reset,
-    synth_reset.
+    synth_reset,
+    events_index_reset,
+    memory_types_index_reset.
 
 %!  kb_directory(-Directory) is semidet.
 %

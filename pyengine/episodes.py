@@ -233,10 +233,13 @@ def _slot(t: Compound) -> Slot:
 
 
 def retrieve(cue: list[Compound], *, limit: int = 3, prohibit: Sequence[str] = (),
-             before: str | None = None, after: str | None = None) -> list[Match]:
-    """The episodes most like a cue, best first (``episodes_retrieve/3``)."""
+             before: str | None = None, after: str | None = None,
+             strategy: str = "auto") -> list[Match]:
+    """The episodes most like a cue, best first (``episodes_retrieve/3``;
+    ``strategy`` is how candidates are visited, the matches are the same)."""
     options: list[Compound] = [Compound("limit", (limit,)),
-                               Compound("prohibit", (list(prohibit),))]
+                               Compound("prohibit", (list(prohibit),)),
+                               Compound("strategy", (strategy,))]
     if before is not None:
         options.append(Compound("before", (before,)))
     if after is not None:

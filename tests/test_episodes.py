@@ -232,6 +232,21 @@ class TestScenarioEpisodes:
         assert None not in ranks                       # top 3 for every cue
         assert ranks.count(0) / len(ranks) >= 0.95     # top 1 for at least 95%
 
+    def test_walking_the_days_retrieves_what_bounding_does(self, replayed: tuple[Memory, Truth]) -> None:
+        # a memory of months walks the days for a cue many episodes share;
+        # on these files the bounds decide: both must give the same matches
+        memory, truth = replayed
+        from pyengine.episodes import cue_terms, retrieve
+        for t, cue in cues_of(truth, 8):
+            before = cue.pop("before")
+            items = cue_terms(**cue)
+            for limit in (1, 3, 6):
+                walked = retrieve(items, limit=limit, strategy="walk")
+                bounded = retrieve(items, limit=limit, strategy="bounds")
+                assert walked == bounded
+                assert retrieve(items, limit=limit, before=before, strategy="walk") == \
+                    retrieve(items, limit=limit, before=before, strategy="bounds")
+
     def test_retrieval_prohibitions_and_bounds(self, replayed: tuple[Memory, Truth]) -> None:
         memory, truth = replayed
         episodes = memory.episodes()
@@ -352,3 +367,52 @@ def test_cli_query_retrieve_and_expect(tmp_path: Path) -> None:
         out = run(*bad)
         assert out.returncode == 2, bad
         assert len(out.stderr.strip().splitlines()) == 1 and "Traceback" not in out.stderr, bad
+
+
+def test_episodes_at_a_point_of_the_map(tmp_path: Path) -> None:
+    # a robot on a segmented map reports its position; a query names a
+    # point, and gets the episodes that started or ended in its room
+    import numpy as np
+
+    from pyengine.topo import segment
+    from pyengine.topo.outputs import load_into_kb
+    from pyengine.topo.synth import generate_floor_plan
+
+    plan = generate_floor_plan(3)
+    seg = segment(plan.grid)
+    rng = random.Random(2)
+    rooms = sorted(int(r) for r in np.unique(seg.rooms.labels) if r > 0)
+    cells = {r: np.argwhere(seg.rooms.labels == r) for r in rooms}
+
+    def point(room: int) -> tuple[float, float]:
+        r, c = cells[room][rng.randrange(len(cells[room]))]
+        return plan.grid.cell_to_world(int(r), int(c))
+
+    source = (SCENARIOS / "friend_visits.pl").read_text().splitlines()
+    where = {}                                   # snapshot time -> room of the robot
+    renamed = []
+    for line in source:
+        if line.startswith("snapshot("):
+            time = line.split("'")[1]
+            where[time] = rng.choice(rooms)
+            head, rest = line.split(", ", 1)
+            line = f"{head}, {seg.rooms.names[where[time]]}, {rest.split(', ', 1)[1]}"
+        renamed.append(line)
+    truth = truth_of(_written(tmp_path / "renamed.pl", renamed))
+    with Memory() as memory:
+        load_into_kb(seg)
+        memory.load_background(SCENARIOS / "friend_visits.pl")
+        from scenario_truth import parse_clauses
+        for clause in parse_clauses((SCENARIOS / "friend_visits.pl").read_text()):
+            t = clause.term
+            if getattr(t, "name", None) == "snapshot":
+                memory.observe(str(t.args[0]), point(where[str(t.args[0])]), t.args[2])
+        for room in rooms:
+            name = seg.rooms.names[room]
+            assert times(memory.episodes(where=point(room))) == \
+                truth_times(truth, lambda e: name in (e.place, e.start_place)), name
+
+
+def _written(path: Path, lines: list[str]) -> Path:
+    path.write_text("\n".join(lines) + "\n")
+    return path
