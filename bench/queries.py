@@ -3,10 +3,12 @@
 For each size a memory of ``pyengine.gen.household_life`` (types that grow
 with the memory, many objects of one class, clutter in every snapshot) is
 built through the user path (``Memory.observe`` and ``Memory.label``, as
-``bench/lifetime.py`` does), reopened to read only, and asked through the
+``bench/lifetime.py`` does), reopened to read only in a new process, and
+asked through the
 user path, ``Memory.episodes``, ``Memory.retrieve``, ``Memory.next``,
 ``Memory.expect``, end to end (Python to Prolog and back), each kind with
-its own random arguments drawn from the memory's episodes (seeded):
+its own random arguments drawn from the memory's episodes (seeded; the
+first question after opening, which makes the indexes, is timed apart):
 
 - ``type``: the 10 latest episodes of a type; ``type_all``: all of them;
 - ``time_range``: every episode of one day;
@@ -29,7 +31,7 @@ first (ours) and the label of an episode of the same type (both).
 Progress goes to stderr; the JSON object to stdout.
 
     .venv/bin/python bench/queries.py [--sizes 10000,100000] [--samples 200]
-        [--soar-samples 100] [--seed 1] [--no-soar]
+        [--soar-samples 100] [--seed 1] [--no-soar] [--ask DIR]
 """
 from __future__ import annotations
 
@@ -38,6 +40,7 @@ import json
 import logging
 import random
 import statistics
+import subprocess
 import sys
 import tempfile
 import time
@@ -106,6 +109,9 @@ def ours(mem_dir: Path, seed: int, samples: int) -> tuple[dict[str, Any], list[A
     memory = Memory(mem_dir, read_only=True)
     out["reopen_s"] = round(time.perf_counter() - t0, 2)
     try:
+        # the first question makes the events' indexes (not stored)
+        t, _ = timed(lambda: memory.episodes(order="desc", limit=1))
+        out["first_query_s"] = round(t, 2)
         t, episodes = timed(memory.episodes)
         out["episodes"] = len(episodes)
         out["list_all_s"] = round(t, 2)
@@ -169,7 +175,14 @@ def bench_size(size: int, seed: int, samples: int, soar_samples: int,
         log.info("size %d: building through Memory.observe and Memory.label", size)
         b = lifetime.build(size, seed, mem_dir, bg, timeout=10 ** 9, sync="none")
         row: dict[str, Any] = {"events": size, "built": b.built, "build_s": round(b.seconds, 1)}
-        row["ours"], _ = ours(mem_dir, seed, samples)
+        # asked in a process of its own, as a user opens a stored memory
+        # (the building process holds the erased clauses of the build)
+        log.info("size %d: asking in a new process", size)
+        proc = subprocess.run([sys.executable, __file__, "--ask", str(mem_dir), "--seed", str(seed),
+                               "--samples", str(samples)], capture_output=True, text=True,
+                              check=True)
+        sys.stderr.write(proc.stderr)
+        row["ours"] = json.loads(proc.stdout)
     if use_soar:
         rng = random.Random(seed + 1)
         sample = [rng.randrange(len(b.records)) for _ in range(soar_samples)]
@@ -187,8 +200,13 @@ def main(argv: Sequence[str] | None = None) -> int:
     ap.add_argument("--soar-samples", type=int, default=100)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--no-soar", action="store_true")
+    ap.add_argument("--ask", type=Path, metavar="DIR",
+                    help="only ask the stored memory DIR, JSON of it on stdout")
     args = ap.parse_args(argv)
     logging.basicConfig(level=logging.INFO, format="%(name)s: %(message)s", stream=sys.stderr)
+    if args.ask is not None:
+        print(json.dumps(ours(args.ask, args.seed, args.samples)[0]))
+        return 0
     status = lifetime.soar_status()
     use_soar = not args.no_soar and "error" not in status
     rows = [bench_size(int(n), args.seed, args.samples, args.soar_samples, use_soar)

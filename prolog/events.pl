@@ -92,7 +92,8 @@ match.
     days_/2,                        % First, Last: the days of the events
     link_/3,                        % Earlier, Later, Relation
     literal_/3,                     % Literal of the critical action, Day, Event
-    literal_count_/2.               % Literal, how many events have it
+    literal_count_/2,               % Literal, how many events have it
+    pred_literal_/2.                % Predicate frame, its literal
 
 		 /*******************************
 		 *         BACKGROUND           *
@@ -204,7 +205,7 @@ make_event(Iso, Secs, Region, Action, change(B0, B1), event(E, Class, Kind)) :-
         append(Before, [Secs-REff], Inter)
     ),
     (   Inter == [] -> true ; journal_assert(events:intermediate_(E, Inter)) ),
-    (   indexed_ -> index_event(E) ; true ),
+    (   indexed_ -> index_event(E, true) ; true ),
     forall(member(B, New), journal_assert(events:open_state_(B, E))),
     forall(pending_(N, S, R, X), journal_retract(events:pending_(N, S, R, X))).
 
@@ -617,7 +618,15 @@ events_index_ensure :-
     (   indexed_
     ->  true
     ;   events_index_reset,
-        forall(event_(E, _, _, _, _, _), index_event(E)),
+        forall(event_(E, _, _, _, _, _), index_event(E, false)),
+        findall(L, literal_(L, _, _), Ls0),
+        msort(Ls0, Ls),
+        clumped(Ls, Counts),
+        forall(member(L-N, Counts), assertz(literal_count_(L, N))),
+        (   aggregate_all(min(D), day_(D, _), First), aggregate_all(max(D), day_(D, _), Last)
+        ->  assertz(days_(First, Last))
+        ;   true
+        ),
         assertz(indexed_)
     ).
 
@@ -629,16 +638,22 @@ events_index_ensure :-
 events_index_reset :-
     retractall(indexed_),
     retractall(literal_(_, _, _)), retractall(literal_count_(_, _)),
+    retractall(pred_literal_(_, _)),
     retractall(about_(_, _, _)),
     retractall(at_(_, _, _)), retractall(day_(_, _)), retractall(days_(_, _)),
     retractall(link_(_, _, _)).
 
-index_event(E) :-
+% index_event(+Event, +Count): Count is false while every event is
+% indexed at once (the counts and the span of days are made after them: a
+% fact retracted and asserted again for every event would leave a trail
+% of erased clauses that every later update walks).
+index_event(E, Count) :-
     event_(E, Secs, _, _, _, frame(A, _, _, L0, L1, CEs)),
     findall(L, ( frame_get(A, effects, P), predicate_literal(P, L) ), Ls0),
     sort(Ls0, Ls),
     Day is floor(Secs / 86400),
-    forall(member(L, Ls), ( assertz(literal_(L, Day, E)), count_literal(L, 1) )),
+    forall(member(L, Ls), ( assertz(literal_(L, Day, E)),
+                            ( Count == true -> count_literal(L, 1) ; true ) )),
     findall(O, ( ( frame_get(A, preconditions, P), predicate_literal(P, L)
                  ; member(L, Ls)
                  ; intermediate_(E, Xs), member(_-Eff, Xs), member(L, Eff)
@@ -650,7 +665,9 @@ index_event(E) :-
     sort(Rs0, Rs),
     forall(member(R, Rs), assertz(at_(R, Day, E))),
     assertz(day_(Day, E)),
-    (   days_(F0, L0d)
+    (   Count == false
+    ->  true                        % the span is made after every event
+    ;   days_(F0, L0d)
     ->  F is min(F0, Day), Ld is max(L0d, Day),
         (   F-Ld == F0-L0d
         ->  true
@@ -662,8 +679,17 @@ index_event(E) :-
     forall(( member(CE, CEs), atomic_list_concat([connected, E0, Rel], ':', CE) ),
            assertz(link_(E0, E, Rel))).
 
-% the literal a predicate frame was made from (predicate_frame/2)
+% the literal a predicate frame was made from (predicate_frame/2); a
+% predicate frame never changes, so its literal is kept (pred_literal_)
 predicate_literal(P, L) :-
+    (   pred_literal_(P, L0)
+    ->  L = L0
+    ;   frame_literal(P, L0),
+        assertz(pred_literal_(P, L0)),
+        L = L0
+    ).
+
+frame_literal(P, L) :-
     frame_slot_values(P, name, [N]),
     frame_slot_values(P, arguments, Vs),
     (   Vs = [Args], is_list(Args) -> true ; Args = Vs ),
