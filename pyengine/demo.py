@@ -200,6 +200,25 @@ def demo_map_and_memory(workdir: Path) -> None:
         for line in last_friday["explanation"]:
             print("  " + line)
 
+        _section("5. Asking the memory")
+        glass = memory.episodes(type="glass_breaks", order="desc", limit=1)
+        if glass:
+            g = glass[0]
+            print(f"the glass last broke at {g.time} in {g.place}; then: "
+                  + ", ".join(memory.episode(e).type or "?" for e in memory.sequence(g)[1:]))
+        visit = memory.episodes(type="jack_visits_monday_morning", order="desc", limit=1)
+        if visit:
+            x = memory.expect(visit[0])
+            for f in x.follows:
+                print(f"after Jack's Monday visits ({x.occurrences} before the last): {f.type} "
+                      f"{f.count} times, {f.delay / 60:.0f} min later (median)")
+            cue = visit[0].effects
+            best = memory.retrieve(cue, weekday="friday", part_of_day="evening", limit=1)
+            for m in best:
+                print(f"most like Jack arriving on a Friday evening: {m.episode}, "
+                      f"{memory.episode(m.episode).type} (score {m.score:.2f}: "
+                      + ", ".join(f"{s.item} {s.how}" for s in m.slots) + ")")
+
 
 def _policies(rules: str) -> dict[str, str]:
     """The blocks of ``rules show`` text, one a policy, by policy name."""
