@@ -24,6 +24,7 @@
 :- use_module(events).
 :- use_module(topo, [topo_region/2]).
 :- use_module(recall, [event_type/3, memory_recall/2, recall_parts/6]).
+:- use_module(policies, [policies_compile_all/0]).
 :- use_module(episodic, [memory_label/2, memory_recalled/2, memory_episode_type/2,
                          memory_typed_on/3]).
 
@@ -90,7 +91,7 @@ episode(E, R) :-
 episode_record(E, Secs, Iso, C, K, R) :-
     (   memory_label(E, L) -> true ; L = none ),
     (   memory_recalled(E, Rc) -> true ; Rc = none ),
-    (   L \== none -> T = L ; T = Rc ),
+    (   memory_episode_type(E, T0) -> T = T0 ; T = none ),
     event_when(Secs, Day, Part),
     findall(X, event_literal(X, E), Effs),
     event_objects(E, Os),
@@ -126,6 +127,8 @@ episode_type(E, T) :-
 %   @error domain_error(episode_query, X) for an X that is no filter or option
 %   @error existence_error(event_type, T) for a type(T) the memory does not have
 %   @error existence_error(episode, E) for a sequence(E) of no episode
+%   @error existence_error(place, P) for a where(P) that names no room
+%   of the map, no region of the background and no episode's place
 %   @error domain_error(iso_8601_time, T) for a time that is not one
 
 episodes(Query, Es) :-
@@ -448,10 +451,11 @@ linked([E|Queue], Seen0, Seen) :-
 %   the type, else `none`).  Within that, episodes are ranked by graded
 %   leaf overlap (Score): an effect of the cue weighs by how rare it is
 %   among the episodes' effects (1 + ln((N + 1) / (n + 1)) for n
-%   episodes of the N the memory made, events_made/1), fully when it is an effect of the episode, half when it is
-%   one of its intermediate actions' or an effect of the same predicate
-%   on objects of the same classes; a date weighs 2, and a weekday, a part
-%   of the day, a place and an object 1 each.  Ties go to the most recent
+%   episodes of the N the memory made, events_made/1), fully when it is
+%   an effect of the episode, half when it is one of its intermediate
+%   actions' or an effect of the same predicate on objects of the same
+%   classes; a date weighs 2, and a weekday, a part of the day, a place
+%   and an object 1 each.  Ties go to the most recent
 %   episode (Soar's rule).  Slots explain the score item by item:
 %   slot(Item, How, Weight), How one of `effect`, `intermediate`,
 %   like(Literal), `same`, differs(Value) or `missing`.
@@ -720,6 +724,7 @@ cue_types(c([], _, _, _, _), []) :- !.
 cue_types(c(Effs, Secs, _, Place, _), Types) :-
     Effs = [_-_|_],
     pairs_keys(Effs, Literals),
+    policies_compile_all,           % not inside the supposition, to be kept
     event_suppose(supposed(Secs, Place, Literals), recall_matches(Ms)),
     findall(T, member(T-_, Ms), Types0),
     sort(Types0, Types).

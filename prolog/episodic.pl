@@ -69,7 +69,6 @@ or generalised with it by frame intersection and induction.
 % and forget).
 :- dynamic typed_/3.                % Type (label, else recalled), Day, Event
 
-
 %!  memory_init is det.
 %
 %   Give the core frames their default recall policies (matching_init/0).

@@ -91,8 +91,8 @@ match.
     day_/2,                         % Day (Seconds // 86400), Event
     days_/2,                        % First, Last: the days of the events
     link_/3,                        % Earlier, Later, Relation
-    literal_/3,                     % Literal of the critical action, Day, Event
-    literal_count_/2,               % Literal, how many events have it
+    literal_/4,                     % Key, Day, Event, Literal of the critical action
+    literal_count_/3,               % Key, Literal, how many events have it
     pred_literal_/2.                % Predicate frame, its literal
 
 		 /*******************************
@@ -543,7 +543,16 @@ event_link(A, B, R) :-
 
 event_literal(L, E) :-
     events_index_ensure,
-    literal_(L, _, E).
+    (   ground(L)
+    ->  literal_key(L, K), literal_(K, _, E, L)
+    ;   literal_(_, _, E, L)
+    ).
+
+% A literal's entries are keyed by its hash: a literal is a compound,
+% which SWI-Prolog indexes by its functor only (the entries of every
+% on/2 literal would be one chain).
+literal_key(L, K) :-
+    term_hash(L, K).
 
 %!  event_literal_on(?Literal, ?Day, ?Event) is nondet.
 %
@@ -551,7 +560,10 @@ event_literal(L, E) :-
 
 event_literal_on(L, D, E) :-
     events_index_ensure,
-    literal_(L, D, E).
+    (   ground(L)
+    ->  literal_key(L, K), literal_(K, D, E, L)
+    ;   literal_(_, D, E, L)
+    ).
 
 %!  event_literal_count(+Literal, -Count) is det.
 %
@@ -560,12 +572,14 @@ event_literal_on(L, D, E) :-
 
 event_literal_count(L, N) :-
     events_index_ensure,
-    (   literal_count_(L, N0) -> N = N0 ; N = 0 ).
+    literal_key(L, K),
+    (   literal_count_(K, L, N0) -> N = N0 ; N = 0 ).
 
 count_literal(L, Step) :-
-    (   retract(literal_count_(L, N0)) -> true ; N0 = 0 ),
+    literal_key(L, K),
+    (   retract(literal_count_(K, L, N0)) -> true ; N0 = 0 ),
     N is N0 + Step,
-    (   N > 0 -> assertz(literal_count_(L, N)) ; true ).
+    (   N > 0 -> assertz(literal_count_(K, L, N)) ; true ).
 
 %!  event_when(+Seconds, -Weekday, -PartOfDay) is det.
 %
@@ -619,10 +633,10 @@ events_index_ensure :-
     ->  true
     ;   events_index_reset,
         forall(event_(E, _, _, _, _, _), index_event(E, false)),
-        findall(L, literal_(L, _, _), Ls0),
+        findall(L, literal_(_, _, _, L), Ls0),
         msort(Ls0, Ls),
         clumped(Ls, Counts),
-        forall(member(L-N, Counts), assertz(literal_count_(L, N))),
+        forall(member(L-N, Counts), ( literal_key(L, K), assertz(literal_count_(K, L, N)) )),
         (   aggregate_all(min(D), day_(D, _), First), aggregate_all(max(D), day_(D, _), Last)
         ->  assertz(days_(First, Last))
         ;   true
@@ -637,7 +651,7 @@ events_index_ensure :-
 
 events_index_reset :-
     retractall(indexed_),
-    retractall(literal_(_, _, _)), retractall(literal_count_(_, _)),
+    retractall(literal_(_, _, _, _)), retractall(literal_count_(_, _, _)),
     retractall(pred_literal_(_, _)),
     retractall(about_(_, _, _)),
     retractall(at_(_, _, _)), retractall(day_(_, _)), retractall(days_(_, _)),
@@ -652,7 +666,7 @@ index_event(E, Count) :-
     findall(L, ( frame_get(A, effects, P), predicate_literal(P, L) ), Ls0),
     sort(Ls0, Ls),
     Day is floor(Secs / 86400),
-    forall(member(L, Ls), ( assertz(literal_(L, Day, E)),
+    forall(member(L, Ls), ( literal_key(L, K), assertz(literal_(K, Day, E, L)),
                             ( Count == true -> count_literal(L, 1) ; true ) )),
     findall(O, ( ( frame_get(A, preconditions, P), predicate_literal(P, L)
                  ; member(L, Ls)
@@ -713,7 +727,7 @@ literal_object(L, O) :-
     atom(O).
 
 unindex_event(E) :-
-    forall(literal_(L, D, E), ( retract(literal_(L, D, E)), count_literal(L, -1) )),
+    forall(literal_(K, D, E, L), ( retract(literal_(K, D, E, L)), count_literal(L, -1) )),
     forall(about_(O, D, E), retract(about_(O, D, E))),
     forall(at_(R, D, E), retract(at_(R, D, E))),
     forall(day_(D, E), retract(day_(D, E))),

@@ -1,6 +1,7 @@
 :- module(policies,
           [ policy_call/5,              % +Policy, +Frame, +Case, -Conclusion, -Rule
             policy_module/2,            % +Policy, -Module
+            policies_compile_all/0,
             policies_reset/0
           ]).
 :- use_module(library(error)).
@@ -8,6 +9,7 @@
 :- use_module(library(apply)).
 :- use_module(rdr).
 :- use_module(policy_support).
+:- use_module(journal, [journal_watch/2, journal_watch_generation/2]).
 
 /** <module> Recall policies run as Prolog clauses
 
@@ -29,6 +31,9 @@ clauses.
 */
 
 :- dynamic compiled_/2.             % Policy, Generation
+:- dynamic compiled_all_/1.         % Generation of policies_changes when all were compiled
+
+:- initialization(journal_watch(policies_changes, [rdr:rule_/5])).
 
 %!  policy_module(+Policy, -Module) is det.
 %
@@ -74,7 +79,24 @@ compile(P, M, G) :-
 %
 %   Forget every compiled policy (they are compiled again when called).
 
+%!  policies_compile_all is det.
+%
+%   Compile every policy that is not compiled at its current rules.
+%   Cheap when no rule changed since it last ran.  A caller that is about
+%   to recall inside a snapshot that is undone (journal_hypothetical/1)
+%   runs it first, so that the policies compiled are not undone with it.
+
+policies_compile_all :-
+    journal_watch_generation(policies_changes, G),
+    (   compiled_all_(G)
+    ->  true
+    ;   forall(( rdr_exists(P), atom(P) ), ensure_compiled(P, _)),
+        retractall(compiled_all_(_)),
+        assertz(compiled_all_(G))
+    ).
+
 policies_reset :-
+    retractall(compiled_all_(_)),
     forall(retract(compiled_(P, _)),
            ( policy_module(P, M),
              Head =.. [P, _, _, _, _],
