@@ -310,8 +310,8 @@ window(All, Offset, Limit, Es) :-
 % The days to walk: the memory's, narrowed by since/until.
 day_range(Fs, First, Last) :-
     event_days(F0, L0),
-    (   memberchk(since(S), Fs) -> F is max(F0, floor(S / 86400)) ; F = F0 ),
-    (   memberchk(until(U), Fs) -> L is min(L0, floor(U / 86400)) ; L = L0 ),
+    (   memberchk(since(S), Fs) -> seconds_day(S, SD), F is max(F0, SD) ; F = F0 ),
+    (   memberchk(until(U), Fs) -> seconds_day(U, UD), L is min(L0, UD) ; L = L0 ),
     F =< L,
     First = F, Last = L.
 
@@ -342,7 +342,7 @@ walk_days(Day, End, Step, Fs, Want, Acc0, Found) :-
 % a day whose weekday the query rules out is not looked at
 day_may_pass(Fs, Day) :-
     (   memberchk(weekday(D), Fs)
-    ->  Secs is Day * 86400 + 43200,
+    ->  seconds_day(Secs, Day),
         event_when(Secs, D, _)
     ;   true
     ).
@@ -383,7 +383,7 @@ neighbour(E, Step, X) :-
     ),
     episode_key(E, K),
     event_days(First, Last),
-    Day is floor(Secs / 86400),
+    seconds_day(Secs, Day),
     (   Step > 0 -> End = Last ; End = First ),
     neighbour_from(Day, End, Step, K, X).
 
@@ -531,10 +531,10 @@ walk_retrieve(R, Limit, Ranked) :-
     (   Limit =:= 0
     ->  Ranked = []
     ;   event_days(First0, Last0)
-    ->  ( Before == none -> Last = Last0 ; Last is min(Last0, floor(Before / 86400)) ),
-        ( After == none -> First = First0 ; First is max(First0, floor(After / 86400)) ),
-        foldl([_-W, S0, S1]>>(S1 is S0 + W), Effs, 0, EffMax),
-        aggregate_all(sum(W), ( member(X, When), when_weight(X, W) ), WhenMax),
+    ->  ( Before == none -> Last = Last0 ; seconds_day(Before, BD), Last is min(Last0, BD) ),
+        ( After == none -> First = First0 ; seconds_day(After, AD), First is max(First0, AD) ),
+        effects_weight(Effs, EffMax),
+        aggregate_all(sum(W), ( member(X, When), X \= day(_, _), when_weight(X, W) ), WhenMax),
         ( Place == none -> PlaceMax = 0 ; PlaceMax = 1 ),
         length(About, AboutMax),
         Max is round((EffMax + WhenMax + PlaceMax + AboutMax) * 1000) / 1000.0,
@@ -546,9 +546,6 @@ walk_retrieve(R, Limit, Ranked) :-
         walk_back(Last, First, CueDay, Ls, R, Limit, TypedMax-Max, Top0, Ranked)
     ;   Ranked = []
     ).
-
-when_weight(weekday(_), 1).
-when_weight(part_of_day(_), 1).
 
 walk_back(Day, First, _, _, _, _, _, Top, Top) :-
     Day < First, !.
@@ -578,8 +575,12 @@ day_scored(Ls, Day, R, Limit, Top0, Top) :-
         take(Limit, Sorted, Top)
     ).
 
-% An episode the retrieval may return: not prohibited, within the bounds.
-admitted(r(_, _, Prohibited, Before, After), E) :-
+% An episode the retrieval may return, and its end time: not prohibited,
+% within the bounds.
+admitted(R, E) :-
+    admitted(R, E, _).
+
+admitted(r(_, _, Prohibited, Before, After), E, Secs) :-
     \+ memberchk(E, Prohibited),
     memory_event(E, Secs, _, _, _),
     ( Before == none -> true ; Secs < Before ),
@@ -616,36 +617,21 @@ posting_candidates(c(Effs, _, _, _, _), Exact) :-
 % half of every other effect's (the most an intermediate or like match
 % adds), the when, place and object items it matches, and recency.
 bounded(Exact, R, Bounded) :-
-    R = r(c(Effs, _, When, Place, About), Typed, Prohibited, Before, After),
-    foldl([_-W, S0, S1]>>(S1 is S0 + W), Effs, 0, EffTotal),
+    R = r(c(Effs, _, When, Place, About), Typed, _, _, _),
+    effects_weight(Effs, EffTotal),
     findall(k(T1, Up, Secs-E)-E,
             ( member(E-X, Exact),
-              memory_event(E, Secs, _, _, _),
-              ( Before == none -> true ; Secs < Before ),
-              ( After == none -> true ; Secs > After ),
-              \+ memberchk(E, Prohibited),
-              Day is floor(Secs / 86400),
-              cheap_when(When, Secs, Day, 0, WW),
-              ( Place \== none, event_at_on(Place, Day, E) -> PW = 1 ; PW = 0 ),
-              (   About == [] -> AW = 0
-              ;   aggregate_all(count, ( member(O, About), event_about_on(O, Day, E) ), AW)
-              ),
+              admitted(R, E, Secs),
+              seconds_day(Secs, Day),
+              event_when(Secs, D, P),
+              aggregate_all(sum(W), ( member(Y, When), when_matches(Y, Day, D, P),
+                                      when_weight(Y, W) ), WW),
+              ( place_matches(Place, E) -> PW = 1 ; PW = 0 ),
+              aggregate_all(count, ( member(O, About), event_about(O, E) ), AW),
               Up0 is X + (EffTotal - X) / 2 + WW + PW + AW,
               Up is round(Up0 * 1000) / 1000.0,     % rounded as scores are
               typed(Typed, E, _, T1) ),
             Bounded).
-
-% The when items an episode matches.
-cheap_when([], _, _, W, W).
-cheap_when([X|Xs], Secs, Day, W0, W) :-
-    (   X = day(D, _) -> ( D =:= Day -> W1 is W0 + 2 ; W1 = W0 )
-    ;   X = weekday(Name)
-    ->  ( event_when(Secs, Name, _) -> W1 is W0 + 1 ; W1 = W0 )
-    ;   X = part_of_day(Part)
-    ->  ( event_when(Secs, _, Part) -> W1 is W0 + 1 ; W1 = W0 )
-    ;   W1 = W0
-    ),
-    cheap_when(Xs, Secs, Day, W1, W).
 
 % best_scored(+Bounded, +R, +Limit, +Top0, -Top): score the candidates in
 % the order of their bounds, keeping the best Limit, until the Limit-th
@@ -701,7 +687,7 @@ cue_ready(Cue, c(Effs, Secs, When, Place, About)) :-
     (   memberchk(time(T), Cue)
     ->  query_time(T, Secs),
         event_when(Secs, D, P),
-        Day is floor(Secs / 86400),
+        seconds_day(Secs, Day),
         day_date(Day, Date),
         When0 = [day(Day, Date), weekday(D), part_of_day(P)]
     ;   Secs = none, When0 = []
@@ -756,10 +742,10 @@ cue_score(c(Effs, _, When, Place, About), E, Secs, Score, Slots) :-
     ),
     maplist(effect_slot(EpEffs, Inter), Effs, ESlots),
     event_when(Secs, D, P),
-    Day is floor(Secs / 86400),
+    seconds_day(Secs, Day),
     maplist(when_slot(Day, D, P), When, WSlots),
     (   Place == none -> PSlots = []
-    ;   event_at(Place, E) -> PSlots = [slot(where(Place), same, 1)]
+    ;   place_matches(Place, E) -> PSlots = [slot(where(Place), same, 1)]
     ;   places(E, _, End), PSlots = [slot(where(Place), differs(End), 0)]
     ),
     findall(slot(about(O), How, W),
@@ -795,19 +781,44 @@ same_class(X, Y) :-
     ;   atom(X), atom(Y), world_class(X, C), world_class(Y, C)
     ).
 
-when_slot(Day, _, _, day(D0, Date), slot(date(Date), How, W)) :-
-    (   D0 =:= Day -> How = same, W = 2
-    ;   day_date(Day, Other), How = differs(Other), W = 0
+% when_slot(+Day, +Weekday, +PartOfDay, +Item, -Slot): how an episode of
+% that day, weekday and part of the day matches a when item of a cue
+when_slot(Day, D, P, X, slot(Item, How, W)) :-
+    when_item(X, Item),
+    (   when_matches(X, Day, D, P)
+    ->  How = same, when_weight(X, W)
+    ;   when_value(X, Day, D, P, V), How = differs(V), W = 0
     ).
 
-when_slot(_, D, _, weekday(D0), slot(weekday(D0), How, W)) :-
-    ( D0 == D -> How = same, W = 1 ; How = differs(D), W = 0 ).
-when_slot(_, _, P, part_of_day(P0), slot(part_of_day(P0), How, W)) :-
-    ( P0 == P -> How = same, W = 1 ; How = differs(P), W = 0 ).
+when_item(day(_, Date), date(Date)).
+when_item(weekday(D), weekday(D)).
+when_item(part_of_day(P), part_of_day(P)).
+
+when_matches(day(D0, _), Day, _, _) :- D0 =:= Day.
+when_matches(weekday(D0), _, D, _) :- D0 == D.
+when_matches(part_of_day(P0), _, _, P) :- P0 == P.
+
+when_weight(day(_, _), 2).
+when_weight(weekday(_), 1).
+when_weight(part_of_day(_), 1).
+
+when_value(day(_, _), Day, _, _, Date) :- day_date(Day, Date).
+when_value(weekday(_), _, D, _, D).
+when_value(part_of_day(_), _, _, P, P).
+
+% an episode started or ended in the cue's place
+place_matches(Place, E) :-
+    Place \== none,
+    event_at(Place, E), !.
+
+% the sum of the cue's effects' weights
+effects_weight(Effs, W) :-
+    pairs_values(Effs, Ws),
+    sum_list(Ws, W).
 
 % the date YYYY-MM-DD of a day number (event_on_day/2)
 day_date(Day, Date) :-
-    Secs is Day * 86400,
+    seconds_day(Secs, Day),
     stamp_date_time(Secs, DT, 'UTC'),
     format_time(atom(Date), '%F', DT).
 

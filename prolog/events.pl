@@ -10,6 +10,7 @@
             event_at_on/3,              % ?Room, ?Day, ?Event
             event_on_day/2,             % ?Day, ?Event
             event_day/2,                % +Event, -Day
+            seconds_day/2,              % ?Seconds, ?Day
             event_days/2,               % -First, -Last
             events_made/1,              % -Count
             event_link/3,               % ?Earlier, ?Later, ?Relation
@@ -36,6 +37,7 @@
 :- use_module(ontology).
 :- use_module(world).
 :- use_module(topo).
+:- use_module(matching, [predicate_parts/3, predicate_sign/2, slot_values/3]).
 
 :- meta_predicate event_suppose(+, 1).
 
@@ -452,7 +454,7 @@ event_objects(E, Os) :-
    The indexes are not stored (an event's objects alone are a dozen
    facts with clutter, more to load than to compute): they are made from
    the events when they are first asked for after a memory is opened
-   (events_index_ensure/0; 0.7 s for 10,000 events), so that opening a
+   (events_index_ensure/0; 0.4 s for 10,000 events), so that opening a
    memory to observe does not wait for them.
    An object's and a place's entries name the day too, so that a question
    about the latest episodes walks back from the last day and stops when
@@ -465,8 +467,7 @@ event_objects(E, Os) :-
 %   intermediate actions.
 
 event_about(O, E) :-
-    events_index_ensure,
-    about_(O, _, E).
+    event_about_on(O, _, E).
 
 %!  event_about_on(?Object, ?Day, ?Event) is nondet.
 %
@@ -481,8 +482,7 @@ event_about_on(O, D, E) :-
 %   Event started or ended in Room (the robot's place then).
 
 event_at(R, E) :-
-    events_index_ensure,
-    at_(R, _, E).
+    event_at_on(R, _, E).
 
 %!  event_at_on(?Room, ?Day, ?Event) is nondet.
 %
@@ -507,7 +507,21 @@ event_on_day(D, E) :-
 
 event_day(E, D) :-
     (   event_(E, Secs, _, _, _, _) -> true ; case_(E, Secs, _) ),
-    D is floor(Secs / 86400).
+    seconds_day(Secs, D).
+
+%!  seconds_day(+Seconds, -Day) is det.
+%!  seconds_day(-Seconds, +Day) is det.
+%
+%   Day is the day number of a time in seconds (local time read as UTC):
+%   Seconds divided by 86400, rounded down; given Day, Seconds is its
+%   first second.
+
+seconds_day(Secs, D) :-
+    (   number(Secs)
+    ->  D is floor(Secs / 86400)
+    ;   must_be(integer, D),
+        Secs is D * 86400
+    ).
 
 %!  event_days(-First, -Last) is semidet.
 %
@@ -542,11 +556,7 @@ event_link(A, B, R) :-
 %   action.
 
 event_literal(L, E) :-
-    events_index_ensure,
-    (   ground(L)
-    ->  literal_key(L, K), literal_(K, _, E, L)
-    ;   literal_(_, _, E, L)
-    ).
+    event_literal_on(L, _, E).
 
 % A literal's entries are keyed by its hash: a literal is a compound,
 % which SWI-Prolog indexes by its functor only (the entries of every
@@ -588,7 +598,8 @@ count_literal(L, Step) :-
 
 event_when(Secs, Day, Part) :-
     must_be(number, Secs),
-    WD is (floor(Secs / 86400) + 3) mod 7,    % day 0, 1 January 1970, was a Thursday
+    seconds_day(Secs, D),
+    WD is (D + 3) mod 7,                      % day 0, 1 January 1970, was a Thursday
     nth0(WD, [monday, tuesday, wednesday, thursday, friday, saturday, sunday], Day0),
     H is floor(Secs / 3600) mod 24,
     part_of_day(H, Part0),
@@ -599,8 +610,8 @@ event_when(Secs, Day, Part) :-
 %   Call Goal(Event) once on an event made from Supposed, a partial event
 %   supposed(Seconds, Place, Effects): its action has the literals Effects
 %   (atoms as observed, not(Atom) for one that stopped holding) and, as
-%   an observed action, their opposites as preconditions; its time is Seconds (or `none`: no time frame) and its
-%   place Place (or `none`).  The event and the frames made for it are
+%   an observed action, their opposites as preconditions; its time is
+%   Seconds (or `none`: no time frame) and its place Place (or `none`).  The event and the frames made for it are
 %   undone when Goal returns, nothing is written to the store, and what
 %   was cached before stays valid (journal_hypothetical/1): a cue can be
 %   recalled like an event without becoming one.  Goal's bindings are
@@ -665,11 +676,11 @@ index_event(E, Count) :-
     event_(E, Secs, _, _, _, frame(A, _, _, L0, L1, CEs)),
     findall(L, ( frame_get(A, effects, P), predicate_literal(P, L) ), Ls0),
     sort(Ls0, Ls),
-    Day is floor(Secs / 86400),
+    seconds_day(Secs, Day),
     forall(member(L, Ls), ( literal_key(L, K), assertz(literal_(K, Day, E, L)),
                             ( Count == true -> count_literal(L, 1) ; true ) )),
-    findall(O, ( ( frame_get(A, preconditions, P), predicate_literal(P, L)
-                 ; member(L, Ls)
+    % the preconditions are the effects' opposites: they add no object
+    findall(O, ( ( member(L, Ls)
                  ; intermediate_(E, Xs), member(_-Eff, Xs), member(L, Eff)
                  ),
                  literal_object(L, O) ), Os0),
@@ -704,12 +715,13 @@ predicate_literal(P, L) :-
     ).
 
 frame_literal(P, L) :-
-    frame_slot_values(P, name, [N]),
-    frame_slot_values(P, arguments, Vs),
-    (   Vs = [Args], is_list(Args) -> true ; Args = Vs ),
+    (   predicate_parts(P, N, Args0)
+    ->  Args = Args0
+    ;   slot_values(P, name, [N]), Args = []         % no arguments
+    ),
     maplist(argument_name, Args, Names),
     Atom =.. [N|Names],
-    (   frame_slot_values(P, negated, [true]) -> L = not(Atom) ; L = Atom ).
+    (   predicate_sign(P, true) -> L = not(Atom) ; L = Atom ).
 
 argument_name(F, N) :-
     (   atom(F), frame_exists(F), frame_slot_values(F, name, [N0]) -> N = N0 ; N = F ).
