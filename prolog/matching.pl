@@ -395,15 +395,19 @@ leaf_paths(F, Exclude, Options, PVs) :-
     must_be(boolean, Items),
     option(predicate_slots(Own), Options, false),
     must_be(boolean, Own),
-    findall(P-V, leaf_path(F, Exclude, Own, [F], P, V), PVs0),
+    findall(P-V, leaf_path(F, Exclude, Own, [F], [], P, V), PVs0),
     (   Items == true
     ->  PVs = PVs0
     ;   list_to_set(PVs0, PVs)
     ).
 
-leaf_path(F, Exclude, Own, Seen, Path, V) :-
+% leaf_path(+Frame, +Exclude, +Own, +Seen, +Prefix, -Path, -Value): the
+% path is built from the top down, Prefix the steps above Frame ([] at
+% the top), so that no path is taken apart again at every level
+leaf_path(F, Exclude, Own, Seen, Prefix, Path, V) :-
     frame_own_or_inherited(F, S, Vs),
     \+ memberchk(S, Exclude),
+    path_step(Prefix, S, PS),
     member(X, Vs),
     (   is_frame(X)
     ->  \+ memberchk(X, Seen),
@@ -412,21 +416,23 @@ leaf_path(F, Exclude, Own, Seen, Path, V) :-
             (   nth1(K, Args, A), is_frame(A), \+ memberchk(A, Seen),
                 Sel0 =.. [Name, K],
                 signed(Neg, Sel0, Sel),
-                leaf_path(A, Exclude, Own, [A, X|Seen], Sub, V),
-                join_path(S/Sel, Sub, Path)
+                leaf_path(A, Exclude, Own, [A, X|Seen], PS/Sel, Path, V)
             ;   Own == true,
-                frame_own_or_inherited(X, PS, PVs),
-                \+ memberchk(PS, [name, arguments, negated|Exclude]),
+                frame_own_or_inherited(X, PS2, PVs),
+                \+ memberchk(PS2, [name, arguments, negated|Exclude]),
                 member(V, PVs), \+ is_frame(V), \+ is_list(V),
                 signed(Neg, Name, Sel),
-                Path = S/Sel/PS
+                Path = PS/Sel/PS2
             )
-        ;   leaf_path(X, Exclude, Own, [X|Seen], Sub, V),
-            join_path(S, Sub, Path)
+        ;   leaf_path(X, Exclude, Own, [X|Seen], PS, Path, V)
         )
     ;   \+ is_list(X),
-        Path = S, V = X
+        Path = PS, V = X
     ).
+
+% path_step(+Prefix, +Step, -Path): Prefix/Step, `/` left-associative
+path_step([], S, S) :- !.
+path_step(Prefix, S, Prefix/S).
 
 %!  signed(+Negated, +Selector0, -Selector) is det.
 %
@@ -450,9 +456,3 @@ frame_own_or_inherited(F, S, Vs) :-
     member(S, Ss),
     slot_values(F, S, Vs), Vs \== [].
 
-% join_path(+Prefix, +Path, -Joined): Prefix/Path with `/` left-associative
-join_path(Prefix, Path, Joined) :-
-    (   compound(Path), Path = A/B
-    ->  join_path(Prefix, A, J0), Joined = J0/B
-    ;   Joined = Prefix/Path
-    ).
