@@ -37,7 +37,8 @@
 :- use_module(ontology).
 :- use_module(world).
 :- use_module(topo).
-:- use_module(matching, [predicate_parts/3, predicate_sign/2, slot_values/3]).
+:- use_module(matching, [predicate_parts/3, predicate_sign/2, slot_values/3,
+                         matching_memo_added/1, matching_memo_keep/1]).
 
 :- meta_predicate event_suppose(+, 1).
 
@@ -611,20 +612,23 @@ event_when(Secs, Day, Part) :-
 %   supposed(Seconds, Place, Effects): its action has the literals Effects
 %   (atoms as observed, not(Atom) for one that stopped holding) and, as
 %   an observed action, their opposites as preconditions; its time is
-%   Seconds (or `none`: no time frame) and its place Place (or `none`).  The event and the frames made for it are
-%   undone when Goal returns, nothing is written to the store, and what
-%   was cached before stays valid (journal_hypothetical/1): a cue can be
-%   recalled like an event without becoming one.  Goal's bindings are
-%   kept.
+%   Seconds (or `none`: no time frame) and its place Place (or `none`).
+%   The event and the frames made for it are undone when Goal returns,
+%   nothing is written to the store, and what was cached before stays
+%   valid (journal_hypothetical/1): a cue can be recalled like an event
+%   without becoming one.  What matching found about stored frames on the
+%   way is kept (matching_memo_keep/1), so that the next cue does not
+%   match them again.  Goal's bindings are kept.
 
 event_suppose(supposed(Secs, Place, Effs), Goal) :-
     must_be(list, Effs),
     maplist(check_observed, Effs),
     (   Secs == none -> true ; must_be(number, Secs) ),
     (   Place == none -> true ; must_be(atom, Place) ),
-    journal_hypothetical(suppose(Secs, Place, Effs, Goal)).
+    journal_hypothetical(suppose(Secs, Place, Effs, Goal, Memo)),
+    matching_memo_keep(Memo).
 
-suppose(Secs, Place, Effs, Goal) :-
+suppose(Secs, Place, Effs, Goal, Memo) :-
     maplist(opposite, Effs, Pre),
     action_frame(action(Pre, Effs), A),
     (   Secs == none -> T = none, S = 0 ; time_frame(Secs, T), S = Secs ),
@@ -632,7 +636,8 @@ suppose(Secs, Place, Effs, Goal) :-
     new_event_name(E),
     journal_assert(events:event_(E, S, none, none, appears, frame(A, T, T, L, L, []))),
     frames_computed_new(E),
-    once(call(Goal, E)).
+    once(call(Goal, E)),
+    matching_memo_added(Memo).
 
 %!  events_index_ensure is det.
 %

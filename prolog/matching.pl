@@ -18,7 +18,9 @@
             path_leaf/2,                % +Path, -Leaf
             leaf_paths/3,               % +Frame, +Exclude, -PathValues
             leaf_paths/4,               % +Frame, +Exclude, +Options, -PathValues
-            leaf_same/3                 % +Leaf, +GenericValue, +InstanceValue
+            leaf_same/3,                % +Leaf, +GenericValue, +InstanceValue
+            matching_memo_added/1,      % -Added
+            matching_memo_keep/1        % +Added
           ]).
 :- use_module(library(error)).
 :- use_module(library(lists)).
@@ -177,6 +179,58 @@ memo_add(V0, Fact) :-
     ->  cache_add(matching_memo, 200000, memo_clear, Fact)
     ;   true
     ).
+
+%!  matching_memo_added(-Added) is det.
+%
+%   Inside a transaction that will be undone (a supposition,
+%   journal_hypothetical/1): what matching memoised in it, with the
+%   generation of what matching reads it was computed at, for
+%   matching_memo_keep/1 to keep once the transaction is undone.
+
+matching_memo_added(memo(Gen, Facts)) :-
+    journal_watch_generation(matching_changes, Gen),
+    transaction_updates(Updates),
+    findall(F, ( member(assertz(Ref), Updates),
+                 clause_property(Ref, predicate(PI)),
+                 memo_predicate(PI),
+                 clause(F, true, Ref) ),
+            Facts).
+
+memo_predicate(matching:memo_/5).
+memo_predicate(matching:memo_slot_/5).
+memo_predicate(matching:memo_path_/3).
+
+%!  matching_memo_keep(+Added) is det.
+%
+%   After the transaction of matching_memo_added/1 was undone: memoise
+%   again what it had memoised about frames that exist outside it, when
+%   nothing matching reads changed in it (the generation it was computed
+%   at is the one now).  A match of two stored frames computed while a
+%   cue was supposed is the match outside the supposition, so that a
+%   cue's recall does not match them again the next time; what involves
+%   a frame of the supposition is gone with it.
+
+matching_memo_keep(memo(Gen, Facts)) :-
+    must_be(list, Facts),
+    memo_valid,
+    (   journal_watch_generation(matching_changes, Gen)
+    ->  forall(( member(F, Facts), memo_kept(F) ),
+               cache_add(matching_memo, 200000, memo_clear, F))
+    ;   true
+    ).
+
+memo_kept(memo_(H, G, I, C, P)) :-
+    frame_exists(G), frame_exists(I),
+    \+ memo_(H, G, I, _, _),
+    ground(C-P).
+memo_kept(memo_slot_(H, G, I, C, R)) :-
+    frame_exists(G), frame_exists(I),
+    \+ memo_slot_(H, G, I, C, _),
+    ground(R).
+memo_kept(memo_path_(F, Path, Vs)) :-
+    frame_exists(F),
+    \+ memo_path_(F, Path, _),
+    ground(Vs).
 
 %!  condition_holds(+Generic, +Instance, +Condition) is semidet.
 %

@@ -14,6 +14,8 @@
 :- use_module(events).
 :- use_module(matching).
 :- use_module(episodic, [memory_train/2, memory_type/3]).
+:- use_module(recall, [memory_recall/2, recall_parts/6]).
+:- use_module(journal, [journal_watch_generation/2]).
 
 background_clauses([
     scenario(matching_units, "background of the matching unit tests"),
@@ -325,5 +327,40 @@ test(memo_of_if_needed_values, [setup(kb_open_memory([])), cleanup((retractall(m
     path_values(p1, weight, V1),
     retractall(mt_weight(_)), assertz(mt_weight(4)),
     path_values(p1, weight, V2).
+
+% What a supposed cue's recall matched of stored frames is kept, and is
+% what matching them again gives; nothing of the supposed frames is.
+supposed_matches(Effs, Ms) :-
+    event_suppose(supposed(none, none, Effs), supposed_recall(Ms)).
+
+supposed_recall(Ms, E) :-
+    memory_recall(E, R),
+    recall_parts(R, _, _, _, Ms, _).
+
+memo_facts(Fs) :-
+    findall(memo(G, I, C), matching:memo_(_, G, I, C, _), Fs).
+
+test(a_supposition_keeps_its_matches_of_stored_frames, [setup(fresh), cleanup(kb_close)]) :-
+    fruit_falls(_),
+    matching:memo_clear,
+    supposed_matches([on(banana_1, floor)], Ms1),
+    memo_facts(Kept),
+    Kept \== [],
+    forall(member(memo(G, I, _), Kept), ( frame_exists(G), frame_exists(I) )),
+    supposed_matches([on(banana_1, floor)], Ms2),
+    matching:memo_clear,
+    supposed_matches([on(banana_1, floor)], Ms3),
+    assertion(Ms1 == Ms2),
+    assertion(Ms1 == Ms3),
+    assertion(Ms1 = [fruit_falls-_|_]),
+    forall(member(memo(G, I, C), Kept), frames_match(G, I, C, _)).
+
+test(nothing_is_kept_from_another_generation, [setup(fresh), cleanup(kb_close), Fs == []]) :-
+    fruit_falls(G),
+    matching:memo_clear,
+    journal_watch_generation(matching_changes, Gen),
+    Old is Gen - 1,
+    matching_memo_keep(memo(Old, [memo_(1, G, G, match, [])])),
+    memo_facts(Fs).
 
 :- end_tests(matching).
