@@ -521,13 +521,13 @@ walks(auto, c(Effs, _, _, _, _)) :-
 % walk_retrieve(+R, +Limit, -Ranked): the episodes of the cue's own day
 % first, then those of every other day from the newest back, each day's
 % that share an effect with the cue scored into the best Limit so far,
-% until the Limit-th best can no longer be beaten by an older one: it is
-% typed if any type matched, and scores what an episode of another day
-% could at most (every effect, weekday, part of the day, place and
-% object of the cue).  An older one that ties loses on recency.
+% until the Limit-th best can no longer be beaten by one of the days
+% left: it is typed if any type matched, and scores what an episode of
+% those days could at most (every effect, weekday, part of the day, place
+% and object of the cue), or as much and is later than they are (the
+% cue's own day, walked first, may be older).
 walk_retrieve(R, Limit, Ranked) :-
     R = r(c(Effs, _, When, Place, About), Typed, _, Before, After),
-    pairs_keys(Effs, Ls),
     (   Limit =:= 0
     ->  Ranked = []
     ;   event_days(First0, Last0)
@@ -537,42 +537,64 @@ walk_retrieve(R, Limit, Ranked) :-
         aggregate_all(sum(W), ( member(X, When), X \= day(_, _), when_weight(X, W) ), WhenMax),
         ( Place == none -> PlaceMax = 0 ; PlaceMax = 1 ),
         length(About, AboutMax),
-        Max is round((EffMax + WhenMax + PlaceMax + AboutMax) * 1000) / 1000.0,
+        Rest = WhenMax + PlaceMax + AboutMax,
         ( Typed == [] -> TypedMax = 0 ; TypedMax = 1 ),
+        Max is round((EffMax + Rest) * 1000) / 1000.0,
+        findall(D, member(weekday(D), When), Weekdays),
+        length(Weekdays, NWeekdays),
+        Ceiling = ceiling(TypedMax, EffMax, Weekdays, Rest - NWeekdays),
         (   memberchk(day(CueDay, _), When), between(First, Last, CueDay)
-        ->  day_scored(Ls, CueDay, R, Limit, [], Top0)
+        ->  day_scored(Effs, CueDay, R, Limit, Ceiling, [], Top0)
         ;   CueDay = none, Top0 = []
         ),
-        walk_back(Last, First, CueDay, Ls, R, Limit, TypedMax-Max, Top0, Ranked)
+        walk_back(Last, First, CueDay, Effs, R, Limit-Ceiling,
+                  TypedMax-Max, Top0, Ranked)
     ;   Ranked = []
     ).
 
 walk_back(Day, First, _, _, _, _, _, Top, Top) :-
     Day < First, !.
-walk_back(_, _, _, _, _, Limit, TypedMax-Max, Top, Top) :-
+walk_back(Day, _, _, _, _, Limit-_, TypedMax-Max, Top, Top) :-
     length(Top, Limit),
-    last(Top, k(T, S, _)-_),
-    (   T > TypedMax -> true ; T =:= TypedMax, S >= Max ),
+    last(Top, Kth-_),
+    seconds_day(DayStart, Day),
+    After is DayStart + 86400,
+    Kth @>= k(TypedMax, Max, After-[]),
     !.
-walk_back(Day, First, CueDay, Ls, R, Limit, Bound, Top0, Top) :-
+walk_back(Day, First, CueDay, Effs, R, Limit-Ceiling, Bound, Top0, Top) :-
     (   Day == CueDay
     ->  Top1 = Top0
-    ;   day_scored(Ls, Day, R, Limit, Top0, Top1)
+    ;   day_scored(Effs, Day, R, Limit, Ceiling, Top0, Top1)
     ),
     Day1 is Day - 1,
-    walk_back(Day1, First, CueDay, Ls, R, Limit, Bound, Top1, Top).
+    walk_back(Day1, First, CueDay, Effs, R, Limit-Ceiling, Bound, Top1, Top).
 
-% the episodes of Day that share an effect with the cue, scored into Top
-day_scored(Ls, Day, R, Limit, Top0, Top) :-
-    findall(E, ( member(L, Ls), event_literal_on(L, Day, E) ), Es0),
-    (   Es0 == []
+% day_scored(+Effs, +Day, +R, +Limit, +Ceiling, +Top0, -Top): the
+% episodes of Day that share an effect with the cue, scored into Top in
+% the order of their bounds, as far as one can enter it (bounded/3,
+% best_scored/5).  None is bounded when the day's ceiling cannot enter:
+% its most exact effects' weight with half of the others', the cue's
+% weekday if it is the day's, all of Ceiling's other items (Rest), typed
+% if any type matched, and later than the day's last second.
+day_scored(Effs, Day, R, Limit, ceiling(TypedMax, EffMax, Weekdays, Rest), Top0, Top) :-
+    findall(E-W, ( member(L-W, Effs), event_literal_on(L, Day, E) ), Pairs),
+    (   Pairs == []
     ->  Top = Top0
-    ;   sort(Es0, Es1),
-        include(admitted(R), Es1, Es),
-        maplist(scored(R), Es, Scored),
-        append(Scored, Top0, All),
-        sort(1, @>=, All, Sorted),
-        take(Limit, Sorted, Top)
+    ;   exact_weights(Pairs, Exact),
+        (   length(Top0, Limit),
+            last(Top0, Kth-_),
+            aggregate_all(max(X), member(_-X, Exact), XMax),
+            seconds_day(DayStart, Day),
+            event_when(DayStart, D, _),
+            aggregate_all(count, member(D, Weekdays), WD),
+            Up is round((XMax + (EffMax - XMax) / 2 + WD + Rest) * 1000) / 1000.0,
+            After is DayStart + 86400,
+            Kth @>= k(TypedMax, Up, After-[])
+        ->  Top = Top0
+        ;   bounded(Exact, R, Bounded0),
+            sort(1, @>=, Bounded0, Bounded),
+            best_scored(Bounded, R, Limit, Top0, Top)
+        )
     ).
 
 % An episode the retrieval may return, and its end time: not prohibited,
@@ -602,15 +624,20 @@ typed(Typed, E, T, T1) :-
 posting_candidates(c(Effs, _, _, _, _), Exact) :-
     findall(E-W, ( member(L-W, Effs), event_literal(L, E) ), Pairs),
     Pairs \== [], !,
-    keysort(Pairs, Sorted),
-    group_pairs_by_key(Sorted, Groups),
-    findall(E-W, ( member(E-Ws, Groups), sum_list(Ws, W) ), Exact).
+    exact_weights(Pairs, Exact).
 posting_candidates(c(Effs, _, _, _, _), Exact) :-
     findall(O, ( member(L-_, Effs), literal_object(L, O) ), Os0),
     sort(Os0, Os),
     findall(E-0, ( member(O, Os), event_about(O, E) ), Exact0),
     Exact0 \== [],
     sort(Exact0, Exact).
+
+% exact_weights(+Pairs, -Exact): E-Weight pairs of the effects the
+% episodes have, summed by episode
+exact_weights(Pairs, Exact) :-
+    keysort(Pairs, Sorted),
+    group_pairs_by_key(Sorted, Groups),
+    findall(E-W, ( member(E-Ws, Groups), sum_list(Ws, W) ), Exact).
 
 % Bounded are Upper-E for the admitted candidates, Upper a key no greater
 % than any its full score can make: typed, the exact effects' weight plus
