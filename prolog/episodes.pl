@@ -559,7 +559,7 @@ walk_back(Day, _, _, _, _, Limit-_, TypedMax-Max, Top, Top) :-
     last(Top, Kth-_),
     seconds_day(DayStart, Day),
     After is DayStart + 86400,
-    Kth @>= k(TypedMax, Max, After-[]),
+    Kth @>= k(TypedMax, Max, After-0-[]),
     !.
 walk_back(Day, First, CueDay, Effs, R, Limit-Ceiling, Bound, Top0, Top) :-
     (   Day == CueDay
@@ -589,7 +589,7 @@ day_scored(Effs, Day, R, Limit, ceiling(TypedMax, EffMax, Weekdays, Rest), Top0,
             aggregate_all(count, member(D, Weekdays), WD),
             Up is round((XMax + (EffMax - XMax) / 2 + WD + Rest) * 1000) / 1000.0,
             After is DayStart + 86400,
-            Kth @>= k(TypedMax, Up, After-[])
+            Kth @>= k(TypedMax, Up, After-0-[])
         ->  Top = Top0
         ;   bounded(Exact, R, Bounded0),
             sort(1, @>=, Bounded0, Bounded),
@@ -609,14 +609,22 @@ admitted(r(_, _, Prohibited, Before, After), E, Secs) :-
     ( After == none -> true ; Secs > After ).
 
 % Key-Match of an episode: ranked by typed first, then score, then recency
-% (its end time; at the same second, by name).
-scored(r(Ready, Typed, _, _, _), E, k(T1, S, Secs-E)-match(E, S, T, Slots)) :-
+% (recency/3).
+scored(r(Ready, Typed, _, _, _), E, k(T1, S, Recency)-match(E, S, T, Slots)) :-
     memory_event(E, Secs, _, _, _),
+    recency(Secs, E, Recency),
     cue_score(Ready, E, Secs, S, Slots),
     typed(Typed, E, T, T1).
 
 typed(Typed, E, T, T1) :-
     (   episode_type(E, T0), memberchk(T0, Typed) -> T = T0, T1 = 1 ; T = none, T1 = 0 ).
+
+% recency(+Seconds, +Episode, -Recency): an episode's place in time, its
+% end time, then the order it was made in, as episode_key/2 orders them
+% (event_N: a longer name is a later one, and at one length the names
+% sort as the numbers do; cheaper than reading the number)
+recency(Secs, E, Secs-L-E) :-
+    atom_length(E, L).
 
 % posting_candidates(+Ready, -Exact): E-Weight pairs, the candidates the
 % postings of the cue's effects give (with the weight of the effects they
@@ -646,9 +654,10 @@ exact_weights(Pairs, Exact) :-
 bounded(Exact, R, Bounded) :-
     R = r(c(Effs, _, When, Place, About), Typed, _, _, _),
     effects_weight(Effs, EffTotal),
-    findall(k(T1, Up, Secs-E)-E,
+    findall(k(T1, Up, Recency)-E,
             ( member(E-X, Exact),
               admitted(R, E, Secs),
+              recency(Secs, E, Recency),
               seconds_day(Secs, Day),
               event_when(Secs, D, P),
               aggregate_all(sum(W), ( member(Y, When), when_matches(Y, Day, D, P),
