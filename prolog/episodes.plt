@@ -13,6 +13,8 @@
 :- use_module(events).
 :- use_module(episodic).
 :- use_module(episodes).
+:- use_module(frames, [frame_define/3]).
+:- use_module(recall, [event_type/3, event_type_add/2]).
 
 background_clauses([
     scenario(episodes_units, "background of the episodes unit tests"),
@@ -64,6 +66,20 @@ test(by_type, [true(Ts == [['2026-03-02T09:00', '2026-03-09T09:30']])]) :-
     memory(_),
     findall(Is, ( episodes([type(jack_visits)], Es),
                   maplist([E, I]>>memory_event(E, _, I, _, _), Es, Is) ), Ts).
+
+% a type whose generic frame is below jack_visits's: its episodes are
+% jack_visits's too, not the other way round
+test(by_type_and_the_types_below_it, [true(X == [E1, E5, E9]-[E9])]) :-
+    memory([E1, _, _, _, E5|_]),
+    event_type(jack_visits, G, _),
+    frame_define(jack_later_visit_g, [G], []),
+    event_type_add(jack_later_visit, jack_later_visit_g),
+    foldl(step, [ s('2026-03-16T09:00', hallway, [not(holding(jack, cup_2)), not(at_house(jack))], none),
+                  s('2026-03-16T09:30', hallway, [at_house(jack)], jack_later_visit) ],
+          [], [E9|_]),
+    episodes([type(jack_visits)], Es),
+    episodes([type(jack_later_visit)], Fs),
+    X = Es-Fs.
 
 test(about_and_place, [true(Es == [E5, E1])]) :-
     memory([E1, _, _, _, E5|_]),
