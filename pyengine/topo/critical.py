@@ -40,7 +40,7 @@ from scipy import ndimage
 from .gvd import DistanceMap
 
 __all__ = ["CriticalPoint", "Chain", "gvd_chains", "critical_points", "chain_points", "jamb_points",
-           "jamb_at", "wall_tips", "walk_chain", "node_mask", "thickness"]
+           "jamb_at", "wall_tips", "near_free", "walk_chain", "node_mask", "thickness"]
 
 _EIGHT = np.ones((3, 3), bool)
 _OFFSETS = [(-1, -1), (-1, 0), (-1, 1), (0, -1), (0, 1), (1, -1), (1, 0), (1, 1)]
@@ -346,10 +346,10 @@ def wall_tips(walls: np.ndarray, obstacle: np.ndarray, max_wall: float) -> np.nd
     <= max_wall``), as (K, 2) rows and columns in raster order."""
     count = ndimage.convolve(walls.astype(np.uint8), _EIGHT.astype(np.uint8), mode="constant") - walls
     ends = np.argwhere(walls & (count == 1))
-    return ends[_near_free(obstacle, ends, max_wall)]
+    return ends[near_free(obstacle, ends, max_wall)]
 
 
-def _near_free(obstacle: np.ndarray, cells: np.ndarray, radius: float) -> np.ndarray:
+def near_free(obstacle: np.ndarray, cells: np.ndarray, radius: float) -> np.ndarray:
     """For each of ``cells``, whether a free cell (not ``obstacle``) lies
     within Euclidean ``radius`` of it, inside the grid."""
     h, w = obstacle.shape

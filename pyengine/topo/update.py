@@ -64,7 +64,7 @@ from skimage.morphology import skeletonize
 
 from .clean import drop_specks, resolve_unknown, seal_gaps
 from .chains import ChainIndex
-from .critical import CriticalPoint, chain_points, jamb_at, wall_tips
+from .critical import CriticalPoint, chain_points, jamb_at, near_free, wall_tips
 from .critical import thickness as thickness_at
 from .dynamic import DynamicGVD, _as_cells
 from .grid import FREE, OCCUPIED, MapError, OccupancyGrid, check_usable
@@ -591,22 +591,24 @@ class LiveSegmentation:
                 r0, r1, c0, c1 = box
                 dist = np.maximum(np.maximum(r0 - tr, tr - (r1 - 1)), np.maximum(c0 - tc, tc - (c1 - 1)))
                 todo.update(tips[dist <= reach + 2 * looked + 2].tolist())
-        # cells that may have become or stopped being tips
+        # cells that may have become or stopped being tips: the tips of a
+        # window (wall_tips, as segmenting from scratch finds them) wide
+        # enough that its edge changes none in the box
         for box in boxes_around(zone, (h, w), int(max_wall) + 2):
             r0, r1, c0, c1 = box
-            ctx = grow(box, 1, (h, w))
-            walls = self._walls[ctx[0]:ctx[1], ctx[2]:ctx[3]]
-            count = ndimage.convolve(walls.astype(np.uint8), _EIGHT.astype(np.uint8), mode="constant") - walls
-            ends = walls & (count == 1)
-            ends = ends[r0 - ctx[0]:r1 - ctx[0], c0 - ctx[2]:c1 - ctx[2]]
-            for f in cells_in(box, ends, w).tolist():
-                todo.add(f)
+            q0, q1, p0, p1 = grow(box, int(math.ceil(max_wall)) + 2, (h, w))
+            ends = wall_tips(self._walls[q0:q1, p0:p1], self._obstacle[q0:q1, p0:p1], max_wall)
+            rr, cc = ends[:, 0] + q0, ends[:, 1] + p0
+            inside = (rr >= r0) & (rr < r1) & (cc >= c0) & (cc < c1)
+            todo.update((rr[inside] * w + cc[inside]).tolist())
             gone = [t for t in self._tips if r0 <= t // w < r1 and c0 <= t % w < c1]
             todo.update(gone)
-        for t in sorted(todo):
-            r, c = divmod(t, w)
+        order = sorted(todo)
+        cells = np.array([divmod(t, w) for t in order], np.int64).reshape(-1, 2)
+        thin = near_free(self._obstacle, cells, max_wall)
+        for t, (r, c), is_thin in zip(order, cells.tolist(), thin.tolist()):
             is_end = self._walls[r, c] and _skeleton_degree(self._walls, r, c) == 1
-            if not is_end or thickness((r, c)) > max_wall:
+            if not is_end or not is_thin:
                 self._set_tip(t, None)
             else:
                 self._set_tip(t, jamb_at(r, c, self._sealed, self._walls, thickness, **self._jamb_args()))
