@@ -36,6 +36,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
+from scipy import ndimage
 
 from .grid import MapError, OccupancyGrid, read_json
 from .gvd import DistanceMap
@@ -43,7 +44,7 @@ from .regions import Regions
 
 __all__ = ["Rooms", "merge_regions", "read_label_file", "read_objects_file", "labels_from_objects",
            "oracle_labels", "auto_labels", "room_labels", "region_maxima", "ComponentSizes",
-           "name_rooms", "OBJECT_ROOMS"]
+           "obstacle_sizes", "on_wall", "name_rooms", "OBJECT_ROOMS"]
 
 OBJECT_ROOMS: dict[str, str] = {
     "fridge": "kitchen", "oven": "kitchen", "sink": "kitchen", "microwave": "kitchen",
@@ -286,9 +287,8 @@ def auto_labels(regions: Regions, dist: np.ndarray | DistanceMap, *, door_ratio:
     h, w = regions.labels.shape
     doors = []
     for door in regions.doors:
-        in_wall = obstacle_size is None or min(
-            int(obstacle_size[r, c]) if 0 <= r < h and 0 <= c < w else min_wall
-            for r, c in door.point.ends) >= min_wall
+        in_wall = obstacle_size is None or all(on_wall(obstacle_size, end, (h, w), min_wall)
+                                               for end in door.point.ends)
         doors.append((door.regions, door.point.clearance, door.point.kind, in_wall))
     return room_labels(n, dict(zip(ids.tolist(), np.asarray(scale, float).tolist())), doors,
                        adjacency, regions.areas, door_ratio=door_ratio,
@@ -306,6 +306,25 @@ class ComponentSizes:
 
     def __getitem__(self, cell: tuple[int, int]) -> int:
         return int(self.sizes[self.labels[cell]])
+
+
+def obstacle_sizes(obstacle: np.ndarray) -> ComponentSizes:
+    """The size of the 8-connected component of every cell of ``obstacle``
+    (True where occupied; 0 for a free cell)."""
+    labels, _ = ndimage.label(obstacle, structure=np.ones((3, 3), bool))
+    sizes = np.bincount(labels.ravel())
+    sizes[0] = 0
+    return ComponentSizes(labels, sizes)
+
+
+def on_wall(obstacle_size: np.ndarray | ComponentSizes, end: tuple[int, int],
+            shape: tuple[int, int], min_wall: int) -> bool:
+    """Whether a doorway's end is on a wall: outside the grid, or on an
+    obstacle component of at least ``min_wall`` cells (``obstacle_size``,
+    as :func:`obstacle_sizes` gives it)."""
+    r, c = end
+    h, w = shape
+    return not (0 <= r < h and 0 <= c < w) or int(obstacle_size[r, c]) >= min_wall
 
 
 def region_maxima(values: np.ndarray, labels: np.ndarray, n: int) -> np.ndarray:

@@ -17,13 +17,12 @@ from dataclasses import dataclass, field, replace
 from typing import Literal
 
 import numpy as np
-from scipy import ndimage
 
 from .clean import clean_grid, seal_gaps
 from .critical import CriticalPoint, critical_points, gvd_chains, jamb_points
 from .grid import OccupancyGrid, check_usable
 from .gvd import DistanceMap, distance_map, gvd
-from .merge import (OBJECT_ROOMS, ComponentSizes, Rooms, auto_labels, labels_from_objects,
+from .merge import (OBJECT_ROOMS, Rooms, auto_labels, labels_from_objects, obstacle_sizes,
                     merge_regions, oracle_labels)
 from .regions import Regions, build_regions
 
@@ -285,12 +284,9 @@ def remerge(seg: Segmentation, *, merge: MergeMode = "auto",
     regions = seg.regions
     adjacency = regions.adjacency()
     if merge == "auto":
-        obstacles, _ = ndimage.label(~seg.sealed, structure=np.ones((3, 3), bool))
-        sizes = np.bincount(obstacles.ravel())
-        sizes[0] = 0
         region_names: Mapping[int, str | None] = auto_labels(
             regions, seg.distance, door_ratio=cells.door_ratio,
-            min_room_area=cells.min_room_area, obstacle_size=ComponentSizes(obstacles, sizes),
+            min_room_area=cells.min_room_area, obstacle_size=obstacle_sizes(~seg.sealed),
             min_wall=cells.min_wall, jamb_door=cells.jamb_door, adjacency=adjacency)
     elif merge == "labels":
         assert labels is not None

@@ -69,7 +69,7 @@ from .critical import thickness as thickness_at
 from .dynamic import DynamicGVD, _as_cells
 from .grid import FREE, OCCUPIED, MapError, OccupancyGrid, check_usable
 from .gvd import DIRECTIONS, DistanceMap
-from .merge import Rooms, merge_regions, region_maxima, room_labels
+from .merge import Rooms, merge_regions, obstacle_sizes, on_wall, region_maxima, room_labels
 from .pipeline import CellParameters, Parameters, Segmentation, _Clock
 from .pipeline import segment  # noqa: F401 (the examples)
 from .regions import (Doorway, Regions, border_pairs, doorway_line, doorway_probes,
@@ -269,15 +269,11 @@ class LiveSegmentation:
                            for i, k in zip(u.tolist(), first.tolist())}
         self._in_wall: dict[tuple[int, int], bool] = {}
         if self.merge == "auto":
-            obstacles, _ = ndimage.label(self._obstacle, structure=_EIGHT)
-            sizes = np.bincount(obstacles.ravel())
-            sizes[0] = 0
+            sizes = obstacle_sizes(self._obstacle)
             for cp in cps:
                 for end in cp.ends:
                     if end not in self._in_wall:
-                        r, c = end
-                        self._in_wall[end] = (not (0 <= r < h and 0 <= c < w)
-                                              or int(sizes[obstacles[r, c]]) >= p.min_wall)
+                        self._in_wall[end] = on_wall(sizes, end, (h, w), p.min_wall)
         clock.lap("regions")
         self._seg = self._assemble(cps, clock)
 
