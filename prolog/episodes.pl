@@ -540,9 +540,10 @@ walk_retrieve(R, Limit, Ranked) :-
         Rest = WhenMax + PlaceMax + AboutMax,
         ( Typed == [] -> TypedMax = 0 ; TypedMax = 1 ),
         Max is round((EffMax + Rest) * 1000) / 1000.0,
-        findall(D, member(weekday(D), When), Weekdays),
-        length(Weekdays, NWeekdays),
-        Ceiling = ceiling(TypedMax, EffMax, Weekdays, Rest - NWeekdays),
+        findall(D-W, ( member(weekday(D), When), when_weight(weekday(D), W) ), Weekdays),
+        pairs_values(Weekdays, WeekdayWs),
+        sum_list(WeekdayWs, WeekdayMax),
+        Ceiling = ceiling(TypedMax, EffMax, Weekdays, Rest - WeekdayMax),
         (   memberchk(day(CueDay, _), When), between(First, Last, CueDay)
         ->  day_scored(Effs, CueDay, R, Limit, Ceiling, [], Top0)
         ;   CueDay = none, Top0 = []
@@ -586,7 +587,7 @@ day_scored(Effs, Day, R, Limit, ceiling(TypedMax, EffMax, Weekdays, Rest), Top0,
             aggregate_all(max(X), member(_-X, Exact), XMax),
             seconds_day(DayStart, Day),
             event_when(DayStart, D, _),
-            aggregate_all(count, member(D, Weekdays), WD),
+            aggregate_all(sum(W), member(D-W, Weekdays), WD),
             Up is round((XMax + (EffMax - XMax) / 2 + WD + Rest) * 1000) / 1000.0,
             After is DayStart + 86400,
             Kth @>= k(TypedMax, Up, After-0-[])
