@@ -537,38 +537,49 @@ walk_retrieve(R, Limit, Ranked) :-
         aggregate_all(sum(W), ( member(X, When), X \= day(_, _), when_weight(X, W) ), WhenMax),
         ( Place == none -> PlaceMax = 0 ; PlaceMax = 1 ),
         length(About, AboutMax),
-        Rest = WhenMax + PlaceMax + AboutMax,
         ( Typed == [] -> TypedMax = 0 ; TypedMax = 1 ),
-        Max is round((EffMax + Rest) * 1000) / 1000.0,
         findall(D-W, ( member(weekday(D), When), when_weight(weekday(D), W) ), Weekdays),
         pairs_values(Weekdays, WeekdayWs),
         sum_list(WeekdayWs, WeekdayMax),
-        Ceiling = ceiling(TypedMax, EffMax, Weekdays, Rest - WeekdayMax),
+        Ceiling = ceiling(TypedMax, EffMax, Weekdays-WeekdayMax,
+                          WhenMax - WeekdayMax + PlaceMax + AboutMax),
         (   memberchk(day(CueDay, _), When), between(First, Last, CueDay)
         ->  day_scored(Effs, CueDay, R, Limit, Ceiling, [], Top0)
         ;   CueDay = none, Top0 = []
         ),
-        walk_back(Last, First, CueDay, Effs, R, Limit-Ceiling,
-                  TypedMax-Max, Top0, Ranked)
+        walk_back(Last, First, CueDay, Effs, R, Limit, Ceiling, Top0, Ranked)
     ;   Ranked = []
     ).
 
+% the days left are Day and those before it: an episode of them scores at
+% most every effect exactly and every weekday item of the cue
 walk_back(Day, First, _, _, _, _, _, Top, Top) :-
     Day < First, !.
-walk_back(Day, _, _, _, _, Limit-_, TypedMax-Max, Top, Top) :-
-    length(Top, Limit),
-    last(Top, Kth-_),
-    seconds_day(DayStart, Day),
-    After is DayStart + 86400,
-    Kth @>= k(TypedMax, Max, After-0-[]),
+walk_back(Day, _, _, _, _, Limit, Ceiling, Top, Top) :-
+    Ceiling = ceiling(_, EffMax, _-WeekdayMax, _),
+    out_of_reach(Top, Limit, Ceiling, EffMax, WeekdayMax, Day),
     !.
-walk_back(Day, First, CueDay, Effs, R, Limit-Ceiling, Bound, Top0, Top) :-
+walk_back(Day, First, CueDay, Effs, R, Limit, Ceiling, Top0, Top) :-
     (   Day == CueDay
     ->  Top1 = Top0
     ;   day_scored(Effs, Day, R, Limit, Ceiling, Top0, Top1)
     ),
     Day1 is Day - 1,
-    walk_back(Day1, First, CueDay, Effs, R, Limit-Ceiling, Bound, Top1, Top).
+    walk_back(Day1, First, CueDay, Effs, R, Limit, Ceiling, Top1, Top).
+
+% out_of_reach(+Top, +Limit, +Ceiling, +Exact, +Weekday, +Day): Top holds
+% Limit matches and the last of them is at least what an episode that
+% ended by the end of Day can score with exact effects that weigh Exact
+% and weekday items that weigh Weekday (half of the other effects, and
+% all of Ceiling's other items), typed if any type matched, or as much
+% and later.
+out_of_reach(Top, Limit, ceiling(TypedMax, EffMax, _, Rest), Exact, Weekday, Day) :-
+    length(Top, Limit),
+    last(Top, Kth-_),
+    Up is round((Exact + (EffMax - Exact) / 2 + Weekday + Rest) * 1000) / 1000.0,
+    seconds_day(DayStart, Day),
+    After is DayStart + 86400,
+    Kth @>= k(TypedMax, Up, After-0-[]).
 
 % day_scored(+Effs, +Day, +R, +Limit, +Ceiling, +Top0, -Top): the
 % episodes of Day that share an effect with the cue, scored into Top in
@@ -577,20 +588,17 @@ walk_back(Day, First, CueDay, Effs, R, Limit-Ceiling, Bound, Top0, Top) :-
 % its most exact effects' weight with half of the others', the cue's
 % weekday if it is the day's, all of Ceiling's other items (Rest), typed
 % if any type matched, and later than the day's last second.
-day_scored(Effs, Day, R, Limit, ceiling(TypedMax, EffMax, Weekdays, Rest), Top0, Top) :-
+day_scored(Effs, Day, R, Limit, Ceiling, Top0, Top) :-
     findall(E-W, ( member(L-W, Effs), event_literal_on(L, Day, E) ), Pairs),
     (   Pairs == []
     ->  Top = Top0
     ;   exact_weights(Pairs, Exact),
-        (   length(Top0, Limit),
-            last(Top0, Kth-_),
+        (   Ceiling = ceiling(_, _, Weekdays-_, _),
             aggregate_all(max(X), member(_-X, Exact), XMax),
             seconds_day(DayStart, Day),
             event_when(DayStart, D, _),
             aggregate_all(sum(W), member(D-W, Weekdays), WD),
-            Up is round((XMax + (EffMax - XMax) / 2 + WD + Rest) * 1000) / 1000.0,
-            After is DayStart + 86400,
-            Kth @>= k(TypedMax, Up, After-0-[])
+            out_of_reach(Top0, Limit, Ceiling, XMax, WD, Day)
         ->  Top = Top0
         ;   bounded(Exact, R, Bounded0),
             sort(1, @>=, Bounded0, Bounded),

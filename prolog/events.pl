@@ -455,7 +455,7 @@ event_objects(E, Os) :-
    The indexes are not stored (an event's objects alone are a dozen
    facts with clutter, more to load than to compute): they are made from
    the events when they are first asked for after a memory is opened
-   (events_index_ensure/0; 0.4 s for 10,000 events), so that opening a
+   (events_index_ensure/0; 0.3 s for 10,000 events), so that opening a
    memory to observe does not wait for them.
    An object's and a place's entries name the day too, so that a question
    about the latest episodes walks back from the last day and stops when

@@ -75,10 +75,6 @@ compile(P, M, G) :-
     retractall(compiled_(P, _)),
     assertz(compiled_(P, G)).
 
-%!  policies_reset is det.
-%
-%   Forget every compiled policy (they are compiled again when called).
-
 %!  policies_compile_all is det.
 %
 %   Compile every policy that is not compiled at its current rules.
@@ -94,6 +90,10 @@ policies_compile_all :-
         retractall(compiled_all_(_)),
         assertz(compiled_all_(G))
     ).
+
+%!  policies_reset is det.
+%
+%   Forget every compiled policy (they are compiled again when called).
 
 policies_reset :-
     retractall(compiled_all_(_)),

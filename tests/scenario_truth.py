@@ -15,7 +15,7 @@ from pathlib import Path
 from pyengine.frames.terms import Compound, Value, format_term
 from pyengine.gen import World, parse_clauses
 
-__all__ = ["Truth", "TruthEvent", "truth_of", "part_of_day", "term_text", "parse_clauses"]
+__all__ = ["Truth", "TruthEvent", "truth_of", "part_of_day", "term_text"]
 
 
 def term_text(t: Value) -> str:

@@ -402,7 +402,7 @@ def test_episodes_at_a_point_of_the_map(tmp_path: Path) -> None:
     with Memory() as memory:
         load_into_kb(seg)
         memory.load_background(SCENARIOS / "friend_visits.pl")
-        from scenario_truth import parse_clauses
+        from pyengine.gen import parse_clauses
         for clause in parse_clauses((SCENARIOS / "friend_visits.pl").read_text()):
             t = clause.term
             if getattr(t, "name", None) == "snapshot":
