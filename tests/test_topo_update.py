@@ -41,6 +41,10 @@ def moved(rng: np.random.Generator, cells: np.ndarray, free: np.ndarray) -> np.n
 def check(live: LiveSegmentation, what: str) -> None:
     ref = segment(live.grid, params=live.params, merge=live.merge)
     assert segmentations_equal(live.segmentation, ref), what
+    # every doorway end's answer kept (on a wall or not) is the one asked
+    # again now, not only those the rooms of this map happen to read
+    for end, known in live._in_wall.items():
+        assert known == live._on_wall(end, live._p.min_wall), f"{what}: doorway end {end}"
 
 
 @pytest.mark.parametrize("seed, outside", [(0, False), (1, True), (2, False), (5, True)])
@@ -100,6 +104,29 @@ def test_scattered_cells_and_a_large_change() -> None:
     report = live.apply(set_cells=free[::997][:12])
     assert report.full
     check(live, "after changes in twelve places")
+
+
+def test_a_wall_cut_below_min_wall_and_grown_back() -> None:
+    """Doorway ends whose obstacle stops being a wall, or becomes one: the
+    smallest wall a doorway ends on loses the cells farthest from the end
+    until it is too small, then gets them back."""
+    plan = generate_floor_plan(4, rows=300, cols=400, clutter=0.4)
+    live = LiveSegmentation(plan.grid, full_fraction=1.0)
+    min_wall = live._p.min_wall
+    lab, _ = ndimage.label(~live.segmentation.sealed, np.ones((3, 3), bool))
+    sizes = np.bincount(lab.ravel())
+    walls = [(int(sizes[lab[e]]), e) for e, on in live._in_wall.items()
+             if on and 0 <= e[0] < lab.shape[0] and 0 <= e[1] < lab.shape[1]]
+    size, end = min(walls)
+    assert size >= min_wall
+    cells = np.argwhere(lab == lab[end])
+    far = cells[np.argsort(-np.hypot(*(cells - end).T), kind="stable")][:size - min_wall + 1]
+    report = live.apply(clear_cells=far)
+    assert not report.full
+    check(live, f"the wall of doorway end {end} cut to {min_wall - 1} cells")
+    assert live._in_wall.get(end, live._on_wall(end, min_wall)) is False
+    live.apply(set_cells=far)
+    check(live, "the cells back")
 
 
 def test_other_parameters_and_no_merge() -> None:

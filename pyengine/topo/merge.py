@@ -142,7 +142,7 @@ def merge_regions(region_labels: np.ndarray, labels: Mapping[int, str | None],
         base = labels.get(regs[0]) or f"room_{room}"
         used[base] = used.get(base, 0) + 1
         names[room] = base if used[base] == 1 else f"{base}_{used[base]}"
-    return Rooms(lut[region_labels], names, members)
+    return Rooms(np.take(lut, region_labels), names, members)
 
 
 def read_label_file(path: str | os.PathLike[str]) -> dict[int, str]:

@@ -338,7 +338,7 @@ class LiveSegmentation:
         n = len(kept_ids)
         rank = np.zeros(self._next_id + 1, np.int32)   # index -1 (none) is the last: 0
         rank[kept_ids] = np.arange(1, n + 1, dtype=np.int32)
-        labels = rank[self._owner]
+        labels = np.take(rank, self._owner)   # as rank[owner], faster
         own = self._owner.ravel()
         probes = np.array([self._probes[cp] for cp in cps], np.int64).reshape(-1, 2)
         sides = np.where(probes >= 0, rank[own[np.maximum(probes, 0)]], 0)
@@ -902,45 +902,56 @@ class LiveSegmentation:
 
     def _update_walls(self, sealed_changed: np.ndarray, cps: list[CriticalPoint]) -> None:
         """Whether each doorway end is on a wall (an obstacle of at least
-        ``min_wall`` cells), again for the ends a change can reach."""
+        ``min_wall`` cells), forgotten for the ends whose answer a change can
+        have changed (they are asked again when a doorway needs them).
+
+        An end's answer changes only with the component it lies in, and
+        only in one of three ways:
+
+        - the end is a changed cell;
+        - it was on a wall and is not: its component now is small, and lost
+          cells, so a cleared cell touches it (the first cleared cell on a
+          path inside the old component to it);
+        - it was not on a wall and is: its old component was small and grew
+          by set cells, so it lies in a small piece of the obstacle without
+          the set cells that touches one (the cells of a path to the first
+          set cell are old, unchanged obstacle).
+
+        So the ends forgotten are the changed ones and those in the small
+        pieces next to cleared cells and next to set cells (without them),
+        each piece found by a flood bounded by ``min_wall``
+        (:func:`_small_pieces`), not by labelling ``min_wall`` around the
+        change."""
         h, w = self._cells.shape
         min_wall = self._p.min_wall
         if len(self._in_wall) > 4 * (2 * len(cps) + 64):       # ends of points long gone
             wanted = {end for cp in cps for end in cp.ends}
             self._in_wall = {e: v for e, v in self._in_wall.items() if e in wanted}
-        # every end known stays right: the ends a change can reach are
-        # asked again (the ones a doorway needs, when it needs them)
-        if len(sealed_changed) and min_wall > 0 and self._in_wall:
-            # an end's component can change only if a changed cell lies
-            # within min_wall of it: removed obstacle can make a wall
-            # small, added obstacle a small one a wall
-            freed = self._sealed.reshape(-1)[sealed_changed]
-            ends = list(self._in_wall)
-            rc = np.array(ends, np.int64).reshape(-1, 2)
-            er, ec = rc[:, 0], rc[:, 1]
-            was = np.fromiter(self._in_wall.values(), bool, len(ends))
-            inside = (er >= 0) & (er < h) & (ec >= 0) & (ec < w)
-            was_in = was & inside
-            was = was_in | ~inside
-            for cells, doubtful in ((sealed_changed[freed], was_in), (sealed_changed[~freed], ~was)):
-                for box in boxes_around(cells, (h, w), min_wall + 1):
-                    r0, r1, c0, c1 = box
-                    at = np.flatnonzero((er >= r0) & (er < r1) & (ec >= c0) & (ec < c1) & doubtful)
-                    if len(at) <= 8:            # a few: each on its own (_on_wall)
-                        for k in at.tolist():
-                            self._in_wall.pop(ends[k], None)
-                        continue
-                    # many: one labelling of the window they need
-                    ctx = grow(box, min_wall + 2, (h, w))
-                    q0, q1, p0, p1 = ctx
-                    lab, n = ndimage.label(self._obstacle[q0:q1, p0:p1], _EIGHT)
-                    sizes = np.bincount(lab.ravel(), minlength=n + 1)
-                    reach = _reaching(lab, n, ctx, (h, w))
-                    for k in at.tolist():
-                        lk = lab[int(er[k]) - q0, int(ec[k]) - p0]
-                        # a component reaching the window's edge has more
-                        # than min_wall cells (a path from the end to it)
-                        self._in_wall[ends[k]] = bool(lk) and bool(reach[lk] or sizes[lk] >= min_wall)
+        if not (len(sealed_changed) and min_wall > 0 and self._in_wall):
+            return
+        freed = self._sealed.reshape(-1)[sealed_changed]
+        cleared, added = sealed_changed[freed], sealed_changed[~freed]
+        ends = list(self._in_wall)
+        rc = np.array(ends, np.int64).reshape(-1, 2)
+        inside = (rc[:, 0] >= 0) & (rc[:, 0] < h) & (rc[:, 1] >= 0) & (rc[:, 1] < w)
+        at = np.flatnonzero(inside)
+        flat_ends = rc[at, 0] * w + rc[at, 1]
+        forget = set(at[np.isin(flat_ends, sealed_changed)].tolist())
+        er, ec = rc[at, 0], rc[at, 1]
+        passes = [(cleared, self._obstacle)]
+        if len(added):                  # the pieces of the obstacle without the set cells
+            without = self._obstacle.copy()
+            without.reshape(-1)[added] = False
+            passes.append((added, without))
+        for cells, obstacle in passes:
+            for box in boxes_around(cells, (h, w), 1):
+                # the cells next to the change in this box are the seeds
+                touch = cells_in(box, ndimage.binary_dilation(mask_of(cells, box, w), _EIGHT), w)
+                for (r0, r1, c0, c1), piece in _small_pieces(obstacle, touch, min_wall):
+                    k = np.flatnonzero((er >= r0) & (er < r1) & (ec >= c0) & (ec < c1))
+                    forget.update(at[k[piece[er[k] - r0, ec[k] - c0]]].tolist())
+        for k in forget:
+            self._in_wall.pop(ends[k], None)
 
     def _wall_at(self, end: tuple[int, int]) -> bool:
         """Whether the doorway end ``end`` is on a wall (kept once known)."""
@@ -1008,6 +1019,36 @@ def _reaching(lab: np.ndarray, n: int, box: tuple[int, int, int, int],
     if c1 < w:
         out[lab[:, -1]] = True
     out[0] = False
+    return out
+
+
+def _small_pieces(obstacle: np.ndarray, seeds: np.ndarray, limit: int
+                  ) -> list[tuple[tuple[int, int, int, int], np.ndarray]]:
+    """The 8-connected pieces of ``obstacle`` that hold a cell of ``seeds``
+    (flat indices) and have fewer than ``limit`` cells, each as a window and
+    its cells' mask there.  The window grows from the seeds' box, for the
+    seeds still in doubt, until each seed's piece lies in it whole or has
+    ``limit`` cells in it."""
+    h, w = obstacle.shape
+    out = []
+    sr, sc = seeds // w, seeds % w
+    keep = obstacle[sr, sc]
+    sr, sc = sr[keep], sc[keep]
+    k = 16
+    while len(sr):
+        win = grow((int(sr.min()), int(sr.max()) + 1, int(sc.min()), int(sc.max()) + 1), k, (h, w))
+        q0, q1, p0, p1 = win
+        lab, n = ndimage.label(obstacle[q0:q1, p0:p1], _EIGHT)
+        mine = lab[sr - q0, sc - p0]
+        ids = np.unique(mine)
+        sizes = np.bincount(lab.ravel(), minlength=n + 1)
+        reach = _reaching(lab, n, win, (h, w))
+        small = ids[sizes[ids] < limit]
+        for i in small[~reach[small]].tolist():
+            out.append((win, lab == i))
+        doubt = np.isin(mine, small[reach[small]])
+        sr, sc = sr[doubt], sc[doubt]
+        k *= 2
     return out
 
 
