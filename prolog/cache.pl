@@ -1,63 +1,67 @@
 :- module(cache,
-          [ cache_valid/3,              % +Cache, +Generation, :Clear
+          [ cache_key/3,                % +Generation, +About, -Key
             cache_add/4                 % +Cache, +Limit, :Clear, :Fact
           ]).
 :- use_module(library(error)).
 
-/** <module> Bounded caches kept while a generation stays the same
+/** <module> Bounded caches whose facts hold the generation they were made at
 
 A cache is a module's dynamic facts holding what was computed from stored
-facts, with a name (an atom) and a *generation*: a number that changes
-whenever what it was computed from may have (frames_generation/1,
-journal_watch_generation/2).  Before a lookup the owner calls
-cache_valid/3, which drops the facts (the owner's Clear goal) when the
-generation is not the one they were made at; cache_add/4 adds a fact and
-starts the cache again when it holds Limit facts, so that a long-running
-process never holds more than a bound.
+facts, with a name (an atom).  Each fact holds the *generation* it was
+computed at, a number that changes whenever what it was computed from
+may have (frames_generation/1, journal_watch_generation/2), and as its
+first argument a key hashed from that generation and what the fact is
+about (cache_key/3).  A lookup computes the key of the current
+generation, so it finds only facts of that generation: a change makes
+every older fact unseen without retracting any.  cache_add/4 adds a fact
+and starts the cache again (the owner's Clear goal retracts them all)
+when it holds Limit facts, so that a long-running process never holds
+more than a bound.
 
-The facts are the owner's: asserted in its module, and, inside a
-transaction, undone with it, as is the generation they were made at, so
-that a cache always describes the facts it was computed from.
+Why not retract on a change: inside a transaction a retracted clause
+stays in its predicate until the transaction ends (it comes back if the
+transaction fails), and every later scan of the predicate passes it; a
+training step is one transaction that changes frames a few dozen times,
+and clearing the caches at each change made each clear scan all the
+facts retracted before it in that step (a third of a training step's
+time on the household benchmark).
+
+Why this is safe: the facts are asserted in the owner's module and,
+inside a transaction, undone with it; the generations only count up and
+are never undone (global variables), so no fact of a generation made in
+a transaction that failed is left, and a generation that goes on after
+one describes the facts as they are.
 
 ```
-memo_valid :- frames_generation(G), cache_valid(my_memo, G, memo_clear).
-memo_add(F) :- cache_add(my_memo, 100000, memo_clear, F).
+lookup(F, V) :- frames_generation(G), cache_key(G, F, K), my_cache_(K, G, F, V).
+remember(F, V) :- frames_generation(G), cache_key(G, F, K),
+    cache_add(my_cache, 100000, my_clear, my_cache_(K, G, F, V)).
 ```
 */
 
 :- meta_predicate
-    cache_valid(+, +, 0),
     cache_add(+, +, 0, :).
 
-% The generation a cache's facts were made at is a fact too, so that a
-% transaction that fails undoes a clear and its new generation together
-% (a global variable would keep the new generation over the old facts).
-% The count of facts is a global variable: after a rollback it may be
-% off by what the transaction added, which only moves the bound.
-:- dynamic generation_/2.           % Cache, Generation
-
-%!  cache_valid(+Cache, +Generation, :Clear) is det.
+%!  cache_key(+Generation, +About, -Key) is det.
 %
-%   Cache holds facts made at Generation: if it was made at another one,
-%   call Clear (which removes its facts) and note Generation.
+%   Key is the first argument of a cache fact about About (a ground term)
+%   made at Generation: an integer, equal for equal arguments.  Facts
+%   with one key may still differ in what they are about (a hash
+%   collision): a lookup matches Generation and About too.
 
-cache_valid(Cache, Gen, Clear) :-
-    (   generation_(Cache, Gen0), Gen0 == Gen
-    ->  true
-    ;   must_be(atom, Cache),
-        call(Clear),
-        retractall(generation_(Cache, _)),
-        assertz(generation_(Cache, Gen)),
-        nb_setval(Cache, 0)
-    ).
+cache_key(Gen, About, Key) :-
+    term_hash(Gen-About, Key).
 
 %!  cache_add(+Cache, +Limit, :Clear, :Fact) is det.
 %
 %   Assert Fact in Cache; when Cache already holds Limit facts, Clear it
-%   first.
+%   first.  The count of facts is a global variable: after a rollback it
+%   may be off by what the transaction added, which only moves the bound.
+%
+%   @error type_error(atom, Cache) if Cache is not an atom.
 
 cache_add(Cache, Limit, Clear, Fact) :-
-    (   nb_current(Cache, N0) -> true ; N0 = 0 ),
+    (   nb_current(Cache, N0) -> true ; must_be(atom, Cache), N0 = 0 ),
     (   N0 >= Limit
     ->  call(Clear), N = 1
     ;   N is N0 + 1

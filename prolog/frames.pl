@@ -124,39 +124,39 @@ fvalue(F, S, V) :-
 % frames_cache_reset/0).  One recall reads its event's frame many times,
 % and the shared frames of many.  Names that are no computed frame are
 % kept too (most atoms looked at are values, not frames) until the hook's
-% module says one is (frames_computed_new/1).  At most 300,000 entries are
-% kept; then the cache starts again.
+% module says one is (frames_computed_new/1).  Each fact holds the
+% generation it was read at, first hashed with what it is about (cache.pl):
+% a lookup asks for the current generation's, so an older fact is never
+% seen and a change of generation retracts nothing.  At most 300,000
+% entries are kept; then the cache starts again.
 :- dynamic
-    computed_cache_/4,              % Frame, Known, Generic, SlotValues
-    values_cache_/3.                % Frame, Slot, Values
+    computed_cache_/6,              % Key, Generation, Frame, Known, Generic, SlotValues
+    values_cache_/5.                % Key, Generation, Frame, Slot, Values
 
 computed(F, G, SVs) :-
-    cache_valid,
-    (   computed_cache_(F, Known, G0, SVs0)
+    frames_generation(Gen),
+    cache_key(Gen, F, K),
+    (   computed_cache_(K, Gen, F, Known, G0, SVs0)
     ->  Known == true, G = G0, SVs = SVs0
     ;   computed_frame(F, G0, SVs0)
-    ->  cache_add(computed_cache_(F, true, G0, SVs0)),
+    ->  cache_add(computed_cache_(K, Gen, F, true, G0, SVs0)),
         G = G0, SVs = SVs0
-    ;   cache_add(computed_cache_(F, false, -, [])),
+    ;   cache_add(computed_cache_(K, Gen, F, false, -, [])),
         fail
     ).
 
-cache_valid :-
-    frames_generation(G),
-    cache_valid(frames_cache, G, cache_clear).
-
 cache_clear :-
-    retractall(computed_cache_(_, _, _, _)),
-    retractall(values_cache_(_, _, _)).
+    retractall(computed_cache_(_, _, _, _, _, _)),
+    retractall(values_cache_(_, _, _, _, _)).
 
 cache_add(Fact) :-
     cache_add(frames_cache, 300000, cache_clear, Fact).
 
 % a frame being made: nothing read from it while it was incomplete stays
-% (values_cache_/3 holds values(Values), or no_slot for a slot the frame
+% (values_cache_/5 holds values(Values), or no_slot for a slot the frame
 % does not have)
 forget_cached(F) :-
-    retractall(values_cache_(F, _, _)).
+    retractall(values_cache_(_, _, F, _, _)).
 
 %!  frames_computed_new(+Frame) is det.
 %
@@ -165,8 +165,8 @@ forget_cached(F) :-
 
 frames_computed_new(F) :-
     must_be(atom, F),
-    retractall(computed_cache_(F, _, _, _)),
-    retractall(values_cache_(F, _, _)).
+    retractall(computed_cache_(_, _, F, _, _, _)),
+    retractall(values_cache_(_, _, F, _, _)).
 
 %!  frames_generation(-Generation) is det.
 %
@@ -786,7 +786,7 @@ frame_slot_values(Frame, Slot, Values) :-
     ;   must_be_frame(Frame),
         (   slot_def(Frame, Slot, Facets)
         ->  resolve_and_cache(Frame, Slot, Facets, Values)
-        ;   cache_add(values_cache_(Frame, Slot, no_slot)),
+        ;   cache_values(Frame, Slot, no_slot),
             Values = []
         )
     ).
@@ -794,14 +794,24 @@ frame_slot_values(Frame, Slot, Values) :-
 % cached_values(+Frame, +Slot, -Cached): values(Values) or no_slot
 cached_values(Frame, Slot, Cached) :-
     (   atom(Slot) -> true ; must_be(atom, Slot) ),
-    cache_valid,
-    values_cache_(Frame, Slot, Cached).
+    frames_generation(Gen),
+    cache_key(Gen, Frame-Slot, K),
+    values_cache_(K, Gen, Frame, Slot, Cached).
 
+cache_values(Frame, Slot, Cached) :-
+    frames_generation(Gen),
+    cache_key(Gen, Frame-Slot, K),
+    cache_add(values_cache_(K, Gen, Frame, Slot, Cached)).
+
+% (the generation taken before the values are read: a fact is never
+% newer than what it was read from)
 resolve_and_cache(Frame, Slot, Facets, Values) :-
+    frames_generation(Gen),
     resolve(Frame, Slot, Facets, Values, Source),
     (   Source == if_needed
     ->  volatile_read
-    ;   cache_add(values_cache_(Frame, Slot, values(Values)))
+    ;   cache_key(Gen, Frame-Slot, K),
+        cache_add(values_cache_(K, Gen, Frame, Slot, values(Values)))
     ).
 
 %!  frames_volatile_reads(-Count) is det.

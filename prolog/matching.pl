@@ -135,15 +135,15 @@ own_policy(F) :-
 %   (policies.pl); Path the rules reached, root first.
 
 frames_match(G, I, Concl, Path) :-
-    memo_valid,
-    term_hash(G-I, H),
-    (   memo_(H, G, I, Concl0, Path0)
+    memo_generation(Gen),
+    cache_key(Gen, G-I, H),
+    (   memo_(H, Gen, G, I, Concl0, Path0)
     ->  Concl = Concl0, Path = Path0
     ;   frames_volatile_reads(V0),
         policy_of(G, P),
         policy_call(P, G, I, Concl, Rule),
         rdr_path(P, Rule, Path),
-        memo_add(V0, memo_(H, G, I, Concl, Path))
+        memo_add(V0, memo_(H, Gen, G, I, Concl, Path))
     ).
 
 % Matching is a function of the frames, the policies and the class
@@ -155,22 +155,27 @@ frames_match(G, I, Concl, Path) :-
 % of the event again.  A new frame (an event and its action) changes
 % none of them (frames_generation/1).  A result computed from a value an
 % if_needed procedure gave is not kept (frames_volatile_reads/1).  At most
-% 200,000 results are kept; then the memo starts again.
-% (keyed by a hash of the pair first: most facts share their frames)
-:- dynamic memo_/5, memo_slot_/5, memo_path_/3.
+% 200,000 results are kept; then the memo starts again.  Each fact holds
+% the generation of what matching reads (matching_changes) it was computed
+% at, first hashed with the pair it is about (cache.pl): a lookup asks for
+% the current generation's, so an older fact is never seen and a change
+% retracts nothing.
+:- dynamic
+    memo_/6,                        % Key, Generation, Generic, Instance, Conclusion, Path
+    memo_slot_/6,                   % Key, Generation, Generic, Instance, Condition, Holds
+    memo_path_/5.                   % Key, Generation, Frame, Path, Values
 
-memo_valid :-
-    journal_watch_generation(matching_changes, G),
-    cache_valid(matching_memo, G, memo_clear).
+memo_generation(Gen) :-
+    journal_watch_generation(matching_changes, Gen).
 
 :- initialization(journal_watch(matching_changes,
                                 [ watch(frames_changes), rdr:rule_/5,
                                   world:subclass_/2, world:object_/2 ])).
 
 memo_clear :-
-    retractall(memo_(_, _, _, _, _)),
-    retractall(memo_slot_(_, _, _, _, _)),
-    retractall(memo_path_(_, _, _)).
+    retractall(memo_(_, _, _, _, _, _)),
+    retractall(memo_slot_(_, _, _, _, _, _)),
+    retractall(memo_path_(_, _, _, _, _)).
 
 % memo_add(+VolatileReads0, +Fact): keep Fact unless a value it was
 % computed from came from an if_needed procedure (frames_volatile_reads/1)
@@ -188,17 +193,18 @@ memo_add(V0, Fact) :-
 %   matching_memo_keep/1 to keep once the transaction is undone.
 
 matching_memo_added(memo(Gen, Facts)) :-
-    journal_watch_generation(matching_changes, Gen),
+    memo_generation(Gen),
     transaction_updates(Updates),
     findall(F, ( member(assertz(Ref), Updates),
                  clause_property(Ref, predicate(PI)),
                  memo_predicate(PI),
-                 clause(F, true, Ref) ),
+                 clause(F, true, Ref),
+                 arg(2, F, Gen) ),
             Facts).
 
-memo_predicate(matching:memo_/5).
-memo_predicate(matching:memo_slot_/5).
-memo_predicate(matching:memo_path_/3).
+memo_predicate(matching:memo_/6).
+memo_predicate(matching:memo_slot_/6).
+memo_predicate(matching:memo_path_/5).
 
 %!  matching_memo_keep(+Added) is det.
 %
@@ -212,24 +218,23 @@ memo_predicate(matching:memo_path_/3).
 
 matching_memo_keep(memo(Gen, Facts)) :-
     must_be(list, Facts),
-    memo_valid,
-    (   journal_watch_generation(matching_changes, Gen)
+    (   memo_generation(Gen)
     ->  forall(( member(F, Facts), memo_kept(F) ),
                cache_add(matching_memo, 200000, memo_clear, F))
     ;   true
     ).
 
-memo_kept(memo_(H, G, I, C, P)) :-
+memo_kept(memo_(H, Gen, G, I, C, P)) :-
     frame_exists(G), frame_exists(I),
-    \+ memo_(H, G, I, _, _),
+    \+ memo_(H, Gen, G, I, _, _),
     ground(C-P).
-memo_kept(memo_slot_(H, G, I, C, R)) :-
+memo_kept(memo_slot_(H, Gen, G, I, C, R)) :-
     frame_exists(G), frame_exists(I),
-    \+ memo_slot_(H, G, I, C, _),
+    \+ memo_slot_(H, Gen, G, I, C, _),
     ground(R).
-memo_kept(memo_path_(F, Path, Vs)) :-
+memo_kept(memo_path_(H, Gen, F, Path, Vs)) :-
     frame_exists(F),
-    \+ memo_path_(F, Path, _),
+    \+ memo_path_(H, Gen, F, Path, _),
     ground(Vs).
 
 %!  condition_holds(+Generic, +Instance, +Condition) is semidet.
@@ -245,14 +250,14 @@ condition_holds(_, _, true).
 % Conditions are memoised as frames_match/4 is: each clause of a policy
 % tests its ancestors' conditions again.
 memo_condition(G, I, C) :-
-    memo_valid,
-    term_hash(G-I-C, H),
-    (   memo_slot_(H, G, I, C, R)
+    memo_generation(Gen),
+    cache_key(Gen, G-I-C, H),
+    (   memo_slot_(H, Gen, G, I, C, R)
     ->  R == true
     ;   frames_volatile_reads(V0),
         (   condition(C, G, I)
-        ->  memo_add(V0, memo_slot_(H, G, I, C, true))
-        ;   memo_add(V0, memo_slot_(H, G, I, C, false)),
+        ->  memo_add(V0, memo_slot_(H, Gen, G, I, C, true))
+        ;   memo_add(V0, memo_slot_(H, Gen, G, I, C, false)),
             fail
         )
     ).
@@ -323,14 +328,15 @@ slot_values(F, S, Vs) :-
 %   sorted; [] when Frame has nothing there.
 
 path_values(F, Path, Vs) :-
-    memo_valid,
-    (   memo_path_(F, Path, Vs0)
+    memo_generation(Gen),
+    cache_key(Gen, F-Path, H),
+    (   memo_path_(H, Gen, F, Path, Vs0)
     ->  Vs = Vs0
     ;   frames_volatile_reads(V0),
         path_steps(Path, Steps),
         findall(V, steps_value(Steps, F, V), Vs1),
         sort(Vs1, Vs),
-        memo_add(V0, memo_path_(F, Path, Vs))
+        memo_add(V0, memo_path_(H, Gen, F, Path, Vs))
     ).
 
 %!  path_steps(+Path, -Steps) is det.

@@ -338,7 +338,7 @@ supposed_recall(Ms, E) :-
     recall_parts(R, _, _, _, Ms, _).
 
 memo_facts(Fs) :-
-    findall(memo(G, I, C), matching:memo_(_, G, I, C, _), Fs).
+    findall(memo(G, I, C), matching:memo_(_, _, G, I, C, _), Fs).
 
 test(a_supposition_keeps_its_matches_of_stored_frames, [setup(fresh), cleanup(kb_close)]) :-
     fruit_falls(_),
@@ -360,7 +360,7 @@ test(nothing_is_kept_from_another_generation, [setup(fresh), cleanup(kb_close), 
     matching:memo_clear,
     journal_watch_generation(matching_changes, Gen),
     Old is Gen - 1,
-    matching_memo_keep(memo(Old, [memo_(1, G, G, match, [])])),
+    matching_memo_keep(memo(Old, [memo_(1, Old, G, G, match, [])])),
     memo_facts(Fs).
 
 :- end_tests(matching).
