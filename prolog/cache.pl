@@ -27,10 +27,11 @@ facts retracted before it in that step (a third of a training step's
 time on the household benchmark).
 
 Why this is safe: the facts are asserted in the owner's module and,
-inside a transaction, undone with it; the generations only count up and
-are never undone (global variables), so no fact of a generation made in
-a transaction that failed is left, and a generation that goes on after
-one describes the facts as they are.
+inside a transaction, undone with it.  The generations are global
+variables: a transaction that fails leaves them counted up, so no fact
+of a generation it made is left; journal_hypothetical/1 puts them back
+as they were, and undoes every fact made inside it with them.  So a
+fact of the current generation was made from the facts as they are.
 
 ```
 lookup(F, V) :- frames_generation(G), cache_key(G, F, K), my_cache_(K, G, F, V).

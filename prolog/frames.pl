@@ -786,7 +786,8 @@ frame_slot_values(Frame, Slot, Values) :-
     ;   must_be_frame(Frame),
         (   slot_def(Frame, Slot, Facets)
         ->  resolve_and_cache(Frame, Slot, Facets, Values)
-        ;   cache_values(Frame, Slot, no_slot),
+        ;   frames_generation(Gen),
+            cache_values(Gen, Frame, Slot, no_slot),
             Values = []
         )
     ).
@@ -798,20 +799,19 @@ cached_values(Frame, Slot, Cached) :-
     cache_key(Gen, Frame-Slot, K),
     values_cache_(K, Gen, Frame, Slot, Cached).
 
-cache_values(Frame, Slot, Cached) :-
-    frames_generation(Gen),
+% cache_values(+Generation, +Frame, +Slot, +Cached): Generation is taken
+% before the values are read, so a fact is never newer than what it was
+% read from
+cache_values(Gen, Frame, Slot, Cached) :-
     cache_key(Gen, Frame-Slot, K),
     cache_add(values_cache_(K, Gen, Frame, Slot, Cached)).
 
-% (the generation taken before the values are read: a fact is never
-% newer than what it was read from)
 resolve_and_cache(Frame, Slot, Facets, Values) :-
     frames_generation(Gen),
     resolve(Frame, Slot, Facets, Values, Source),
     (   Source == if_needed
     ->  volatile_read
-    ;   cache_key(Gen, Frame-Slot, K),
-        cache_add(values_cache_(K, Gen, Frame, Slot, values(Values)))
+    ;   cache_values(Gen, Frame, Slot, values(Values))
     ).
 
 %!  frames_volatile_reads(-Count) is det.
