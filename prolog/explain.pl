@@ -78,6 +78,8 @@ condition_lines(G, E, match(S), Ind, [L|Sub]) :- !,
         )
     ;   format(atom(L), '~w  ~w matched ~q', [Ind, S, Vs]), Sub = []
     ).
+condition_lines(G, E, another(Path), Ind, Lines) :- !,
+    condition_lines(G, E, differs(Path), Ind, Lines).
 condition_lines(G, E, differs(Path), Ind, [L]) :- !,
     path_values(G, Path, GVs),
     path_values(E, Path, EVs),

@@ -269,14 +269,20 @@ ensure_generic(F) :-
 %   induceMatchPolicy (algorithm 44, with its rule built after the loop):
 %   give Generic and every nested generic frame the rule `if match(S) for
 %   every slot S that still has a value then match`, as the last
-%   alternative under the default, unless it has it already.  Case is the
-%   observation (an instance) that is its cornerstone, or `none`.
+%   alternative under the default, unless it has it already; then give
+%   Generic the exceptions of who its action involves
+%   (identity_exceptions/1).  Case is the observation (an instance) that
+%   is its cornerstone, or `none`.
 
 induce_policy(G, Case) :-
+    induce_rules(G, Case),
+    identity_exceptions(G).
+
+induce_rules(G, Case) :-
     findall(S, ( frame_own_values(G, S, Vs), \+ unconditioned(S), conditionable(Vs) ), Slots),
     forall(( frame_own_values(G, S, Vs), member(V, Vs), is_frame(V),
              frame_kind(V, generic), \+ unconditioned(S) ),
-           ( case_part(Case, S, V, Sub) -> induce_policy(V, Sub) ; induce_policy(V, none) )),
+           ( case_part(Case, S, V, Sub) -> induce_rules(V, Sub) ; induce_rules(V, none) )),
     (   Slots == []
     ->  true
     ;   own_policy(G),
@@ -288,6 +294,75 @@ induce_policy(G, Case) :-
             )
         ;   ignore(try_rule(G, Root, Conds, match, Case))
         )
+    ).
+
+% Who the action involves.  The default policy of an object (4.4.1) tests
+% its class, and the induced rule is an alternative after the default rule
+% a type copied, so a type learned from the occurrences of one individual
+% (Harold goes to bed) also matched those of another of its class
+% (Margaret does) until a trainer corrected a wrong recall.  Once the
+% type's match rules hold identity_cases/1 distinct cases as cornerstones
+% (occurrences that differ in something a policy sees: the time, the
+% place, another name; the occurrence that made the type is not one), a
+% name that the first argument of one of its effects still has (who or
+% what the effect is about: lying_in(harold, bed_7), not the bed, nor the
+% floor of on(glass_1, floor)) is a condition: every
+% rule under the root that concludes match gets the exception `if
+% another(action/effects/lying_in(1)/name) then no_match` (another
+% individual there; a case without such an effect is left to the rule,
+% as one of several effects may match), unless it would change the
+% conclusion for a cornerstone (try_rule/5).  The exception tests a value
+% the type keeps only while every occurrence has it: once an occurrence
+% with another individual is intersected, the type has no name at that
+% path and the exception never holds (path_differs/3).
+identity_exceptions(G) :-
+    (   rdr_exists(G),
+        identity_evidence(G),
+        identity_paths(G, Paths),
+        Paths \== []
+    ->  rdr_root(G, Root),
+        findall(R, rdr_rule(G, R, Root, _, match), Rules),
+        forall(( member(R, Rules), member(P, Paths) ), identity_exception(G, R, P))
+    ;   true
+    ).
+
+%   identity_cases(-N): the distinct cases a type's match rules hold
+%   before who or what its effects are about is a condition.  Three, as a
+%   type is recalled after three occurrences: two equally likely
+%   individuals of a class are in all three by chance one time in four,
+%   and that costs recalls only until an occurrence with the other is
+%   labelled.
+identity_cases(3).
+
+identity_evidence(G) :-
+    identity_cases(K),
+    aggregate_all(count, limit(K, distinct(C, match_cornerstone(G, C))), N),
+    N >= K.
+
+match_cornerstone(G, C) :-
+    rdr_rule(G, Id, _, _, match),
+    rdr_cornerstone(G, Id, C),
+    is_frame(C).
+
+% identity_paths(+Generic, -Paths): action/effects/Sel/name for each
+% effect whose first argument still has a name (Sel its selector, on(1)
+% or not(on(1)))
+identity_paths(G, Paths) :-
+    findall(action/effects/Sel/name,
+            ( slot_values(G, action, [A]), is_frame(A),
+              slot_values(A, effects, Es), member(E, Es), is_frame(E),
+              predicate_parts(E, Name, [First|_]),
+              is_frame(First), slot_values(First, name, [_]),
+              predicate_sign(E, Neg),
+              Sel0 =.. [Name, 1], signed(Neg, Sel0, Sel) ),
+            Ps),
+    sort(Ps, Paths).
+
+identity_exception(G, R, P) :-
+    (   rdr_rule(G, _, R, [another(P)], no_match)
+    ->  true
+    ;   ignore(try_rule(G, R, [another(P)], no_match,
+                        'the same individual in every occurrence'))
     ).
 
 % A value is worth a condition unless it is a frame with nothing left to
@@ -569,6 +644,7 @@ affected_cases(P, Conds, Cases) :-
     include(all_hold(P, Ordered), Cs, Cases).
 
 cheap_condition(differs(_)).
+cheap_condition(another(_)).
 
 all_hold(P, Conds, C) :-
     forall(member(Cond, Conds), condition_holds(P, C, Cond)).

@@ -15,6 +15,7 @@
             predicate_parts/3,          % +Frame, -Name, -Arguments
             signed/3,                   % +Negated, +Selector0, -Selector
             path_differs/3,             % +Generic, +Instance, +Path
+            path_another/3,             % +Generic, +Instance, +Path
             path_leaf/2,                % +Path, -Leaf
             leaf_paths/3,               % +Frame, +Exclude, -PathValues
             leaf_paths/4,               % +Frame, +Exclude, +Options, -PathValues
@@ -48,6 +49,9 @@ are tested on a generic frame G (the type) and an instance I (the case):
   - differs(Path): the case has none of the values the type has at Path
     (see path_values/3); a class differs when the case's is not the type's
     or below it.
+  - another(Path): the case has values at Path and differs(Path): it has
+    another individual (or value) where the type has one, not merely none
+    (an effect it lacks, of the several an action's effects may match).
 
 A frame without a policy of its own uses that of its nearest ancestor,
 down to the default policies of section 4.4.1 (matching_init/0).
@@ -244,6 +248,7 @@ memo_kept(memo_path_(H, Gen, F, Path, Vs)) :-
 
 condition_holds(G, I, match(S)) :- !, memo_condition(G, I, match(S)).
 condition_holds(G, I, differs(Path)) :- !, memo_condition(G, I, differs(Path)).
+condition_holds(G, I, another(Path)) :- !, memo_condition(G, I, another(Path)).
 condition_holds(G, I, mismatch(S)) :- !, \+ memo_condition(G, I, match(S)).
 condition_holds(_, _, true).
 
@@ -264,6 +269,7 @@ memo_condition(G, I, C) :-
 
 condition(match(S), G, I) :- slot_match(G, I, S).
 condition(differs(Path), G, I) :- path_differs(G, I, Path).
+condition(another(Path), G, I) :- path_another(G, I, Path).
 
 % doSlotsMatch (algorithm 30) over the values of a slot
 slot_match(G, I, S) :-
@@ -402,6 +408,14 @@ path_differs(G, I, Path) :-
     path_values(I, Path, IVs),
     path_leaf(Path, Leaf),
     \+ ( member(GV, GVs), member(IV, IVs), leaf_same(Leaf, GV, IV) ).
+
+%!  path_another(+Generic, +Instance, +Path) is semidet.
+%
+%   Instance has values at Path, and none of Generic's (path_differs/3).
+
+path_another(G, I, Path) :-
+    path_values(I, Path, IVs), IVs \== [],
+    path_differs(G, I, Path).
 
 %!  path_leaf(+Path, -Leaf) is det.
 %

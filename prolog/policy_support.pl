@@ -1,7 +1,8 @@
 :- module(policy_support,
           [ match/3,                    % +Frame, +Case, +Slot
             mismatch/3,                 % +Frame, +Case, +Slot
-            differs/3                   % +Frame, +Case, +Path
+            differs/3,                  % +Frame, +Case, +Path
+            another/3                   % +Frame, +Case, +Path
           ]).
 :- use_module(matching, [condition_holds/3]).
 
@@ -21,7 +22,9 @@ $ swipl prolog/policy_support.pl
   - match(Frame, Case, Slot): the slot's values match (algorithm 30);
   - mismatch(Frame, Case, Slot): they do not;
   - differs(Frame, Case, Path): the case has none of the frame's values
-    at the leaf path Path.
+    at the leaf path Path;
+  - another(Frame, Case, Path): it has values there, and none of the
+    frame's.
 
 Each is the condition of matching.pl (condition_holds/3), where their
 meaning is documented.
@@ -47,3 +50,10 @@ mismatch(F, C, S) :-
 
 differs(F, C, P) :-
     condition_holds(F, C, differs(P)).
+
+%!  another(+Frame, +Case, +Path) is semidet.
+%
+%   Case has values at Path, and none of Frame's.
+
+another(F, C, P) :-
+    condition_holds(F, C, another(P)).

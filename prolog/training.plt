@@ -11,6 +11,7 @@
 :- use_module(rdr).
 :- use_module(training).
 :- use_module(episodic, [generic_frames/2]).
+:- use_module(matching, [condition_holds/3]).
 
 tr_fresh :-
     kb_open_memory([]).
@@ -311,5 +312,69 @@ test(a_bad_label, [setup(tr_fresh), cleanup(kb_close),
     tr_mornings(project),
     tr_time(monday, morning, 9, E),
     training_train(monday_mornings, E, maybe, []).
+
+
+% Who lies down in which bed, on a Friday evening at Hour: an event whose
+% action's effect is lying_in(Who, Bed) (and its precondition the negation).
+tr_bedtime(Who, Bed, Hour, E) :-
+    frame_new(object, P, [name=Who, class=resident]),
+    frame_new(object, B, [name=Bed, class=bed]),
+    tr_lying_in(P, B, true, Out),
+    tr_lying_in(P, B, false, In),
+    frame_new(action, A, [name=lies_down, preconditions=[Out], effects=[In]]),
+    tr_time(friday, evening, Hour, T),
+    frame_new(event, E, [action=A, end_time=T]).
+
+tr_lying_in(P, B, Negated, F) :-
+    frame_new(predicate, F, [name=lying_in, arity=2, arguments=[P, B], negated=Negated]).
+
+% Harold's bedtimes, in one bed or another, trained on the first N
+tr_harold(N) :-
+    tr_bedtime(harold, bed_1, 21, E),
+    training_start(E, harold_goes_to_bed),
+    forall(( between(1, N, K), Bed is K mod 3 + 1, Hour is 20 + K mod 4 ),
+           ( atom_concat(bed_, Bed, BedName),
+             tr_bedtime(harold, BedName, Hour, P),
+             training_train(harold_goes_to_bed, P, match, [mode(project)]) )).
+
+tr_ask_bedtime(Who, C) :-
+    tr_bedtime(Who, bed_9, 22, F),
+    training_ask(harold_goes_to_bed, F, C).
+
+% The object policy of 4.4.1 tests a resident by class: after two
+% positives Harold's type matches Margaret's bedtime too; once it holds
+% three distinct cases, all Harold's, who lies down is a condition (the
+% bed, which varied, is not)
+test(the_same_individual_in_every_occurrence_is_a_condition,
+     [setup(tr_fresh), cleanup(kb_close)]) :-
+    tr_harold(2),
+    tr_ask_bedtime(margaret, match),
+    tr_bedtime(harold, bed_2, 23, P),
+    training_train(harold_goes_to_bed, P, match, [mode(project)]),
+    tr_ask_bedtime(margaret, no_match),
+    tr_ask_bedtime(harold, match).
+
+% ... until an occurrence with another resident is trained on: then the
+% type is about residents, and Margaret's bedtime matches again
+test(another_individual_undoes_the_condition, [setup(tr_fresh), cleanup(kb_close)]) :-
+    tr_harold(5),
+    tr_ask_bedtime(margaret, no_match),
+    tr_bedtime(walter, bed_1, 21, P),
+    training_train(harold_goes_to_bed, P, match, [mode(project)]),
+    tr_ask_bedtime(margaret, match).
+
+% The condition is another(Path): a case with another individual there,
+% not one without the effect (differs(Path) holds for both)
+test(another_needs_a_value_at_the_path, [setup(tr_fresh), cleanup(kb_close)]) :-
+    tr_harold(5),
+    Path = action/effects/lying_in(1)/name,
+    tr_bedtime(margaret, bed_1, 21, M),
+    condition_holds(harold_goes_to_bed, M, another(Path)),
+    frame_new(object, P, [name=margaret, class=resident]),
+    frame_new(predicate, Asleep, [name=asleep, arity=1, arguments=[P], negated=false]),
+    frame_new(action, A, [name=lies_down, effects=[Asleep]]),
+    frame_new(event, E, [action=A]),
+    condition_holds(harold_goes_to_bed, E, differs(Path)),
+    \+ condition_holds(harold_goes_to_bed, E, another(Path)).
 
 :- end_tests(training).
