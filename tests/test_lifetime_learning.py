@@ -149,6 +149,31 @@ def _cornerstones(type_: str) -> int:
     return int(answer["N"])
 
 
+def test_a_type_of_one_individual_is_not_recalled_for_another(tmp_path: Path) -> None:
+    def falls(memory: Memory, glass: str, k: int) -> object:
+        # the k-th Monday, at 8 to 11 in the morning: distinct cases
+        t = (datetime(2026, 1, 5, 8 + k % 4) + timedelta(weeks=k)).strftime("%Y-%m-%dT%H:%M")
+        memory.observe(t + ":00", "kitchen", [Compound("on", (glass, "table"))])
+        event = memory.observe(t + ":30", "kitchen", [Compound("on", (glass, "floor"))])
+        assert event is not None
+        return event
+
+    with Memory() as memory:
+        memory.load_background(_glass_world(tmp_path))
+        for k in range(3):
+            memory.label(falls(memory, "g1", k), "g1_falls")
+        # two distinct cases besides the first: g1 is not a condition yet
+        assert falls(memory, "g2", 3).recall.type == "g1_falls"
+        memory.label(falls(memory, "g1", 4), "g1_falls")
+        # three: every g1_falls was g1's, and g2's fall is not one
+        assert falls(memory, "g2", 5).recall.type is None
+        assert falls(memory, "g1", 6).recall.type == "g1_falls"
+        assert "another(Frame, Case, action/effects/on(1)/name)" in memory.rules("g1_falls")
+        # a person says g3's fall is one too: the type is about glasses now
+        memory.label(falls(memory, "g3", 7), "g1_falls")
+        assert falls(memory, "g2", 8).recall.type == "g1_falls"
+
+
 def test_a_type_keeps_one_cornerstone_per_distinct_case(tmp_path: Path) -> None:
     with Memory() as memory:
         memory.load_background(_glass_world(tmp_path))
