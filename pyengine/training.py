@@ -267,7 +267,11 @@ class TypeTrainer:
         value the vote keeps is held by more than half of them, its
         consensus is every value held by more than half of them (one value,
         or a list's items: the vote keeps what covers the observations,
-        ``robot`` of ``robot, robot#2``, and the majority is both).  A value is
+        ``robot`` of ``robot, robot#2``, and the majority is both), if more
+        than half of them hold all those values together (two plates put on
+        one of two trolleys, each drawn alone, are on ``trolley_1`` in three
+        of four observations and on ``trolley_2`` in three of four, on both
+        in one of two: no consensus).  A value is
         counted once for each list item that has it (:func:`_occurrences`).
         An observation without a consensus value, whether it reaches the
         path or not, is outvoted there, unless it is one of an alternative
@@ -299,7 +303,10 @@ class TypeTrainer:
             values = contested[path]
             counts = Counter(t for vs in values for t in vs)
             majority = sorted(t for t, held in counts.items() if 2 * held > len(values))
-            if keep and set(keep) <= set(majority):
+            # several values (list items) are a consensus only together:
+            # an observation without one of them is outvoted
+            together = sum(set(majority) <= set(vs) for vs in values)
+            if keep and set(keep) <= set(majority) and 2 * together > len(values):
                 self._consensus[path] = majority
         self._irrelevant = {p for p in voted if p not in self._consensus}
         misses = [self._missed(o) for o in obs]

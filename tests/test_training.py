@@ -210,3 +210,37 @@ def test_training_by_vote_counts_look_alike_list_items(kb: KnowledgeBase) -> Non
         trainer.train(f, "match")
     assert set(noisy).isdisjoint(trainer._trusted)
     assert trainer.ask(fetch(kb, ("beer_2", "beer_6"))) == "match"
+
+
+def serve(kb: KnowledgeBase, trolleys: tuple[str, ...]) -> str:
+    """Plates taken from ``trolleys`` (one a plate) to the table."""
+    def obj(name: str, cls: str) -> str:
+        return kb.new("object", values={"name": name, "class": cls})
+
+    def on(plate: str, where: str, cls: str) -> str:
+        return kb.new("predicate", values={"name": "on", "arity": 2, "negated": "false",
+                                           "arguments": [obj(plate, "plate"), obj(where, cls)]})
+    plates = [f"plate_{k}" for k in range(1, len(trolleys) + 1)]
+    return kb.new("action", values={
+        "name": "serves",
+        "preconditions": [on(p, t, "trolley") for p, t in zip(plates, trolleys)],
+        "effects": [on(p, "table_1", "table") for p in plates]})
+
+
+def test_training_by_vote_wants_list_items_held_together(kb: KnowledgeBase) -> None:
+    """Plates taken from one of two trolleys: of ten observations, five
+    have a plate from each, one two from trolley_1, one two from
+    trolley_2, and three (noise) one plate only.  Each trolley is among
+    the preconditions' in more than half of them (8 and 7), the second of
+    two alike in one (under the vote's 20%), but both together in only
+    five: no consensus, so the two with both plates from one trolley are
+    not outvoted."""
+    both = [("trolley_1", "trolley_2"), ("trolley_2", "trolley_1")] * 2 + [("trolley_1", "trolley_2")]
+    alike = [("trolley_1", "trolley_1"), ("trolley_2", "trolley_2")]
+    frames = [serve(kb, t) for t in both[:3] + alike + both[3:]
+              + [("trolley_1",), ("trolley_1",), ("trolley_2",)]]
+    trainer = TypeTrainer(kb, "serve", frames[0], vote=True)
+    for f in frames[1:]:
+        trainer.train(f, "match")
+    assert not any("trolley_1" in v for v in trainer._consensus.values())
+    assert set(frames[3:5]) <= set(trainer._trusted)
