@@ -27,6 +27,23 @@ def test_synthesised_instances_agree_with_the_hand_crafted_policies(kb: Knowledg
                 ["match" if u == t else "no_match" for u in types]
 
 
+@pytest.mark.parametrize("name", ["care_home", "hotel"])
+def test_the_unseen_benchmarks_load_and_synthesise(kb: KnowledgeBase, name: str) -> None:
+    """The benchmarks written without the learners' code (the README's
+    figures on unseen data): every type synthesises instances that only
+    its own hand-crafted policy matches, and every sequence names types."""
+    types = load_benchmark(kb, EXAMPLE.parent / f"{name}.pl")
+    assert len(types) >= 12
+    seqs = pyengine.benchmark.sequences(kb)
+    assert {t for ts in seqs.values() for t in ts} == set(types)
+    for t in types:
+        batch = synthesise(kb, t, 5, others=types, seed=2)
+        assert len(batch.instances) == 5
+        for i in batch.instances:
+            assert [hand_crafted(kb, u, i) for u in types] == \
+                ["match" if u == t else "no_match" for u in types]
+
+
 def test_a_bad_benchmark_names_its_line(kb: KnowledgeBase, tmp_path) -> None:
     bad = tmp_path / "bad.pl"
     bad.write_text("frame(a, object, []).\nlegal(a, class, sometimes).\n")
