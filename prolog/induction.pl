@@ -39,7 +39,11 @@
     gives the type, and every nested generic frame, the rule `if match(S1),
     ..., match(Sn) then match` over its remaining slots.  Calendar fields
     (year, month, day, minute) and the start of an event (the tail of the
-    previous episode) never become conditions.
+    previous episode) never become conditions.  Once the type's match
+    rules hold three distinct cases, who or what each effect is about (the
+    name of its first argument, where every occurrence had the same) is a
+    condition too: `if another(action/effects/lying_in(1)/name) then
+    no_match` under each of those rules (identity_exceptions/1).
   - specialise/3 corrects a type recalled for a case of another type: an
     exception `if differs(Path) then no_match` under the rule that fired,
     on a leaf path of the event where the case differs from the type (who
