@@ -148,7 +148,10 @@ item_kept(IVs, GV) :-
 
 % pair_score(+GenericItem, +InstanceItem, -Score): the two can be paired,
 % with Score how alike they are.  Predicates pair only with the same name,
-% arity and sign, and arguments that are alike at every position; their
+% arity and sign (a generic that noise left without a sign pairs with
+% either: a type made from such an observation could otherwise never be
+% intersected again, and kept every name it had), and arguments that are
+% alike at every position; their
 % Score is t(Alike, Kept), Alike how alike the arguments are (the same
 % frame or name, else a class in common) and Kept how many of the generic
 % arguments' own values the instance's have, so that of two items alike
@@ -163,7 +166,8 @@ pair_score(G, I, Score) :-
     ->  slot_values(I, arguments, [IAs]),
         is_list(GAs), is_list(IAs),
         length(GAs, N), length(IAs, N),
-        slot_values(G, negated, GN), slot_values(I, negated, GN),
+        slot_values(G, negated, GN),
+        (   GN == [] -> true ; slot_values(I, negated, GN) ),
         foldl(argument_score, GAs, IAs, t(0, 0), Score)
     ;   overlap(G, I, Shared),
         Score = t(Shared, 0)

@@ -122,6 +122,22 @@ test(intersection_pairs_with_the_most_alike_item, [setup(fresh), cleanup(kb_clos
     path_values(G, effects/on(1)/name, [apple_1]),
     path_values(G, effects/on(1)/class, [apple]).
 
+% The type's item lost its sign (noise removed `negated` from the first
+% observation): it still pairs with the instance's on(banana_1, floor), so
+% the apple's name is dropped; were it kept, the type would keep every
+% name it had from then on.
+test(intersection_pairs_an_item_without_a_sign, [setup(fresh), cleanup(kb_close)]) :-
+    object_frame(apple_1, Apple), object_frame(floor, Floor),
+    frame_new(predicate, PA, [name=on, arity=2, arguments=[Apple, Floor]]),
+    pred(on(banana_1, floor), PB),
+    frame_new(action, a1, [effects=[PA]]),
+    frame_subclass(a1, falls, G),
+    frame_new(action, a2, [effects=[PB]]),
+    frame_intersection(G, a2),
+    frame_values(G, effects, [_]),
+    path_values(G, effects/on(1)/class, [fruit]),
+    path_values(G, effects/on(1)/name, []).
+
 test(intersection_generalises_a_class_to_the_least_common_ancestor,
      [setup(fresh), cleanup(kb_close)]) :-
     pred(on(apple_1, floor), PA),

@@ -128,7 +128,8 @@ class TypeTrainer:
     it is one of a genuine alternative (:meth:`_voted`,
     :meth:`_alternatives`); one of those that noise changed elsewhere too
     is trained through a stand-in (:meth:`_stand_in`).  The type is trained on the observations that
-    lack the fewest consensus values, and started again without one it was
+    lack the fewest consensus values and, when those lack none, on every
+    other as the vote corrects it (:meth:`_repair`), and started again without one it was
     trained on (``training_restart/2``) once the vote outvotes it, so that
     a wrong weekday or name seen early is dropped when enough observations
     disagree with it; a value those observations share at a path the vote
@@ -166,6 +167,7 @@ class TypeTrainer:
         self._dropped: set[Path] = set()      # those the type was generalised at
         self._leaves: dict[str, dict[Path, list[str]]] = {}
         self._stand_ins: dict[tuple[str, Path, tuple[Path, ...]], str] = {}
+        self._repairs: dict[tuple[str, str], str] = {}
 
     def ask(self, frame: str) -> Label:
         """The policy's conclusion for ``frame``: ``"match"`` or ``"no_match"``."""
@@ -278,7 +280,9 @@ class TypeTrainer:
         there and at no other consensus path (:meth:`_alternatives`: three
         frames alike in every way but labelled wrongly are not one).
         Observations are ranked by the consensus paths they lack, each
-        counted once."""
+        counted once; when some lack none, each of the others is trusted
+        as the vote corrects it (:meth:`_repair`), unless it is one of an
+        alternative with a stand-in."""
         obs = [self._frame_leaves(f) for f in self._positives]
         n = len(obs)
         reaching: dict[Path, set[int]] = {(): set(range(n))}
@@ -323,7 +327,34 @@ class TypeTrainer:
         if fewest == 0:
             trusted += [c for k, (path, shared) in sorted(alternative.items()) if misses[k]
                         if (c := self._stand_in(k, obs, trusted, path, shared)) is not None]
+            stood_in = {k for k in alternative if misses[k]}
+            trusted += [self._repair(k, obs, trusted[0]) for k, m in enumerate(misses)
+                        if m and k not in stood_in]
         return trusted
+
+    def _repair(self, k: int, obs: list[dict[Path, list[str]]], base: str) -> str:
+        """The ``k``-th positive as the vote corrects it: the first trusted
+        observation ``base`` with the ``k``-th's values at the paths
+        without a consensus that both reach with one value each, and
+        without values at the other such paths (where the ``k``-th has
+        none, or list items with several: two suitcases' names), so that
+        it never repeats what ``base`` holds there.  An
+        outvoted observation is so still an occurrence of the type, with
+        what the vote says it should hold where noise changed it; the type
+        learns from it that the values there vary, and who an effect is
+        about (one individual in every occurrence, as the induction asks
+        of three cornerstones or more).  Made once and kept, as an
+        observation of the type, while it has every consensus value (a
+        path the vote decides later may need another)."""
+        key = (self._positives[k], base)
+        made = self._repairs.get(key)
+        if made is None or not self._has_consensus(made):
+            first = self._frame_leaves(base)
+            edits = {q: (values if len(set(values := _texts(obs[k].get(q, [])))) == 1
+                         and len(set(_texts(first[q]))) == 1 else [])
+                     for q in sorted(self._irrelevant) if q in first}
+            made = self._repairs[key] = self._copy(base, edits)
+        return made
 
     def _stand_in(self, k: int, obs: list[dict[Path, list[str]]], trusted: list[str],
                   path: Path, shared: set[Path]) -> str | None:
@@ -351,13 +382,17 @@ class TypeTrainer:
         """For a consensus path, the observations with another value there
         that are a genuine alternative of the type rather than noise (an
         observation without a value there is not one): three or more of
-        them that agree on a value at a path without a consensus, which
+        them that agree on a value at another path, with or without a
+        consensus, which
         most of the others reach too, more often than chance would have
         them (a binomial tail, the chance the share of that value among the
         others gives, Laplace-smoothed, under :data:`_ALTERNATIVE_P`).  A
         friend who comes on Friday evenings, or at seven on another
         evening: the other evenings have another weekday, and share the
-        hour.  Returns, for each such consensus path, the alternative's
+        hour.  A drink served any evening or on a Saturday at any time,
+        each rule as often: most are evenings and most are Saturdays (two
+        consensus paths), the Saturdays outside the evening are all
+        Saturdays, a third of the evenings are.  Returns, for each such consensus path, the alternative's
         observations, each with the paths where it agrees with the others."""
         found: dict[Path, dict[int, set[Path]]] = {}
         for path in sorted(self._consensus):
@@ -367,7 +402,7 @@ class TypeTrainer:
             if len(group) < 3:
                 continue
             others = [o for k, o in enumerate(obs) if path not in misses[k]]
-            for q in sorted(self._irrelevant):
+            for q in sorted((self._irrelevant | set(self._consensus)) - {path}):
                 reach = [o for o in others if q in o]
                 if 2 * len(reach) <= len(others):
                     continue        # a path noise makes (a predicate without its name)

@@ -244,3 +244,72 @@ def test_training_by_vote_wants_list_items_held_together(kb: KnowledgeBase) -> N
         trainer.train(f, "match")
     assert not any("trolley_1" in v for v in trainer._consensus.values())
     assert set(frames[3:5]) <= set(trainer._trusted)
+
+
+def test_training_by_vote_keeps_two_alternatives_both_held_by_most(kb: KnowledgeBase) -> None:
+    """Visits in the hallway on any evening, or on a Saturday at any time,
+    each rule drawn about as often: the evenings and the Saturdays are each
+    more than half of the observations, so both are consensus values, and
+    each rule's observations lack the other's.  The Saturdays that are not
+    evenings all hold the other consensus value, which the evenings hold by
+    chance (a third of them): they are an alternative of the type, not
+    noise, and so are the other evenings; every observation is trusted.
+    (Intersection then keeps no time at all, as training without the vote
+    does on these observations.)"""
+    evenings = [visit(kb, day, "evening", h) for day, h in
+                [("monday", 18), ("tuesday", 20), ("wednesday", 21), ("thursday", 19),
+                 ("friday", 22), ("sunday", 18), ("monday", 21), ("thursday", 20)]]
+    saturdays = [visit(kb, "saturday", part, h) for part, h in
+                 [("morning", 9), ("afternoon", 14), ("night", 23), ("morning", 11),
+                  ("afternoon", 16), ("night", 1), ("morning", 10), ("afternoon", 13)]]
+    both = [visit(kb, "saturday", "evening", h) for h in (18, 19, 20, 21)]
+    stream = [x for pair in zip(evenings, saturdays) for x in pair] + both
+    trainer = TypeTrainer(kb, "bar", stream[0], vote=True)
+    for f in stream[1:]:
+        trainer.train(f, "match")
+    assert trainer._consensus[("end_time", "weekday")] == ["saturday"]
+    assert set(trainer._trusted) == set(stream)
+    assert trainer.ask(visit(kb, "tuesday", "evening", 19)) == "match"
+    assert trainer.ask(visit(kb, "saturday", "morning", 8)) == "match"
+    assert trainer.ask(visit(kb, "saturday", "morning", 8, "kitchen")) == "no_match"
+
+
+def check_in(kb: KnowledgeBase, guest: str, card: str, *, wrong: str = "") -> str:
+    """A guest takes a key card at the reception: ``wrong`` names what
+    noise changed (the guest's class, the card's, the action's name, the
+    effect's arity, the room) or removed (the location)."""
+    def obj(name: str, cls: str) -> str:
+        return kb.new("object", values={"name": name, "class": cls})
+    holding = kb.new("predicate", values={
+        "name": "holding", "arity": 3 if wrong == "arity" else 2, "negated": "false",
+        "arguments": [obj(guest, "visitor" if wrong == "guest" else "guest"),
+                      obj(card, "bill" if wrong == "card" else "key_card")]})
+    action = kb.new("action", values={"name": "takes" if wrong == "action" else "checks_in",
+                                      "effects": [holding]})
+    values = {"action": action}
+    if wrong != "location":
+        values["end_location"] = kb.new("location", values={
+            "room_name": "bar" if wrong == "room" else "reception"})
+    return kb.new("event", values=values)
+
+
+def test_training_by_vote_learns_from_outvoted_observations_as_corrected(
+        kb: KnowledgeBase) -> None:
+    """Mr Okafor checks in: every observation but the first has one value
+    noise changed or removed (each kind of noise in 3 of 19), so the vote
+    outvotes all of them, but it trains the type on each as the vote
+    corrects it (the first with its card), and from those occurrences
+    learns that the card varies and the guest does not: Ms Lindqvist's
+    check-in is not his.  Trained on the first alone (and a copy without
+    its card), the guest would be tested by class only."""
+    kinds = ["guest", "card", "action", "arity", "room", "location"]
+    stream = [check_in(kb, "okafor", "card_1")] + [
+        check_in(kb, "okafor", f"card_{k}", wrong=kinds[k % 6]) for k in range(2, 20)]
+    trainer = TypeTrainer(kb, "okafor_checks_in", stream[0], vote=True)
+    for f in stream[1:]:
+        trainer.train(f, "match")
+    assert set(stream[1:]).isdisjoint(trainer._trusted)
+    assert len(trainer._trusted) == len(stream)
+    assert trainer.ask(check_in(kb, "okafor", "card_20")) == "match"
+    assert trainer.ask(check_in(kb, "lindqvist", "card_20")) == "no_match"
+    assert trainer.ask(check_in(kb, "okafor", "card_20", wrong="guest")) == "no_match"
