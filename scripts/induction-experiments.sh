@@ -3,7 +3,7 @@
 # on the household benchmark with the baselines, and the stress sweeps
 # (every learner and baseline, on the same splits).  JSON and PNG files
 # go to docs/experiments/ (or $1); progress on stderr.  About 30 minutes
-# on 2 cores (1768 s alone on the machine at 4b0abe8).
+# on 2 cores (1768 s at 4b0abe8, 1970 s at 17e10ce).
 set -euo pipefail
 out=${1:-docs/experiments}
 mkdir -p "$out"

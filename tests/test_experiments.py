@@ -27,7 +27,7 @@ def test_synthesised_instances_agree_with_the_hand_crafted_policies(kb: Knowledg
                 ["match" if u == t else "no_match" for u in types]
 
 
-@pytest.mark.parametrize("name", ["care_home", "hotel"])
+@pytest.mark.parametrize("name", ["care_home", "hotel", "workshop"])
 def test_the_unseen_benchmarks_load_and_synthesise(kb: KnowledgeBase, name: str) -> None:
     """The benchmarks written without the learners' code (the README's
     figures on unseen data): every type synthesises instances that only
