@@ -127,11 +127,12 @@ class TypeTrainer:
     outvoted, unless
     it is one of a genuine alternative (:meth:`_voted`,
     :meth:`_alternatives`); one of those that noise changed elsewhere too
-    is trained through a stand-in (:meth:`_stand_in`).  The type is trained on the observations that
-    lack the fewest consensus values and, when those lack none, on every
-    other as the vote corrects it (:meth:`_repair`), and started again without one it was
-    trained on (``training_restart/2``) once the vote outvotes it, so that
-    a wrong weekday or name seen early is dropped when enough observations
+    is trained through a stand-in (:meth:`_stand_in`).  The type is
+    trained on the observations that lack the fewest consensus values and,
+    when those lack none, on every other as the vote corrects it
+    (:meth:`_repair`), and started again without one it was trained on
+    (``training_restart/2``) once the vote outvotes it, so that a wrong
+    weekday or name seen early is dropped when enough observations
     disagree with it; a value those observations share at a path the vote
     finds without a consensus is dropped by training on a copy without it
     (:meth:`_generalise`).  A frame labelled ``no_match`` that has every
@@ -350,9 +351,11 @@ class TypeTrainer:
         made = self._repairs.get(key)
         if made is None or not self._has_consensus(made):
             first = self._frame_leaves(base)
-            edits = {q: (values if len(set(values := _texts(obs[k].get(q, [])))) == 1
-                         and len(set(_texts(first[q]))) == 1 else [])
-                     for q in sorted(self._irrelevant) if q in first}
+            edits: dict[Path, list[str]] = {}
+            for q in sorted(self._irrelevant & first.keys()):
+                values = _texts(obs[k].get(q, []))
+                one = len(set(values)) == 1 and len(set(_texts(first[q]))) == 1
+                edits[q] = values if one else []
             made = self._repairs[key] = self._copy(base, edits)
         return made
 
@@ -392,8 +395,9 @@ class TypeTrainer:
         hour.  A drink served any evening or on a Saturday at any time,
         each rule as often: most are evenings and most are Saturdays (two
         consensus paths), the Saturdays outside the evening are all
-        Saturdays, a third of the evenings are.  Returns, for each such consensus path, the alternative's
-        observations, each with the paths where it agrees with the others."""
+        Saturdays, a third of the evenings are.  Returns, for each such
+        consensus path, the alternative's observations, each with the
+        paths where it agrees with the others."""
         found: dict[Path, dict[int, set[Path]]] = {}
         for path in sorted(self._consensus):
             keep = self._consensus[path]
