@@ -8,7 +8,8 @@ doorway lines of the segmentation, drawn as obstacles.  Every update is
 compared stage by stage with ``segment()`` of the changed map
 (:func:`~pyengine.topo.update.segmentations_equal`), and timed against it.
 Then changes of growing size (scattered obstacles, 10 to 100,000 cells)
-show where an update segments from scratch instead.  Prints one JSON object.
+show where an update segments from scratch instead, and what the update
+after it (a door closed) costs.  Prints one JSON object.
 
     .venv/bin/python bench/topo_update.py [--doors 6] [--quick]
 """
@@ -83,22 +84,42 @@ def run_map(name: str, grid: OccupancyGrid, doors: list[np.ndarray] | None, k: i
             "equal": bool(equal)}
 
 
-def run_sizes(grid: OccupancyGrid, sizes: list[int], seed: int = 0) -> list[dict]:
-    """Scattered obstacles of growing number on one map: update against segmenting."""
+def run_sizes(grid: OccupancyGrid, door: np.ndarray, sizes: list[int], seed: int = 0,
+              repeats: int = 3) -> list[dict]:
+    """Scattered obstacles of growing number on one map, then a door closed:
+    each update against segmenting (the door after a change that segmented
+    from scratch makes the rest of the update state first).  Each time is
+    the least of ``repeats`` runs (a fresh LiveSegmentation each), as the
+    machine's own noise is 10 to 20% of a run."""
     rng = np.random.default_rng(seed)
     out = []
     for n in sizes:
-        live = LiveSegmentation(grid)
         free = np.argwhere(grid.cells == FREE)
         cells = free[rng.choice(len(free), min(n, len(free) // 2), replace=False)]
-        report = live.apply(set_cells=cells)
-        seconds, ref = _timed_segment(live.grid)
-        out.append({"changed_cells": int(len(cells)), "update_seconds": round(report.seconds, 4),
-                    "segment_seconds": round(seconds, 3), "ratio": round(report.seconds / seconds, 3),
+        times: dict[str, list[float]] = {"update": [], "segment": [], "door": [], "door_segment": []}
+        equal = True
+        for _ in range(repeats):
+            live = LiveSegmentation(grid)
+            report = live.apply(set_cells=cells)
+            seconds, ref = _timed_segment(live.grid)
+            equal &= segmentations_equal(live.segmentation, ref)
+            after = live.apply(set_cells=door)
+            after_seconds, ref = _timed_segment(live.grid)
+            equal &= segmentations_equal(live.segmentation, ref)
+            for key, value in (("update", report.seconds), ("segment", seconds),
+                               ("door", after.seconds), ("door_segment", after_seconds)):
+                times[key].append(value)
+        best = {k: min(v) for k, v in times.items()}
+        out.append({"changed_cells": int(len(cells)), "update_seconds": round(best["update"], 4),
+                    "segment_seconds": round(best["segment"], 3),
+                    "ratio": round(best["update"] / best["segment"], 3),
                     "from_scratch": report.full,
-                    "equal": bool(segmentations_equal(live.segmentation, ref))})
-        log.info("%d scattered cells: update %.3f s, segment %.3f s%s", len(cells), report.seconds,
-                 seconds, " (from scratch)" if report.full else "")
+                    "then_door_seconds": round(best["door"], 4),
+                    "then_door_ratio": round(best["door"] / best["door_segment"], 3),
+                    "then_door_from_scratch": after.full, "equal": bool(equal)})
+        log.info("%d scattered cells: update %.3f s, segment %.3f s%s; then a door %.3f s "
+                 "(segment %.3f s)", len(cells), best["update"], best["segment"],
+                 " (from scratch)" if report.full else "", best["door"], best["door_segment"])
     return out
 
 
@@ -118,7 +139,7 @@ def main(argv: list[str] | None = None) -> int:
     for path in (bench_maps[:1] + ros[:1]) if args.quick else bench_maps + ros:
         maps.append(run_map(path.name, load_map(path), None, args.doors))
     plan = generate_floor_plan(0, rows=1000, cols=1000, clutter=0.3)
-    sizes = run_sizes(plan.grid, [10, 100, 1000, 10_000, 100_000])
+    sizes = run_sizes(plan.grid, plan.doors[0].cells, [10, 100, 1000, 10_000, 100_000])
     one_door = [m for m in maps if m["map"].startswith("synthetic")]
     result = {
         "bench": "topo_update",
@@ -128,7 +149,7 @@ def main(argv: list[str] | None = None) -> int:
         "speedup_median": statistics.median(m["speedup"] for m in maps),
         "speedup_min": min(m["speedup"] for m in maps),
         "all_equal": all(m["equal"] for m in maps) and all(s["equal"] for s in sizes),
-        "never_slower": all(s["ratio"] <= 1.0 for s in sizes),
+        "never_slower": all(s["ratio"] <= 1.0 and s["then_door_ratio"] <= 1.0 for s in sizes),
     }
     print(json.dumps(result, indent=1))
     return 0

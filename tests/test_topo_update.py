@@ -99,6 +99,12 @@ def test_scattered_cells_and_a_large_change() -> None:
     report = live.apply(set_cells=block)
     assert report.full
     check(live, "after the large change")
+    # the next small changes update: the state that segmenting from scratch
+    # did not make is made from what it kept
+    for k, door in enumerate(plan.doors[:3]):
+        report = live.apply(set_cells=door.cells)
+        assert not report.full, f"door {k}"
+        check(live, f"door {k} closed after the large change")
     # and one in more places than max_clusters
     live = LiveSegmentation(plan.grid, max_clusters=5)
     report = live.apply(set_cells=free[::997][:12])

@@ -22,9 +22,19 @@ __all__ = ["ChainIndex"]
 
 class ChainIndex:
     """The chains of a GVD (as :func:`~pyengine.topo.critical.gvd_chains`
-    finds them), kept up to date as GVD cells change."""
+    finds them), kept up to date as GVD cells change.
 
-    def __init__(self, skeleton: np.ndarray) -> None:
+    Parameters
+    ----------
+    skeleton : ndarray of bool
+        The GVD.
+    paths : list of list of int, optional
+        Its chains as :func:`~pyengine.topo.critical.gvd_chains` walks them
+        (flat cells of the skeleton padded by one), when already walked;
+        chain ``i`` is ``paths[i]``.
+    """
+
+    def __init__(self, skeleton: np.ndarray, paths: list[list[int]] | None = None) -> None:
         h, w = skeleton.shape
         self.shape = (h, w)
         self.w2 = w + 2
@@ -39,7 +49,7 @@ class ChainIndex:
         self.by_pair: dict[tuple[int, int], int] = {}
         self.by_cell: dict[int, set[int]] = {}
         self._next = 0
-        for path in _chain_paths(skeleton):
+        for path in (_chain_paths(skeleton) if paths is None else paths):
             self._add(path)
 
     def cells(self, cid: int) -> np.ndarray:

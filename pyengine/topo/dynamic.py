@@ -330,7 +330,8 @@ class DynamicGVD:
         return DistanceMap(self.dist2, self.obst_r, self.obst_c)
 
     def _recompute(self) -> None:
-        free = self._pad[1:-1, 1:-1]
+        # a contiguous copy: the transforms run 10 to 20% slower on the view
+        free = np.ascontiguousarray(self._pad[1:-1, 1:-1])
         d = distance_map(free)
         self.dist2 = np.ascontiguousarray(d.dist2)
         self.obst_r = np.ascontiguousarray(d.obst_r)

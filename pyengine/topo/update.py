@@ -37,7 +37,12 @@ Stage by stage, what an update recomputes:
    itself, on the region graph, is cheap and runs whole.
 
 When a change is large (more than ``full_fraction`` of the grid's cells), an
-update segments from scratch instead, which is then as fast.
+update segments from scratch instead, which is then as fast.  Segmenting
+from scratch runs the stages as :func:`~pyengine.topo.pipeline.segment`
+does and keeps what they made; the rest of what an update needs (the
+chains' index, the components with stable ids, the cells each region
+owns, the merge's measures) is made from it when the next update comes,
+so that a change that segments from scratch costs what ``segment`` costs.
 
 Examples
 --------
@@ -64,15 +69,16 @@ from skimage.morphology import skeletonize
 
 from .clean import drop_specks, resolve_unknown, seal_gaps
 from .chains import ChainIndex
-from .critical import CriticalPoint, chain_points, jamb_at, near_free, wall_tips
+from .critical import (CriticalPoint, _chain_paths, _unpad, chain_points, jamb_at, near_free,
+                       wall_tips)
 from .critical import thickness as thickness_at
 from .dynamic import DynamicGVD, _as_cells
 from .grid import FREE, OCCUPIED, MapError, OccupancyGrid, check_usable
 from .gvd import DIRECTIONS, DistanceMap
 from .merge import Rooms, merge_regions, obstacle_sizes, on_wall, region_maxima, room_labels
-from .pipeline import CellParameters, Parameters, Segmentation, _Clock
+from .pipeline import CellParameters, Parameters, Segmentation, _Clock, remerge
 from .pipeline import segment  # noqa: F401 (the examples)
-from .regions import (Doorway, Regions, border_pairs, doorway_line, doorway_probes,
+from .regions import (Doorway, Regions, border_pairs, build_regions, doorway_line, doorway_probes,
                       ordered_adjacency, pair_counts)
 from .thinning import Thinning
 from .windows import boxes_around, cells_in, grow, mask_of
@@ -82,6 +88,10 @@ __all__ = ["LiveSegmentation", "UpdateReport", "segmentations_equal"]
 log = logging.getLogger(__name__)
 
 _FOUR = ndimage.generate_binary_structure(2, 1)
+# what _build and _complete make beyond numpy arrays
+_UPDATE_STATE = ("_chains", "_paths", "_chain_cps", "_gvd_cps", "_tips", "_jamb_by_mid",
+                 "_wall_thinning", "_lines", "_probes", "_adjacency", "_area", "_scale",
+                 "_in_wall")
 _EIGHT = np.ones((3, 3), bool)
 
 
@@ -174,6 +184,7 @@ class LiveSegmentation:
         self._meta = grid
         self._p: CellParameters = params.in_cells(grid.resolution)
         self._build(np.array(grid.cells, np.uint8))
+        self._complete()
 
     # ------------------------------------------------------------------ state
     @property
@@ -188,7 +199,9 @@ class LiveSegmentation:
 
     # ------------------------------------------------------------ from scratch
     def _build(self, cells: np.ndarray) -> None:
-        """Every stage from scratch, keeping what the updates need."""
+        """Every stage from scratch as :func:`~pyengine.topo.pipeline.segment`
+        runs them, keeping their intermediates; :meth:`_complete` makes the
+        rest of what an update needs from them when one comes."""
         p = self._p
         clock = _Clock(self._meta.source or "map")
         self._cells = cells
@@ -200,8 +213,11 @@ class LiveSegmentation:
         self._dyn = DynamicGVD(self._sealed, separation=p.separation)
         self._dist = np.sqrt(self._dyn.dist2)
         clock.lap("gvd")
-        self._chains = ChainIndex(self._dyn.gvd)
-        self._chain_cps = {cid: self._points_of(cid) for cid in self._chains.paths}
+        # the chains' paths, numbered as ChainIndex numbers them when made
+        # from the same paths
+        self._paths: list[list[int]] | None = _chain_paths(self._dyn.gvd)
+        self._chain_cps = {cid: self._points_at(_unpad(path, w + 2))
+                           for cid, path in enumerate(self._paths)}
         self._gvd_cps: dict[tuple[int, int], list] = {}
         for pts in self._chain_cps.values():
             self._count_points(pts, +1)
@@ -222,6 +238,31 @@ class LiveSegmentation:
                                                  **self._jamb_args()))
         clock.lap("critical")
         cps = self._critical()
+        regions = build_regions(self._sealed, cps, min_region=p.min_region, cover=self._free)
+        if regions.count == 0:
+            raise MapError(self._meta.source or "map", "its free space is too small to hold a "
+                           f"region ({int(self._free.sum())} free cells after cleaning)")
+        clock.lap("regions")
+        seg = Segmentation(replace(self._meta, cells=cells.copy()), self._free.copy(),
+                           self._sealed.copy(),
+                           DistanceMap(self._dyn.dist2.copy(), self._dyn.obst_r.copy(),
+                                       self._dyn.obst_c.copy()),
+                           self._dyn.gvd.copy(), cps, regions, Rooms(regions.labels, {}, {}),
+                           self.merge, dict(clock.seconds))
+        self._seg = remerge(seg, merge=self.merge, params=self.params)
+        self._in_wall: dict[tuple[int, int], bool] = {}    # made by _complete
+        self._ready = False
+
+    def _complete(self) -> None:
+        """The state an update needs beyond :meth:`_build`'s: the chains'
+        index, the regions' components with stable ids, the cells each
+        region owns, the measures of the merge."""
+        p = self._p
+        h, w = self._cells.shape
+        assert self._paths is not None
+        self._chains = ChainIndex(self._dyn.gvd, paths=self._paths)
+        self._paths = None
+        cps = self._critical()
         self._cutcount = np.zeros((h, w), np.int32)
         self._lines: dict[CriticalPoint, np.ndarray] = {}
         for cp in cps:
@@ -237,9 +278,6 @@ class LiveSegmentation:
         self._order = _first_cells(lab, n)          # raster order: the first cell
         self._bbox = _label_boxes(lab, n)
         kept = self._size >= p.min_region
-        if not kept.any():
-            raise MapError(self._meta.source or "map", "its free space is too small to hold a "
-                           f"region ({int(self._free.sum())} free cells after cleaning)")
         self._labelled = base & np.append(kept, False)[self._comp]
         orphans = self._free & ~self._labelled
         self._src = np.full(h * w, -1, np.int64)
@@ -267,23 +305,26 @@ class LiveSegmentation:
             u, first = np.unique(own[cells], return_index=True)
             self._scale = {i: (float(top[i + 1]), int(cells[k]))
                            for i, k in zip(u.tolist(), first.tolist())}
-        self._in_wall: dict[tuple[int, int], bool] = {}
+        self._in_wall = {}
         if self.merge == "auto":
             sizes = obstacle_sizes(self._obstacle)
             for cp in cps:
                 for end in cp.ends:
                     if end not in self._in_wall:
                         self._in_wall[end] = on_wall(sizes, end, (h, w), p.min_wall)
-        clock.lap("regions")
-        self._seg = self._assemble(cps, clock)
+        self._ready = True
 
     def _jamb_args(self) -> dict[str, float | int]:
         p = self._p
         return {"max_gap": p.max_jamb_gap, "max_wall": p.max_jamb_wall, "min_stub": p.min_jamb_stub}
 
     def _points_of(self, cid: int) -> list[CriticalPoint]:
+        return self._points_at(self._chains.cells(cid))
+
+    def _points_at(self, cells: np.ndarray) -> list[CriticalPoint]:
+        """The critical points of a chain of these cells."""
         p = self._p
-        return chain_points(self._chains.cells(cid), self._dist, self._dyn.distance_map,
+        return chain_points(cells, self._dist, self._dyn.distance_map,
                             min_rise=p.min_rise, rel_rise=p.rel_rise, side_rise=p.side_rise,
                             reach=p.reach, min_reach=p.min_reach, min_clearance=p.min_clearance,
                             end_window=p.end_window)
@@ -423,6 +464,12 @@ class LiveSegmentation:
         return UpdateReport(len(sf), len(cf), full, seconds, dict(self._seg.seconds))
 
     def _rebuild(self) -> None:
+        # the old state goes first: its Python objects (the chains' index
+        # holds a set for every GVD cell) would slow every garbage
+        # collection of the build down (by 10 to 40% on a 1 M-cell plan
+        # with 100,000 scattered obstacles)
+        for name in _UPDATE_STATE:
+            vars(self).pop(name, None)
         self._build(self._cells)
 
     def _update(self, changed: np.ndarray) -> bool:
@@ -431,6 +478,8 @@ class LiveSegmentation:
         p = self._p
         h, w = self._cells.shape
         clock = _Clock(self._meta.source or "map")
+        if not self._ready:
+            self._complete()
         # ---- stage 1
         pre_changed = self._update_pre(changed)
         free_changed = self._update_free(pre_changed)
