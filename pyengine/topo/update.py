@@ -88,11 +88,11 @@ __all__ = ["LiveSegmentation", "UpdateReport", "segmentations_equal"]
 log = logging.getLogger(__name__)
 
 _FOUR = ndimage.generate_binary_structure(2, 1)
+_EIGHT = np.ones((3, 3), bool)
 # what _build and _complete make beyond numpy arrays
 _UPDATE_STATE = ("_chains", "_paths", "_chain_cps", "_gvd_cps", "_tips", "_jamb_by_mid",
                  "_wall_thinning", "_lines", "_probes", "_adjacency", "_area", "_scale",
                  "_in_wall")
-_EIGHT = np.ones((3, 3), bool)
 
 
 @dataclass(frozen=True)
