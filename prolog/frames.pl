@@ -117,11 +117,16 @@ fvalue(F, S, V) :-
     ;   atom(F), computed(F, _, SVs) -> member(S=V, SVs)
     ).
 
-% What is read from frames is cached while frames_generation/1 stays the
-% same: the values of a slot (frame_values/3, but not those an if_needed
-% procedure computes) and the computed frames the hook gives (their values
-% are a function of facts the hook's module never changes without
-% frames_cache_reset/0).  One recall reads its event's frame many times,
+% What is read from frames is cached while the values generation (the
+% journal watch `frame_values`) stays the same: the values of a slot
+% (frame_values/3, but not those an if_needed procedure computes) and the
+% computed frames the hook gives (their values are a function of facts the
+% hook's module never changes without frames_cache_reset/0), and the
+% latest stamp of the frame and its ancestors: a change of one frame's own
+% facts gives it a new stamp (frame_changed/1), so that what is cached
+% about it and the frames below it is unseen, and what is cached about
+% every other frame stays.  Training changes the frames of a type, step
+% after step, and the frames it is asked about keep their cached values.  One recall reads its event's frame many times,
 % and the shared frames of many.  Names that are no computed frame are
 % kept too (most atoms looked at are values, not frames) until the hook's
 % module says one is (frames_computed_new/1).  Each fact holds the
@@ -134,7 +139,7 @@ fvalue(F, S, V) :-
     values_cache_/5.                % Key, Generation, Frame, Slot, Values
 
 computed(F, G, SVs) :-
-    frames_generation(Gen),
+    values_generation(Gen),
     cache_key(Gen, F, K),
     (   computed_cache_(K, Gen, F, Known, G0, SVs0)
     ->  Known == true, G = G0, SVs = SVs0
@@ -184,10 +189,47 @@ frames_computed_new(F) :-
 frames_generation(G) :-
     journal_watch_generation(frames_changes, G).
 
-:- initialization(journal_watch(frames_changes, [])).
+% values_generation(-Generation): the generation of the values cache; it
+% changes with frames_generation/1 except for a change of one frame's own
+% values (frame_changed/1)
+values_generation(G) :-
+    journal_watch_generation(frame_values, G).
 
+% frame_values_generation(+Frame, -Generation): the generation of what is
+% cached of Frame's values: the values generation and the latest stamp of
+% Frame and its ancestors (stamps are journal generations, so a change of
+% any of them makes it new)
+frame_values_generation(F, G-S) :-
+    journal_watch_generation(frame_values, G),
+    cached_ancestors(F, As),
+    foldl(later_stamp, [F|As], 0, S).
+
+later_stamp(F, S0, S) :-
+    (   stamp_(F, S1), S1 > S0 -> S = S1 ; S = S0 ).
+
+% stamp_(Frame, N): Frame's own values changed, last at journal generation
+% N.  Undone with a transaction that fails, as a value_/3 fact is: a
+% stamp is never older than the facts.  New keys, not retracted facts,
+% make the old values unseen (see cache.pl on retracting inside a
+% transaction).
+:- dynamic stamp_/2.
+
+:- initialization(( journal_watch(frame_values, []),
+                    journal_watch(frames_changes, [watch(frame_values)]) )).
+
+% frames_changed: any frame's values may change
 frames_changed :-
-    journal_watch_touch(frames_changes).
+    journal_watch_touch(frame_values).
+
+% frame_changed(+Frame): the own values of the stored Frame are about to
+% change (or the frame to go).  What is computed from frames changes
+% generation; of the values cache, only what Frame's and its
+% descendants' values were.
+frame_changed(F) :-
+    journal_watch_touch(frames_changes),
+    journal_generation(N),
+    retractall(stamp_(F, _)),
+    assertz(stamp_(F, N)).
 
 must_be_stored(F) :-
     (   frame_(F, _)
@@ -229,6 +271,7 @@ frames_reset :-
 
 frames_cache_reset :-
     retractall(ancestors_cache_(_, _)),
+    retractall(stamp_(_, _)),
     cache_clear,
     frames_changed.
 
@@ -477,7 +520,7 @@ frame_delete(Frame) :-
     must_be_stored(Frame),
     (   ( isa_(_, Frame) ; value_(_, _, Frame) )
     ->  permission_error(delete, frame, Frame)
-    ;   frames_changed,
+    ;   frame_changed(Frame),
         journal_transaction(
             ( frame_kind(Frame, Kind),
               journal_retract(frames:frame_(Frame, Kind)),
@@ -661,7 +704,7 @@ frame_put(Frame, Slot, Value) :-
     (   value_(Frame, Slot, Value),
         ( memberchk(multivalued, Facets) -> true ; \+ ( value_(Frame, Slot, V), V \== Value ) )
     ->  true                        % nothing changes
-    ;   frames_changed,
+    ;   frame_changed(Frame),
         journal_transaction(put_value(Frame, Slot, Facets, Value))
     ).
 
@@ -698,7 +741,7 @@ frame_set(Frame, Slot, Values) :-
     own_values(Frame, Slot, Old),
     (   Old == Values
     ->  true                        % nothing changes
-    ;   frames_changed,
+    ;   frame_changed(Frame),
         set_values(Frame, Slot, Facets, Values)
     ).
 
@@ -718,7 +761,7 @@ frame_remove(Frame, Slot, Value) :-
     slot_facets(Frame, Slot, _),
     must_be_stored(Frame),
     (   value_(Frame, Slot, Value)
-    ->  frames_changed,
+    ->  frame_changed(Frame),
         journal_transaction(journal_retract(frames:value_(Frame, Slot, Value)))
     ;   true
     ).
@@ -786,7 +829,7 @@ frame_slot_values(Frame, Slot, Values) :-
     ;   must_be_frame(Frame),
         (   slot_def(Frame, Slot, Facets)
         ->  resolve_and_cache(Frame, Slot, Facets, Values)
-        ;   frames_generation(Gen),
+        ;   frame_values_generation(Frame, Gen),
             cache_values(Gen, Frame, Slot, no_slot),
             Values = []
         )
@@ -795,7 +838,7 @@ frame_slot_values(Frame, Slot, Values) :-
 % cached_values(+Frame, +Slot, -Cached): values(Values) or no_slot
 cached_values(Frame, Slot, Cached) :-
     (   atom(Slot) -> true ; must_be(atom, Slot) ),
-    frames_generation(Gen),
+    frame_values_generation(Frame, Gen),
     cache_key(Gen, Frame-Slot, K),
     values_cache_(K, Gen, Frame, Slot, Cached).
 
@@ -807,7 +850,7 @@ cache_values(Gen, Frame, Slot, Cached) :-
     cache_add(values_cache_(K, Gen, Frame, Slot, Cached)).
 
 resolve_and_cache(Frame, Slot, Facets, Values) :-
-    frames_generation(Gen),
+    frame_values_generation(Frame, Gen),
     resolve(Frame, Slot, Facets, Values, Source),
     (   Source == if_needed
     ->  volatile_read

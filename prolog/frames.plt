@@ -323,6 +323,30 @@ test(cached_values_after_a_failed_call, [setup(fresh), cleanup(kb_close), V == [
     catch(frame_put(a1, n, notanint), error(type_error(_, _), _), true),
     frame_values(a1, colour, V).
 
+% a value cached of a frame two levels below the one that changes
+test(cached_values_follow_a_grandparent, [setup(fresh), cleanup(kb_close), [V1, V2] == [[red], [green]]]) :-
+    frame_define(fruit, [object], [colour]),
+    frame_define(apple, [fruit], []),
+    frame_put(fruit, colour, red),
+    frame_new(apple, a1, []),
+    frame_values(a1, colour, V1),
+    frame_put(fruit, colour, green),
+    frame_values(a1, colour, V2).
+
+% a change of one frame's values leaves what is cached of the others:
+% the values generation stays, the frame's own stamp moves on
+test(a_change_keeps_the_values_of_other_frames, [setup(fresh), cleanup(kb_close),
+                                                 [G1, V1, V2] == [G0, [red], [blue]]]) :-
+    frame_define(apple, [object], [colour]),
+    frame_new(apple, a1, [colour=red]),
+    frame_new(apple, a2, [colour=red]),
+    frame_values(a1, colour, _),
+    frames:values_generation(G0),
+    frame_put(a2, colour, blue),
+    frames:values_generation(G1),
+    frame_values(a1, colour, V1),
+    frame_values(a2, colour, V2).
+
 test(new_instance_keeps_the_generation, [setup(fresh), cleanup(kb_close), G1 == G0]) :-
     frame_define(apple, [object], [colour]),
     frames_generation(G0),
