@@ -126,8 +126,9 @@ fvalue(F, S, V) :-
 % facts gives it a new stamp (frame_changed/1), so that what is cached
 % about it and the frames below it is unseen, and what is cached about
 % every other frame stays.  Training changes the frames of a type, step
-% after step, and the frames it is asked about keep their cached values.  One recall reads its event's frame many times,
-% and the shared frames of many.  Names that are no computed frame are
+% after step, and the frames it is asked about keep their cached values.
+% One recall reads its event's frame many times, and the shared frames of
+% many.  Names that are no computed frame are
 % kept too (most atoms looked at are values, not frames) until the hook's
 % module says one is (frames_computed_new/1).  Each fact holds the
 % generation it was read at, first hashed with what it is about (cache.pl):
