@@ -118,19 +118,19 @@ fvalue(F, S, V) :-
     ).
 
 % What is read from frames is cached while the values generation (the
-% journal watch `frame_values`) stays the same: the values of a slot
-% (frame_values/3, but not those an if_needed procedure computes) and the
-% computed frames the hook gives (their values are a function of facts the
-% hook's module never changes without frames_cache_reset/0), and the
-% latest stamp of the frame and its ancestors: a change of one frame's own
-% facts gives it a new stamp (frame_changed/1), so that what is cached
-% about it and the frames below it is unseen, and what is cached about
-% every other frame stays.  Training changes the frames of a type, step
-% after step, and the frames it is asked about keep their cached values.
-% One recall reads its event's frame many times, and the shared frames of
-% many.  Names that are no computed frame are
-% kept too (most atoms looked at are values, not frames) until the hook's
-% module says one is (frames_computed_new/1).  Each fact holds the
+% journal watch `frame_values`) stays the same: the computed frames the
+% hook gives (their values are a function of facts the hook's module
+% never changes without frames_cache_reset/0), and the values of a slot
+% (frame_values/3, but not those an if_needed procedure computes), these
+% also while the latest stamp of the frame and its ancestors stays the
+% same.  A change of one frame's own values gives it a new stamp
+% (frame_changed/1): what is cached about it and the frames below it is
+% unseen, what is cached about every other frame stays.  Training changes
+% the frames of a type, step after step, and the frames it is asked about
+% keep their cached values.  One recall reads its event's frame many
+% times, and the shared frames of many.  Names that are no computed frame
+% are kept too (most atoms looked at are values, not frames) until the
+% hook's module says one is (frames_computed_new/1).  Each fact holds the
 % generation it was read at, first hashed with what it is about (cache.pl):
 % a lookup asks for the current generation's, so an older fact is never
 % seen and a change of generation retracts nothing.  At most 300,000
@@ -201,7 +201,7 @@ values_generation(G) :-
 % Frame and its ancestors (stamps are journal generations, so a change of
 % any of them makes it new)
 frame_values_generation(F, G-S) :-
-    journal_watch_generation(frame_values, G),
+    values_generation(G),
     cached_ancestors(F, As),
     foldl(later_stamp, [F|As], 0, S).
 

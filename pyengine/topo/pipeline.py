@@ -243,6 +243,23 @@ def segment(grid: OccupancyGrid, *, merge: MergeMode = "auto",
         cps = cps + jamb_points(sealed, max_gap=cells.max_jamb_gap,
                                 max_wall=cells.max_jamb_wall, min_stub=cells.min_jamb_stub)
     clock.lap("critical")
+    return _regions_and_rooms(grid, free, sealed, dmap, skeleton, cps, clock, merge=merge,
+                              labels=labels, objects=objects, object_rooms=object_rooms,
+                              ground_truth=ground_truth, params=params)
+
+
+def _regions_and_rooms(grid: OccupancyGrid, free: np.ndarray, sealed: np.ndarray,
+                       dmap: DistanceMap, skeleton: np.ndarray, cps: list[CriticalPoint],
+                       clock: _Clock, *, merge: MergeMode,
+                       labels: Mapping[int, str] | None = None,
+                       objects: Iterable[tuple[str, tuple[int, int]]] | None = None,
+                       object_rooms: Mapping[str, str] = OBJECT_ROOMS,
+                       ground_truth: np.ndarray | None = None,
+                       params: Parameters = Parameters()) -> Segmentation:
+    """Stages 4 and 5 of :func:`segment` on the first three's results (the
+    live segmentation's build runs them too); the Segmentation holds the
+    arrays given."""
+    cells = params.in_cells(grid.resolution)
     regions = build_regions(sealed, cps, min_region=cells.min_region, cover=free)
     if regions.count == 0:
         from .grid import MapError

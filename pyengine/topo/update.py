@@ -76,9 +76,9 @@ from .dynamic import DynamicGVD, _as_cells
 from .grid import FREE, OCCUPIED, MapError, OccupancyGrid, check_usable
 from .gvd import DIRECTIONS, DistanceMap
 from .merge import Rooms, merge_regions, obstacle_sizes, on_wall, region_maxima, room_labels
-from .pipeline import CellParameters, Parameters, Segmentation, _Clock, remerge
+from .pipeline import CellParameters, Parameters, Segmentation, _Clock, _regions_and_rooms
 from .pipeline import segment  # noqa: F401 (the examples)
-from .regions import (Doorway, Regions, border_pairs, build_regions, doorway_line, doorway_probes,
+from .regions import (Doorway, Regions, border_pairs, doorway_line, doorway_probes,
                       ordered_adjacency, pair_counts)
 from .thinning import Thinning
 from .windows import boxes_around, cells_in, grow, mask_of
@@ -237,19 +237,12 @@ class LiveSegmentation:
                 self._set_tip(r * w + c, jamb_at(r, c, self._sealed, self._walls, thick,
                                                  **self._jamb_args()))
         clock.lap("critical")
-        cps = self._critical()
-        regions = build_regions(self._sealed, cps, min_region=p.min_region, cover=self._free)
-        if regions.count == 0:
-            raise MapError(self._meta.source or "map", "its free space is too small to hold a "
-                           f"region ({int(self._free.sum())} free cells after cleaning)")
-        clock.lap("regions")
-        seg = Segmentation(replace(self._meta, cells=cells.copy()), self._free.copy(),
-                           self._sealed.copy(),
-                           DistanceMap(self._dyn.dist2.copy(), self._dyn.obst_r.copy(),
-                                       self._dyn.obst_c.copy()),
-                           self._dyn.gvd.copy(), cps, regions, Rooms(regions.labels, {}, {}),
-                           self.merge, dict(clock.seconds))
-        self._seg = remerge(seg, merge=self.merge, params=self.params)
+        dmap = DistanceMap(self._dyn.dist2.copy(), self._dyn.obst_r.copy(),
+                           self._dyn.obst_c.copy())
+        self._seg = _regions_and_rooms(replace(self._meta, cells=cells.copy()), self._free.copy(),
+                                       self._sealed.copy(), dmap, self._dyn.gvd.copy(),
+                                       self._critical(), clock, merge=self.merge,
+                                       params=self.params)
         self._in_wall: dict[tuple[int, int], bool] = {}    # made by _complete
         self._ready = False
 
