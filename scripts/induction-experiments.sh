@@ -2,8 +2,8 @@
 # The induction experiments of the README (issue 8), end to end: table 6.1
 # on the household benchmark with the baselines, and the stress sweeps
 # (every learner and baseline, on the same splits).  JSON and PNG files
-# go to docs/experiments/ (or $1); progress on stderr.  About 30 minutes
-# on 2 cores (1768 s at 4b0abe8, 1970 s at 17e10ce).
+# go to docs/experiments/ (or $1); progress on stderr.  About 25 minutes
+# on 2 cores (1970 s at 17e10ce, 1532 s at bd8f8d1).
 set -euo pipefail
 out=${1:-docs/experiments}
 mkdir -p "$out"
