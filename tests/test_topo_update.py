@@ -295,3 +295,36 @@ def test_windows_hold_each_change_with_its_margin_and_never_meet() -> None:
         for i, a in enumerate(boxes):
             for b in boxes[i + 1:]:
                 assert not (a[0] < b[1] and b[0] < a[1] and a[2] < b[3] and b[2] < a[3])
+
+
+def test_windows_of_one_cluster_are_the_tiles_clustering() -> None:
+    from pyengine.topo.windows import _tile_boxes, boxes_around
+
+    rng = np.random.default_rng(5)
+    shape = (300, 260)
+    shortcut = 0
+    for _ in range(400):
+        margin = int(rng.choice([0, 1, 2, 8, 20]))
+        r, c = rng.integers(0, shape[0]), rng.integers(0, shape[1])
+        spread = int(rng.integers(1, 120))
+        cells = np.stack([np.clip(r + rng.integers(-spread, spread + 1, 6), 0, shape[0] - 1),
+                          np.clip(c + rng.integers(-spread, spread + 1, 6), 0, shape[1] - 1)], axis=1)
+        flat = np.unique(cells[:, 0] * shape[1] + cells[:, 1])
+        boxes = boxes_around(flat, shape, margin)
+        assert boxes == _tile_boxes(flat // shape[1], flat % shape[1], shape, margin)
+        shortcut += len(boxes) == 1
+    assert 50 < shortcut < 400          # both ways taken
+
+
+def test_near_free_is_a_free_cell_in_the_disc() -> None:
+    from pyengine.topo.critical import near_free
+
+    rng = np.random.default_rng(9)
+    obstacle = rng.random((40, 50)) < 0.93
+    cells = np.argwhere(np.ones_like(obstacle))
+    free = np.argwhere(~obstacle)
+    for radius in (0.0, 1.0, 2.5, 4.0):
+        d2 = ((cells[:, None, :] - free[None, :, :]) ** 2).sum(axis=2)
+        expected = (d2 <= radius * radius).any(axis=1)
+        assert np.array_equal(near_free(obstacle, cells, radius), expected)
+        assert 0 < expected.sum() < len(cells)

@@ -354,17 +354,14 @@ def near_free(obstacle: np.ndarray, cells: np.ndarray, radius: float) -> np.ndar
     within Euclidean ``radius`` of it, inside the grid."""
     h, w = obstacle.shape
     k = int(np.floor(radius))
-    out = np.zeros(len(cells), bool)
-    for dr in range(-k, k + 1):
-        for dc in range(-k, k + 1):
-            if dr * dr + dc * dc > radius * radius:
-                continue
-            r, c = cells[:, 0] + dr, cells[:, 1] + dc
-            ok = (r >= 0) & (r < h) & (c >= 0) & (c < w)
-            hit = np.zeros(len(cells), bool)
-            hit[ok] = ~obstacle[r[ok], c[ok]]
-            out |= hit
-    return out
+    d = np.arange(-k, k + 1)
+    dr, dc = np.repeat(d, len(d)), np.tile(d, len(d))
+    near = dr * dr + dc * dc <= radius * radius
+    r = cells[:, :1] + dr[near]               # (cells, offsets)
+    c = cells[:, 1:2] + dc[near]
+    ok = (r >= 0) & (r < h) & (c >= 0) & (c < w)
+    free = ~obstacle[np.where(ok, r, 0), np.where(ok, c, 0)]
+    return (free & ok).any(axis=1)
 
 
 def thickness(obstacle: np.ndarray, q: tuple[int, int], start: float = 4.0) -> float:

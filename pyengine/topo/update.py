@@ -531,17 +531,16 @@ class LiveSegmentation:
         for cp in gone:
             self._probes.pop(cp, None)
         base_changed = np.unique(np.concatenate([sealed_changed, *cut_cells]))
-        old_owner = self._owner.copy()
         comp_changed, crossed = self._update_components(base_changed)
-        self._update_owners(base_changed, comp_changed, crossed, free_changed)
-        owner_changed = np.flatnonzero(old_owner.ravel() != self._owner.ravel())
+        owner_changed, owner_was = self._update_owners(base_changed, comp_changed, crossed,
+                                                       free_changed)
         for cp in came:
             self._probes[cp] = self._probe(cp)
         if len(free_changed):
             near = set(_near_points(free_changed, (h, w), 8, cps))
             for cp in near:
                 self._probes[cp] = self._probe(cp)
-        self._update_measures(old_owner, owner_changed, dist_cells)
+        self._update_measures(owner_changed, owner_was, dist_cells)
         if self.merge == "auto":
             self._update_walls(sealed_changed, cps)
         clock.lap("regions")
@@ -618,7 +617,6 @@ class LiveSegmentation:
                 cache[q] = thickness_at(self._obstacle, q, max_wall)
             return cache[q]
 
-        zr, zc = zone // w, zone % w
         todo: set[int] = set()
         # tips whose line may have changed
         if self._tips:
@@ -650,7 +648,6 @@ class LiveSegmentation:
                 self._set_tip(t, None)
             else:
                 self._set_tip(t, jamb_at(r, c, self._sealed, self._walls, thickness, **self._jamb_args()))
-        del zr, zc
 
     # stage 4 -------------------------------------------------------------
     def _update_components(self, base_changed: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -833,9 +830,16 @@ class LiveSegmentation:
         return (r + q0) * w + c + p0
 
     def _update_owners(self, base_changed: np.ndarray, comp_changed: np.ndarray,
-                       crossed: np.ndarray, free_changed: np.ndarray) -> None:
+                       crossed: np.ndarray, free_changed: np.ndarray
+                       ) -> tuple[np.ndarray, np.ndarray]:
         """Which cells are in a region (their component is one), and the
-        nearest region of the others, again where that can have changed."""
+        nearest region of the others, again where that can have changed;
+        returns the cells whose owner changed (sorted) and their old owners.
+
+        An orphan (a free cell in no region) takes the owner of its source,
+        the nearest cell in a region, which lies within ``_orphan_reach`` of
+        it: so only the orphans near a cell whose labelled state or
+        component changed are looked at."""
         h, w = self._cells.shape
         p = self._p
         comp = self._comp.ravel()
@@ -845,7 +849,10 @@ class LiveSegmentation:
         # whose component changed, and those of components that crossed the
         # size of a region
         cand = [base_changed, comp_changed]
-        cand += [np.flatnonzero(comp == i) for i in crossed.tolist() if self._size[i] > 0]
+        for i in crossed.tolist():
+            if self._size[i] > 0:
+                r0, r1, c0, c1 = (int(v) for v in self._bbox[i])
+                cand.append(cells_in((r0, r1, c0, c1), self._comp[r0:r1, c0:c1] == i, w))
         cand = np.unique(np.concatenate(cand))
         new = self._sealed.reshape(-1)[cand] & (self._cutcount.reshape(-1)[cand] == 0) & kept[comp[cand]]
         status = cand[new != labelled[cand]]
@@ -857,30 +864,42 @@ class LiveSegmentation:
         free = self._free.reshape(-1)
         gone = status[(~free[status]) | labelled[status]]
         src[gone] = -1
+        moved = []              # the orphans whose source was looked for again
         if len(status):
             reach = max(self._orphan_reach, 1) + 1
             for box in boxes_around(status, (h, w), reach):
-                self._orphans_in(box, labelled, src)
-        of = np.flatnonzero(src >= 0)
-        if len(of):
-            self._orphan_reach = max(self._orphan_reach,
-                                     int(math.ceil(float(np.sqrt(((of // w - src[of] // w) ** 2
-                                                                  + (of % w - src[of] % w) ** 2).max())))))
+                moved.append(self._orphans_in(box, labelled, src))
+        if moved:
+            of = np.concatenate(moved)
+            if len(of):
+                d2 = (of // w - src[of] // w) ** 2 + (of % w - src[of] % w) ** 2
+                self._orphan_reach = max(self._orphan_reach,
+                                         int(math.ceil(float(np.sqrt(d2.max())))))
+        # the orphans whose source's component may have changed
+        src2 = src.reshape(h, w)
+        near = [cells_in(box, src2[box[0]:box[1], box[2]:box[3]] >= 0, w)
+                for box in boxes_around(comp_changed, (h, w), self._orphan_reach + 1)]
+        of = np.unique(np.concatenate(moved + near)) if moved or near else np.zeros(0, np.int64)
         own = self._owner.reshape(-1)
-        at = np.unique(np.concatenate([cand, status]))
+        at = np.unique(np.concatenate([cand, status, of]))
+        was = own[at]
         own[at] = np.where(labelled[at], comp[at], np.int32(-1))
-        own[of] = comp[src[of]]
+        at_src = src[at]
+        orphan = at_src >= 0
+        own[at[orphan]] = comp[at_src[orphan]]
+        diff = own[at] != was
+        return at[diff], was[diff]
 
     def _orphans_in(self, box: tuple[int, int, int, int], labelled: np.ndarray,
-                    src: np.ndarray) -> None:
+                    src: np.ndarray) -> np.ndarray:
         """The nearest labelled cell of every orphan in ``box``, from a window
-        grown until it holds each one's disc."""
+        grown until it holds each one's disc; returns those orphans."""
         h, w = self._cells.shape
         r0, r1, c0, c1 = box
         lab2 = labelled.reshape(h, w)
         orph = self._free[r0:r1, c0:c1] & ~lab2[r0:r1, c0:c1]
         if not orph.any():
-            return
+            return np.zeros(0, np.int64)
         k = max(self._orphan_reach, 2) + 2
         while True:
             ctx = grow(box, k, (h, w))
@@ -899,18 +918,19 @@ class LiveSegmentation:
             if whole or (dd < lim).all():
                 g = (rr + r0) * w + cc + c0
                 src[g] = (ir[yr, yc] + q0) * w + ic[yr, yc] + p0
-                return
+                return g
             k *= 2
 
     # stage 5 -------------------------------------------------------------
-    def _update_measures(self, old_owner: np.ndarray, changed: np.ndarray,
+    def _update_measures(self, changed: np.ndarray, was: np.ndarray,
                          dist_cells: np.ndarray) -> None:
-        """Borders, areas and largest clearances where the regions changed."""
+        """Borders, areas and largest clearances where the regions changed:
+        the cells ``changed`` (sorted) had the owners ``was``."""
         h, w = self._cells.shape
-        old, new = old_owner.ravel(), self._owner.ravel()
+        new = self._owner.ravel()
         if len(changed):
-            _pair_counts_diff(self._adjacency, old, new, changed, (h, w))
-            for ids, sign in ((old[changed], -1), (new[changed], +1)):
+            _pair_counts_diff(self._adjacency, new, changed, was, (h, w))
+            for ids, sign in ((was, -1), (new[changed], +1)):
                 ids = ids[ids >= 0]
                 u, k = np.unique(ids, return_counts=True)
                 for i, n in zip(u.tolist(), k.tolist()):
@@ -918,12 +938,9 @@ class LiveSegmentation:
             self._area = {i: a for i, a in self._area.items() if a > 0}
         for i in [i for i in self._scale if i not in self._area]:
             del self._scale[i]
-        # a region's largest clearance: the old one while its cell is still
-        # the region's with the same clearance, else measured again; and
-        # the changed cells' own
         dist = self._dist.reshape(-1)
         looked = np.unique(np.concatenate([changed, dist_cells]))
-        touched = set(old[looked].tolist()) | set(new[looked].tolist())
+        touched = set(was.tolist()) | set(new[looked].tolist())
         touched.discard(-1)
         moved = np.zeros(h * w, bool)
         moved[dist_cells] = True
@@ -932,7 +949,10 @@ class LiveSegmentation:
                 continue
             value, cell = self._scale.get(i, (-1.0, -1))
             if cell < 0 or new[cell] != i or moved[cell]:
-                mine = np.flatnonzero(new == i)
+                # the region's cells: its component's, and orphans near it
+                r0, r1, c0, c1 = grow(tuple(int(v) for v in self._bbox[i]),   # type: ignore[arg-type]
+                                      self._orphan_reach + 1, (h, w))
+                mine = cells_in((r0, r1, c0, c1), self._owner[r0:r1, c0:c1] == i, w)
                 k = int(np.argmax(dist[mine]))
                 self._scale[i] = (float(dist[mine[k]]), int(mine[k]))
                 continue
@@ -1131,13 +1151,21 @@ def _near_points(cells: np.ndarray, shape: tuple[int, int], k: int,
     return out
 
 
-def _pair_counts_diff(pairs: dict[tuple[int, int], list[int]], old: np.ndarray, new: np.ndarray,
-                      changed: np.ndarray, shape: tuple[int, int]) -> None:
-    """Update ``pairs`` for the cells ``changed`` (flat) whose owner went
-    from ``old`` to ``new``: the neighbour pairs with a changed cell are
+def _pair_counts_diff(pairs: dict[tuple[int, int], list[int]], new: np.ndarray,
+                      changed: np.ndarray, was: np.ndarray, shape: tuple[int, int]) -> None:
+    """Update ``pairs`` for the cells ``changed`` (flat, sorted) whose owner
+    went from ``was`` to ``new``: the neighbour pairs with a changed cell are
     counted out with the old owners and in with the new."""
     h, w = shape
     rr, cc = changed // w, changed % w
+
+    def before(cells: np.ndarray) -> np.ndarray:
+        out = new[cells]
+        k = np.minimum(np.searchsorted(changed, cells), len(changed) - 1)
+        hit = changed[k] == cells
+        out[hit] = was[k[hit]]
+        return out
+
     for d, (dr, dc) in enumerate(DIRECTIONS):
         # pairs (p, p + d) with p or p + d changed, each once: keyed by p
         starts = []
@@ -1148,8 +1176,8 @@ def _pair_counts_diff(pairs: dict[tuple[int, int], list[int]], old: np.ndarray, 
             starts.append(pr[ok] * w + pc[ok])
         ps = np.unique(np.concatenate(starts))
         qs = ps + dr * w + dc
-        for grid, sign in ((old, -1), (new, +1)):
-            for key, k in border_pairs(grid[ps], grid[qs], none=-1):
+        for (a, b), sign in (((before(ps), before(qs)), -1), ((new[ps], new[qs]), +1)):
+            for key, k in border_pairs(a, b, none=-1):
                 entry = pairs.setdefault(key, [0, 0, 0, 0])
                 entry[d] += sign * k
                 if not any(entry):

@@ -22,12 +22,31 @@ def boxes_around(flat: np.ndarray, shape: tuple[int, int], margin: int) -> list[
     (cells whose margins could overlap share a box); no two boxes meet."""
     if len(flat) == 0:
         return []
+    rows, cols = flat // shape[1], flat % shape[1]
+    k = _tile_reach(margin)
+    tr, tc = rows // _TILE, cols // _TILE
+    if tr.max() - tr.min() <= 2 * k + 1 and tc.max() - tc.min() <= 2 * k + 1:
+        # every two tiles grown by k meet: one cluster (a door, a chair
+        # moved), as _tile_boxes would find it, without its filter
+        return [grow((int(rows.min()), int(rows.max()) + 1, int(cols.min()), int(cols.max()) + 1),
+                     margin, shape)]
+    return _tile_boxes(rows, cols, shape, margin)
+
+
+def _tile_reach(margin: int) -> int:
+    """How many tiles a tile is grown by, so that cells whose margins could
+    overlap lie in tiles whose grown squares meet."""
+    return 2 * margin // _TILE + 1
+
+
+def _tile_boxes(rows: np.ndarray, cols: np.ndarray, shape: tuple[int, int], margin: int
+                ) -> list[Box]:
+    """:func:`boxes_around` of the cells at ``rows``, ``cols``: clusters of
+    the tiles that hold them, each grown by :func:`_tile_reach` tiles."""
     h, w = shape
-    rows, cols = flat // w, flat % w
-    th, tw = -(-h // _TILE), -(-w // _TILE)
-    tiles = np.zeros((th, tw), bool)
+    k = _tile_reach(margin)
+    tiles = np.zeros((-(-h // _TILE), -(-w // _TILE)), bool)
     tiles[rows // _TILE, cols // _TILE] = True
-    k = 2 * margin // _TILE + 1
     grown = ndimage.maximum_filter(tiles, size=2 * k + 1, mode="constant", cval=False)
     lab, n = ndimage.label(grown, _EIGHT)
     box = _group_boxes(lab[rows // _TILE, cols // _TILE] - 1, rows, cols, n)
