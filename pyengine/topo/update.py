@@ -216,7 +216,8 @@ class LiveSegmentation:
         # the chains' paths, numbered as ChainIndex numbers them when made
         # from the same paths
         self._paths: list[list[int]] | None = _chain_paths(self._dyn.gvd)
-        self._chain_cps = {cid: self._points_at(_unpad(path, w + 2))
+        dmap = self._dyn.distance_map
+        self._chain_cps = {cid: self._points_at(_unpad(path, w + 2), dmap)
                            for cid, path in enumerate(self._paths)}
         self._gvd_cps: dict[tuple[int, int], list] = {}
         for pts in self._chain_cps.values():
@@ -233,9 +234,9 @@ class LiveSegmentation:
             def thick(q: tuple[int, int]) -> float:
                 return thickness_at(self._obstacle, q, p.max_jamb_wall)
 
+            args = self._jamb_args()
             for r, c in wall_tips(self._walls, self._obstacle, p.max_jamb_wall).tolist():
-                self._set_tip(r * w + c, jamb_at(r, c, self._sealed, self._walls, thick,
-                                                 **self._jamb_args()))
+                self._set_tip(r * w + c, jamb_at(r, c, self._sealed, self._walls, thick, **args))
         clock.lap("critical")
         dmap = DistanceMap(self._dyn.dist2.copy(), self._dyn.obst_r.copy(),
                            self._dyn.obst_c.copy())
@@ -314,10 +315,11 @@ class LiveSegmentation:
     def _points_of(self, cid: int) -> list[CriticalPoint]:
         return self._points_at(self._chains.cells(cid))
 
-    def _points_at(self, cells: np.ndarray) -> list[CriticalPoint]:
-        """The critical points of a chain of these cells."""
+    def _points_at(self, cells: np.ndarray, dmap: DistanceMap | None = None) -> list[CriticalPoint]:
+        """The critical points of a chain of these cells (``dmap``: the
+        dynamic GVD's distance map, if the caller has it)."""
         p = self._p
-        return chain_points(cells, self._dist, self._dyn.distance_map,
+        return chain_points(cells, self._dist, dmap or self._dyn.distance_map,
                             min_rise=p.min_rise, rel_rise=p.rel_rise, side_rise=p.side_rise,
                             reach=p.reach, min_reach=p.min_reach, min_clearance=p.min_clearance,
                             end_window=p.end_window)
@@ -427,17 +429,19 @@ class LiveSegmentation:
         s = _as_cells(set_cells, (h, w), "set_cells")      # type: ignore[arg-type]
         c = _as_cells(clear_cells, (h, w), "clear_cells")  # type: ignore[arg-type]
         sf, cf = s[:, 0] * w + s[:, 1], c[:, 0] * w + c[:, 1]
-        both = np.intersect1d(sf, cf)
-        if len(both):
-            raise ValueError(f"cell {(int(both[0] // w), int(both[0] % w))} is both set and cleared")
+        if len(sf) and len(cf):
+            both = np.intersect1d(sf, cf, assume_unique=True)     # each is distinct cells
+            if len(both):
+                raise ValueError(f"cell {(int(both[0] // w), int(both[0] % w))} is both set "
+                                 "and cleared")
         flat = self._cells.reshape(-1)
         sf, cf = sf[flat[sf] != OCCUPIED], cf[flat[cf] != FREE]
         if len(sf) + len(cf) == 0:
             return UpdateReport(seconds=time.perf_counter() - t0)
-        old = flat.copy()
+        changed = np.concatenate([sf, cf])
+        old = flat[changed]             # put back if the change leaves no room
         flat[sf] = OCCUPIED
         flat[cf] = FREE
-        changed = np.concatenate([sf, cf])
         try:
             places = boxes_around(changed, (h, w), 8)
             area = sum((r1 - r0) * (c1 - c0) for r0, r1, c0, c1 in places)
@@ -447,7 +451,7 @@ class LiveSegmentation:
             else:
                 full = self._update(changed)
         except MapError:
-            flat[:] = old
+            flat[changed] = old
             self._rebuild()
             raise
         seconds = time.perf_counter() - t0
@@ -640,6 +644,7 @@ class LiveSegmentation:
             gone = [t for t in self._tips if r0 <= t // w < r1 and c0 <= t % w < c1]
             todo.update(gone)
         order = sorted(todo)
+        args = self._jamb_args()
         cells = np.array([divmod(t, w) for t in order], np.int64).reshape(-1, 2)
         thin = near_free(self._obstacle, cells, max_wall)
         for t, (r, c), is_thin in zip(order, cells.tolist(), thin.tolist()):
@@ -647,7 +652,7 @@ class LiveSegmentation:
             if not is_end or not is_thin:
                 self._set_tip(t, None)
             else:
-                self._set_tip(t, jamb_at(r, c, self._sealed, self._walls, thickness, **self._jamb_args()))
+                self._set_tip(t, jamb_at(r, c, self._sealed, self._walls, thickness, **args))
 
     # stage 4 -------------------------------------------------------------
     def _update_components(self, base_changed: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
