@@ -395,7 +395,12 @@ class TypeTrainer:
         hour.  A drink served any evening or on a Saturday at any time,
         each rule as often: most are evenings and most are Saturdays (two
         consensus paths), the Saturdays outside the evening are all
-        Saturdays, a third of the evenings are.  Returns, for each such
+        Saturdays, a third of the evenings are.  Or, where they are more
+        than noise would make (:meth:`_too_many`), more than half of them
+        that agree on a value at another consensus path: when a third of
+        such drinks are Saturday evenings, the Saturdays outside the
+        evening are hardly more often Saturdays than the evenings are, but
+        nearly half the drinks are outside the evening.  Returns, for each such
         consensus path, the alternative's observations, each with the
         paths where it agrees with the others."""
         found: dict[Path, dict[int, set[Path]]] = {}
@@ -405,6 +410,7 @@ class TypeTrainer:
                      if path in m and any(t not in keep for t in obs[k].get(path, []))]
             if len(group) < 3:
                 continue
+            too_many = self._too_many(group, len(obs))
             others = [o for k, o in enumerate(obs) if path not in misses[k]]
             for q in sorted((self._irrelevant | set(self._consensus)) - {path}):
                 reach = [o for o in others if q in o]
@@ -417,10 +423,23 @@ class TypeTrainer:
                     # the share among the others, as if each value had been
                     # seen once more (one that none of a few has is not rare)
                     share = (sum(v in o[q] for o in reach) + 1) / (len(reach) + 2)
-                    if _tail(len(having), len(group), share) < _ALTERNATIVE_P:
+                    if (_tail(len(having), len(group), share) < _ALTERNATIVE_P
+                            or (q in self._consensus and 2 * len(having) > len(group)
+                                and too_many)):
                         for k in having:
                             found.setdefault(path, {}).setdefault(k, set()).add(q)
         return found
+
+    def _too_many(self, group: list[int], n: int) -> bool:
+        """Whether more of the ``n`` observations have another value at a
+        consensus path (``group``) than noise would give them: the vote
+        takes a value held by fewer than ``min_share`` of them for noise, so
+        a share of other values clearly above the middle of that band,
+        ``min_share / 2`` (a binomial tail under :data:`_ALTERNATIVE_P`),
+        is not noise.  (The share of other values at the type's other
+        consensus paths says nothing: noise need not reach every path
+        alike, and a benchmark's changes only what its policy tests.)"""
+        return _tail(len(group), n, self.min_share / 2) < _ALTERNATIVE_P
 
     def _lacks(self, leaves: dict[Path, list[str]], path: Path) -> bool:
         """Whether an observation lacks a consensus value at ``path``."""

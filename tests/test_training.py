@@ -274,6 +274,39 @@ def test_training_by_vote_keeps_two_alternatives_both_held_by_most(kb: Knowledge
     assert trainer.ask(visit(kb, "saturday", "morning", 8, "kitchen")) == "no_match"
 
 
+def test_training_by_vote_keeps_two_alternatives_that_overlap_much(kb: KnowledgeBase) -> None:
+    """As above, but a third of the observations are Saturday evenings and
+    four are noise (neither): the Saturdays that are not evenings are
+    hardly more often Saturdays than the evenings are (10 of 14 against 9
+    of 16), so that share says nothing; but 14 of 30 observations without
+    an evening, and 11 without a Saturday, are far more than the type's
+    other paths' share of other values (none here) makes noise: each is an
+    alternative, as most of the observations without one hold the other.
+    (Intersection then keeps no time, as above.)"""
+    days = ["monday", "tuesday", "wednesday", "thursday", "friday", "sunday", "monday"]
+    evenings = [visit(kb, day, "evening", 18 + k % 4) for k, day in enumerate(days)]
+    saturdays = [visit(kb, "saturday", part, h) for part, h in
+                 [("morning", 9), ("afternoon", 14), ("night", 23), ("morning", 11),
+                  ("afternoon", 16), ("night", 1), ("afternoon", 15), ("afternoon", 13),
+                  ("night", 2), ("morning", 8)]]
+    both = [visit(kb, "saturday", "evening", h) for h in (18, 19, 20, 21, 22, 18, 19, 20, 21)]
+    noise = [visit(kb, day, part, h) for day, part, h in
+             [("thursday", "night", 3), ("monday", "morning", 9), ("tuesday", "morning", 7),
+              ("thursday", "night", 4)]]
+    pad = [None] * 10
+    stream = [x for group in zip(evenings + pad, saturdays, both + pad, noise + pad)
+              for x in group if x is not None]
+    assert len(stream) == 30
+    trainer = TypeTrainer(kb, "late_bar", stream[0], vote=True)
+    for f in stream[1:]:
+        trainer.train(f, "match")
+    assert trainer._consensus[("end_time", "weekday")] == ["saturday"]
+    assert trainer._consensus[("end_time", "part_of_day")] == ["evening"]
+    assert trainer.ask(visit(kb, "tuesday", "evening", 19)) == "match"
+    assert trainer.ask(visit(kb, "saturday", "morning", 8)) == "match"
+    assert trainer.ask(visit(kb, "saturday", "morning", 8, "kitchen")) == "no_match"
+
+
 def check_in(kb: KnowledgeBase, guest: str, card: str, *, wrong: str = "") -> str:
     """A guest takes a key card at the reception: ``wrong`` names what
     noise changed (the guest's class, the card's, the action's name, the
