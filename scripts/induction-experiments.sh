@@ -3,7 +3,7 @@
 # on the household benchmark with the baselines, and the stress sweeps
 # (every learner and baseline, on the same splits).  JSON and PNG files
 # go to docs/experiments/ (or $1); progress on stderr.  About 25 minutes
-# on 2 cores (1970 s at 17e10ce, 1532 s at bd8f8d1).
+# on 2 cores (1970 s at 17e10ce, 1532 s at bd8f8d1, 1561 s at 1927a13).
 set -euo pipefail
 out=${1:-docs/experiments}
 mkdir -p "$out"

@@ -943,6 +943,9 @@ class LiveSegmentation:
             self._area = {i: a for i, a in self._area.items() if a > 0}
         for i in [i for i in self._scale if i not in self._area]:
             del self._scale[i]
+        # a region's largest clearance: the old one while its cell is still
+        # the region's with the same clearance, else measured again; and
+        # the changed cells' own
         dist = self._dist.reshape(-1)
         looked = np.unique(np.concatenate([changed, dist_cells]))
         touched = set(was.tolist()) | set(new[looked].tolist())
@@ -955,7 +958,8 @@ class LiveSegmentation:
             value, cell = self._scale.get(i, (-1.0, -1))
             if cell < 0 or new[cell] != i or moved[cell]:
                 # the region's cells: its component's, and orphans near it
-                r0, r1, c0, c1 = grow(tuple(int(v) for v in self._bbox[i]),   # type: ignore[arg-type]
+                b = self._bbox[i]
+                r0, r1, c0, c1 = grow((int(b[0]), int(b[1]), int(b[2]), int(b[3])),
                                       self._orphan_reach + 1, (h, w))
                 mine = cells_in((r0, r1, c0, c1), self._owner[r0:r1, c0:c1] == i, w)
                 k = int(np.argmax(dist[mine]))
