@@ -410,7 +410,7 @@ class TypeTrainer:
                      if path in m and any(t not in keep for t in obs[k].get(path, []))]
             if len(group) < 3:
                 continue
-            too_many = self._too_many(group, len(obs))
+            too_many = self._too_many(len(group), len(obs))
             others = [o for k, o in enumerate(obs) if path not in misses[k]]
             for q in sorted((self._irrelevant | set(self._consensus)) - {path}):
                 reach = [o for o in others if q in o]
@@ -430,16 +430,16 @@ class TypeTrainer:
                             found.setdefault(path, {}).setdefault(k, set()).add(q)
         return found
 
-    def _too_many(self, group: list[int], n: int) -> bool:
-        """Whether more of the ``n`` observations have another value at a
-        consensus path (``group``) than noise would give them: the vote
+    def _too_many(self, k: int, n: int) -> bool:
+        """Whether ``k`` of the ``n`` observations with another value at a
+        consensus path are more than noise would give: the vote
         takes a value held by fewer than ``min_share`` of them for noise, so
         a share of other values clearly above the middle of that band,
         ``min_share / 2`` (a binomial tail under :data:`_ALTERNATIVE_P`),
         is not noise.  (The share of other values at the type's other
         consensus paths says nothing: noise need not reach every path
         alike, and a benchmark's changes only what its policy tests.)"""
-        return _tail(len(group), n, self.min_share / 2) < _ALTERNATIVE_P
+        return _tail(k, n, self.min_share / 2) < _ALTERNATIVE_P
 
     def _lacks(self, leaves: dict[Path, list[str]], path: Path) -> bool:
         """Whether an observation lacks a consensus value at ``path``."""

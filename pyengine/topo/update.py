@@ -216,8 +216,8 @@ class LiveSegmentation:
         # the chains' paths, numbered as ChainIndex numbers them when made
         # from the same paths
         self._paths: list[list[int]] | None = _chain_paths(self._dyn.gvd)
-        dmap = self._dyn.distance_map
-        self._chain_cps = {cid: self._points_at(_unpad(path, w + 2), dmap)
+        live = self._dyn.distance_map
+        self._chain_cps = {cid: self._points_at(_unpad(path, w + 2), live)
                            for cid, path in enumerate(self._paths)}
         self._gvd_cps: dict[tuple[int, int], list] = {}
         for pts in self._chain_cps.values():
@@ -319,7 +319,7 @@ class LiveSegmentation:
         """The critical points of a chain of these cells (``dmap``: the
         dynamic GVD's distance map, if the caller has it)."""
         p = self._p
-        return chain_points(cells, self._dist, dmap or self._dyn.distance_map,
+        return chain_points(cells, self._dist, self._dyn.distance_map if dmap is None else dmap,
                             min_rise=p.min_rise, rel_rise=p.rel_rise, side_rise=p.side_rise,
                             reach=p.reach, min_reach=p.min_reach, min_clearance=p.min_clearance,
                             end_window=p.end_window)
