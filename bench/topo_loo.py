@@ -1,17 +1,24 @@
 """Leave-one-map-out figures of the automatic merge; prints one JSON object.
 
-The merge's four thresholds (``door_ratio``, ``min_room_area``,
-``min_wall_area``, ``jamb_door`` of :class:`pyengine.topo.pipeline.Parameters`)
-were chosen on the benchmark's twelve maps, so the figures of ``episodic topo
-eval`` are in-sample.  Here, for each map, the thresholds are chosen from a
-grid around the defaults on the other eleven maps alone (both variants: the
-best mean of precision and recall over their 22 segmentations), and the held-out
-map is scored with them.  Reported beside the in-sample figures of the
-defaults and of the grid's best on all twelve.  Stages 1 to 4 are run once a
-map (:func:`pyengine.topo.pipeline.remerge` redoes stage 5 only); their own
-parameters stay the defaults, which were chosen on these maps too.
+The merge's five thresholds (``door_ratio``, ``min_room_area``,
+``min_wall_area``, ``jamb_door`` and ``furniture_ratio`` of
+:class:`pyengine.topo.pipeline.Parameters`) were chosen on the benchmark's
+twelve maps, each at 0.025, 0.05 and 0.1 m a cell (a robot's map comes at
+its own resolution), so the figures of ``episodic topo eval`` are in-sample.
+Here, for each map, the thresholds are chosen from a grid on the other
+eleven maps alone (the best mean of precision plus recall over their
+segmentations: both variants at every resolution), and the held-out map is
+scored with them at every resolution.  Reported beside the in-sample figures
+of the defaults and of the grid's best on all twelve.
+Stages 1 to 4 are run once a map; their own parameters stay the defaults,
+which were chosen on these maps too.  Stage 5 is measured once a map (and
+``min_wall_area``: :func:`pyengine.topo.merge.auto_facts`), and each set of
+thresholds costs its region graph: :func:`~pyengine.topo.merge.room_labels`
+and :func:`~pyengine.topo.evaluate.score_merged`, checked against
+:func:`~pyengine.topo.pipeline.remerge` and :func:`~pyengine.topo.evaluate.score`
+for the defaults on every map.
 
-    .venv/bin/python bench/topo_loo.py [--maps DIR] [--resolution M]
+    .venv/bin/python bench/topo_loo.py [--maps DIR] [--resolutions M,M,...] [--grid JSON]
 """
 from __future__ import annotations
 
@@ -28,72 +35,112 @@ HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent))
 
 from pyengine.topo.evaluate import (MIN_AREA, ground_truth_rooms, read_truth_image,  # noqa: E402
-                                    resample_truth, score)
+                                    region_overlaps, resample_truth, score, score_merged)
 from pyengine.topo.grid import load_map, resample  # noqa: E402
-from pyengine.topo.pipeline import Parameters, remerge, segment  # noqa: E402
+from pyengine.topo.merge import auto_facts, obstacle_sizes, room_labels  # noqa: E402
+from pyengine.topo.pipeline import Parameters, Segmentation, remerge, segment  # noqa: E402
 
 log = logging.getLogger("bench.topo_loo")
 
-GRID = {"door_ratio": (0.5, 0.6, 0.7), "min_room_area": (2.5, 3.75, 5.0),
-        "min_wall_area": (0.5, 0.75, 1.0), "jamb_door": (0.8, 1.0, 1.2)}
-"""The thresholds tried: the defaults and one step either side."""
+GRID = {"door_ratio": (0.4, 0.45, 0.5, 0.55, 0.6), "min_room_area": (1.0, 1.5, 2.0, 2.5, 3.75),
+        "min_wall_area": (0.15, 0.25, 0.35, 0.5, 0.75), "jamb_door": (1.0, 1.2, 1.4),
+        "furniture_ratio": (0.1, 0.15, 0.2, 0.3, 0.4)}
+"""The thresholds tried: the defaults among them, and at least one step
+either side of each."""
 
 
-def _mean(rows: list[dict], variant: str, key: str) -> float:
-    return round(statistics.fmean(r[key] for r in rows if r["variant"] == variant), 4)
+def _scores(seg: Segmentation, gt, combos: list[dict], min_area: int) -> list[tuple[float, float]]:
+    """(precision, recall) of ``seg`` merged with every set of thresholds."""
+    regions = seg.regions
+    adjacency = regions.adjacency()
+    sizes = obstacle_sizes(~seg.sealed)
+    overlaps = region_overlaps(regions.labels, gt, min_area=min_area)
+    facts = {}
+    out = []
+    for combo in combos:
+        cells = Parameters(**combo).in_cells(seg.grid.resolution)
+        if cells.min_wall not in facts:
+            facts[cells.min_wall] = auto_facts(regions, seg.distance, obstacle_size=sizes,
+                                               min_wall=cells.min_wall)
+        scale, doors = facts[cells.min_wall]
+        names = room_labels(regions.count, scale, doors, adjacency, regions.areas,
+                            door_ratio=cells.door_ratio, min_room_area=cells.min_room_area,
+                            jamb_door=cells.jamb_door, furniture_ratio=cells.furniture_ratio)
+        # a name is one room (room_labels's groups are connected), numbered
+        # as merge_regions numbers them: by their lowest region
+        ids: dict[str, int] = {}
+        room_of = [0] + [ids.setdefault(names[r], len(ids) + 1)
+                         for r in range(1, regions.count + 1)]
+        s = score_merged(overlaps, room_of, min_area=min_area)
+        out.append((s.precision, s.recall))
+    return out
+
+
+def _mean(values: list[float]) -> float:
+    return round(statistics.fmean(values), 4)
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--maps", type=Path, default=HERE.parent.parent / "shared" / "maps" / "bormann")
-    ap.add_argument("--resolution", type=float, default=0.05,
-                    help="resample every map and its ground truth to this many metres a cell")
+    ap.add_argument("--resolutions", default="0.025,0.05,0.1",
+                    help="resample every map and its ground truth to these metres a cell")
+    ap.add_argument("--grid", type=json.loads, default=GRID,
+                    help="the thresholds to try, as JSON (default: GRID)")
     args = ap.parse_args()
     logging.basicConfig(level=logging.INFO, format="%(message)s", stream=sys.stderr)
+    logging.getLogger("pyengine").setLevel(logging.WARNING)     # a line a map, not a stage
     start = time.perf_counter()
-    min_area = int(round(MIN_AREA * (0.05 / args.resolution) ** 2))
-    combos = [dict(zip(GRID, values)) for values in itertools.product(*GRID.values())]
-    # scores[combo index][(map, variant)] = (precision, recall)
-    scores: list[dict[tuple[str, str], tuple[float, float]]] = [{} for _ in combos]
+    resolutions = [float(r) for r in args.resolutions.split(",")]
+    grid_of = {name: tuple(values) for name, values in args.grid.items()}
+    combos = [dict(zip(grid_of, values)) for values in itertools.product(*grid_of.values())]
+    default = next(i for i, c in enumerate(combos)
+                   if all(getattr(Parameters(), p) == v for p, v in c.items()))
+    # scores[(resolution, map, variant)] = [(precision, recall) of each combo]
+    scores: dict[tuple[float, str, str], list[tuple[float, float]]] = {}
     truths = sorted(args.maps.glob("*_gt_segmentation.png"))
     for k, gt_path in enumerate(truths, start=1):
         name = gt_path.name[: -len("_gt_segmentation.png")]
-        gt = ground_truth_rooms(resample_truth(read_truth_image(gt_path), 0.05, args.resolution),
-                                min_area=min_area)
-        for variant, suffix in (("plain", ""), ("furnished", "_furnitures")):
-            grid = resample(load_map(args.maps / f"{name}{suffix}.png"), args.resolution)
-            seg = segment(grid, merge="none")
-            for i, combo in enumerate(combos):
-                s = score(remerge(seg, params=Parameters(**combo)).rooms.labels, gt,
-                          min_area=min_area)
-                scores[i][(name, variant)] = (s.precision, s.recall)
-        log.info("[%d/%d] %s: %d thresholds (%.0f s)", k, len(truths), name, len(combos),
-                 time.perf_counter() - start)
-    keys = sorted(scores[0])
-    maps = sorted({m for m, _ in keys})
-    default = next(i for i, c in enumerate(combos)
-                   if all(getattr(Parameters(), p) == v for p, v in c.items()))
+        grey = read_truth_image(gt_path)
+        for res in resolutions:
+            min_area = int(round(MIN_AREA * (0.05 / res) ** 2))
+            gt = ground_truth_rooms(resample_truth(grey, 0.05, res), min_area=min_area)
+            for variant, suffix in (("plain", ""), ("furnished", "_furnitures")):
+                grid = resample(load_map(args.maps / f"{name}{suffix}.png"), res)
+                seg = segment(grid, merge="none")
+                key = (res, name, variant)
+                scores[key] = _scores(seg, gt, combos, min_area)
+                check = score(remerge(seg).rooms.labels, gt, min_area=min_area)
+                if (check.precision, check.recall) != scores[key][default]:
+                    raise AssertionError(f"{key}: the grid's defaults score "
+                                         f"{scores[key][default]}, remerge {check}")
+        log.info("[%d/%d] %s: %d thresholds at %d resolutions (%.0f s)", k, len(truths), name,
+                 len(combos), len(resolutions), time.perf_counter() - start)
+    maps = sorted({m for _, m, _ in scores})
 
     def objective(i: int, held_out: str | None) -> float:
-        return statistics.fmean(p + r for (m, _), (p, r) in scores[i].items() if m != held_out)
+        return statistics.fmean(sum(v[i]) for (_, m, _), v in scores.items() if m != held_out)
 
-    def rows(pick: dict[str, int]) -> list[dict]:
-        return [{"map": m, "variant": v, "precision": scores[pick[m]][(m, v)][0],
-                 "recall": scores[pick[m]][(m, v)][1]} for m, v in keys]
+    def figures(pick: dict[str, int]) -> dict[str, dict[str, dict[str, float]]]:
+        out: dict[str, dict[str, dict[str, float]]] = {}
+        for res in resolutions:
+            out[str(res)] = {}
+            for variant in ("plain", "furnished"):
+                rows = [scores[(res, m, variant)][pick[m]] for m in maps]
+                out[str(res)][variant] = {"precision": _mean([p for p, _ in rows]),
+                                          "recall": _mean([r for _, r in rows])}
+        return out
 
     best = max(range(len(combos)), key=lambda i: objective(i, None))
     loo = {m: max(range(len(combos)), key=lambda i: objective(i, m)) for m in maps}
-    out = {"resolution": args.resolution, "grid": GRID, "maps": len(maps),
-           "seconds": round(time.perf_counter() - start, 1)}
-    for label, pick in (("in_sample_defaults", {m: default for m in maps}),
-                        ("in_sample_best", {m: best for m in maps}),
-                        ("leave_one_map_out", loo)):
-        table = rows(pick)
-        out[label] = {v: {"precision": _mean(table, v, "precision"),
-                          "recall": _mean(table, v, "recall")} for v in ("plain", "furnished")}
-    out["in_sample_best"]["thresholds"] = combos[best]
-    out["leave_one_map_out"]["thresholds"] = {m: combos[i] for m, i in loo.items()}
-    json.dump(out, sys.stdout, indent=1)
+    result = {"resolutions": resolutions, "grid": grid_of, "maps": len(maps),
+              "defaults": combos[default],
+              "seconds": round(time.perf_counter() - start, 1),
+              "in_sample_defaults": figures({m: default for m in maps}),
+              "in_sample_best": {"thresholds": combos[best], **figures({m: best for m in maps})},
+              "leave_one_map_out": {"thresholds": {m: combos[i] for m, i in loo.items()},
+                                    **figures(loo)}}
+    json.dump(result, sys.stdout, indent=1)
     print()
 
 

@@ -307,6 +307,19 @@ def test_protocol_ignores_small_segments_and_rooms() -> None:
     assert s.rooms == 2 and s.segments == 2
 
 
+def test_scoring_merged_regions_from_their_overlaps_is_scoring_the_image() -> None:
+    from pyengine.topo.evaluate import region_overlaps, score_merged
+
+    rng = np.random.default_rng(3)
+    regions = np.repeat(np.repeat(rng.integers(0, 40, (12, 12)), 6, axis=0), 6, axis=1)
+    gt = np.repeat(np.repeat(rng.integers(0, 5, (6, 6)), 12, axis=0), 12, axis=1)
+    overlaps = region_overlaps(regions, gt, min_area=50)
+    for _ in range(20):
+        room_of = np.concatenate([[0], rng.integers(0, 12, regions.max())])
+        assert score_merged(overlaps, room_of, min_area=50) == score(room_of[regions], gt,
+                                                                     min_area=50)
+
+
 def test_ground_truth_rooms_are_8_connected_over_250() -> None:
     grey = np.zeros((30, 30), np.uint8)
     grey[1:15, 1:15] = 255
@@ -319,11 +332,11 @@ def test_ground_truth_rooms_are_8_connected_over_250() -> None:
 def test_benchmark_figures_hold() -> None:
     from pyengine.topo.evaluate import evaluate_folder
 
-    # the README's figures (0.970 and 0.978 unfurnished, 0.973 and 0.877
+    # the README's figures (0.970 and 0.983 unfurnished, 0.970 and 0.905
     # furnished), less a margin for a change that moves a map's door or two
     auto = evaluate_folder(BENCHMARK, "auto")["mean"]
-    assert auto["plain"]["precision"] >= 0.955 and auto["plain"]["recall"] >= 0.965
-    assert auto["furnished"]["precision"] >= 0.955 and auto["furnished"]["recall"] >= 0.86
+    assert auto["plain"]["precision"] >= 0.955 and auto["plain"]["recall"] >= 0.97
+    assert auto["furnished"]["precision"] >= 0.955 and auto["furnished"]["recall"] >= 0.89
     oracle = evaluate_folder(BENCHMARK, "oracle")["mean"]
     assert oracle["plain"]["precision"] >= 0.98 and oracle["plain"]["recall"] >= 0.96
 
@@ -443,6 +456,24 @@ def test_remerge_is_segmenting_again_with_other_merge_thresholds() -> None:
         assert again.regions is seg.regions and set(again.seconds) == set(seg.seconds)
     assert not np.array_equal(remerge(seg, params=Parameters(door_ratio=0.05)).rooms.labels,
                               seg.rooms.labels)
+
+
+def test_regions_parted_by_furniture_alone_are_one_room_unless_narrowly() -> None:
+    from pyengine.topo.merge import room_labels
+
+    def joined(clearance: float, in_wall: bool, ratio: float = 0.4) -> bool:
+        # two regions of 30 cells' clearance with one line between them and a
+        # short border (no line: a border of 60 pairs is a passage of 10)
+        names = room_labels(2, {1: 30.0, 2: 30.0}, [((1, 2), clearance, "gvd", in_wall)],
+                            {(1, 2): 60}, np.array([0, 5000, 5000]), door_ratio=0.6,
+                            min_room_area=100.0, jamb_door=0.0, furniture_ratio=ratio)
+        return names[1] == names[2]
+
+    assert joined(13.0, in_wall=False)            # a gap between tables: 13 > 0.4 * 30
+    assert not joined(13.0, in_wall=True)         # a doorway in a wall: 13 <= 0.6 * 30
+    assert not joined(11.0, in_wall=False)        # narrow: judged by the border, 10 <= 18
+    assert not joined(13.0, in_wall=False, ratio=0.5)
+    assert joined(19.0, in_wall=True)             # wider than a doorway
 
 
 def _join_small_rooms_by_rounds(uf, ids, areas, adjacency, min_room_area) -> None:

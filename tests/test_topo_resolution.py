@@ -17,20 +17,21 @@ from pyengine.topo.synth import generate_floor_plan, save_floor_plan
 def test_the_defaults_are_the_benchmarks_cells_at_its_resolution() -> None:
     """At 0.05 m a cell the metres give the cell values chosen on the benchmark."""
     cells = Parameters().in_cells(0.05)
-    assert (cells.min_free, cells.seal, cells.min_region, cells.min_wall) == (16, 3, 30, 300)
-    assert cells.min_room_area == 1500
+    assert (cells.min_free, cells.seal, cells.min_region, cells.min_wall) == (16, 3, 30, 140)
+    assert cells.min_room_area == 800
     assert (cells.min_jamb_stub, cells.end_window) == (4, 2)
     for name, value in [("min_rise", 2.0), ("side_rise", 0.75), ("min_reach", 10.0),
                         ("min_clearance", 1.5), ("max_jamb_gap", 60.0), ("max_jamb_wall", 5.0),
-                        ("jamb_door", 20.0)]:
+                        ("jamb_door", 24.0)]:
         assert math.isclose(getattr(cells, name), value), name
-    assert (cells.separation, cells.rel_rise, cells.reach, cells.door_ratio) == (1.0, 0.25, 4.0, 0.6)
+    assert (cells.separation, cells.rel_rise, cells.reach, cells.door_ratio,
+            cells.furniture_ratio) == (1.0, 0.25, 4.0, 0.45, 0.2)
 
 
 def test_lengths_scale_with_the_resolution_and_areas_with_its_square() -> None:
     coarse, fine = Parameters().in_cells(0.1), Parameters().in_cells(0.025)
-    assert math.isclose(coarse.jamb_door, 10.0) and math.isclose(fine.jamb_door, 40.0)
-    assert (coarse.min_room_area, fine.min_room_area) == (375, 6000)
+    assert math.isclose(coarse.jamb_door, 12.0) and math.isclose(fine.jamb_door, 48.0)
+    assert (coarse.min_room_area, fine.min_room_area) == (200, 3200)
     assert (coarse.seal, fine.seal) == (2, 6)
 
 
@@ -90,3 +91,25 @@ def test_resampled_plans_give_the_same_rooms(tmp_path: Path) -> None:
         mean = got["mean"]["plain"]
         for key in ("precision", "recall"):
             assert abs(mean[key] - base[key]) <= 0.01, (resolution, key, mean[key], base[key])
+
+
+def test_a_jamb_line_follows_the_wall_past_a_jog_in_its_skeleton() -> None:
+    """At a coarse cell a wall's skeleton jogs a cell within the stub; the
+    line's direction is taken over the wall's straight run (8 cells), not
+    over the stub alone, where the jog would slant it by 1 in 2."""
+    from pyengine.topo.critical import jamb_at
+
+    free = np.ones((40, 40), bool)
+    free[0:16, 18:21] = False           # a wall three cells thick, ending at row 15 ...
+    free[28:, :] = False                # ... and the wall across the gap, 12 cells on
+    walls = np.zeros_like(free)
+    walls[0:14, 19] = True              # its skeleton, with a jog two cells from the tip
+    walls[14:16, 20] = True
+    p, looked = jamb_at(15, 20, free, walls, lambda q: 1.0, max_gap=30.0, max_wall=2.5,
+                        min_stub=2)
+    assert p is not None and p.kind == "jamb"
+    # two cells back the jog gives a slope of 1 in 2: the line would end 6
+    # columns off and be 13.4 long (clearance 6.7); eight back, 1 in 8
+    assert abs(p.ends[1][1] - 20) <= 2 and p.ends[1][0] == 28
+    assert abs(p.clearance - 6.05) < 0.1
+    assert looked >= 8

@@ -400,11 +400,14 @@ def jamb_at(r: int, c: int, free: np.ndarray, walls: np.ndarray,
     # wall more than a few cells thick bends into a corner at its tip,
     # over about its half thickness (less one cell, the EDT's own)
     skip = int(thickness(back)) - 1
-    near = _walk_back(walls, r, c, skip) if skip > 1 else (r, c)
-    far = _walk_back(walls, r, c, skip + min_stub) if skip > 1 else back
-    looked = max(skip, 0) + min_stub
-    if near is None or far is None:
-        return None, looked
+    if skip <= 1:
+        skip = 0
+    span = max(min_stub, DIRECTION_SPAN)
+    looked = skip + span
+    path = _walk_path(walls, r, c, skip + span)
+    if len(path) <= skip + min_stub:
+        return None, looked                 # a fork within the stub
+    near, far = path[skip], _straight_end(path, skip, skip + min_stub)
     dr, dc = near[0] - far[0], near[1] - far[1]
     norm = float(np.hypot(dr, dc))
     if norm == 0:
@@ -433,6 +436,48 @@ def jamb_at(r: int, c: int, free: np.ndarray, walls: np.ndarray,
     if not free[mid]:
         return None, looked
     return CriticalPoint(mid[0], mid[1], gap / 2.0, (end0, (hit[0], hit[1])), "jamb"), looked
+
+
+DIRECTION_SPAN = 8
+"""How far back along a wall's skeleton (cells) :func:`jamb_at` takes the
+wall's direction from where the wall runs straight: a digital line of n
+cells gives its direction within about atan(1/n), so the stub's own length
+at a coarse cell (0.2 m: two cells at 0.1 m, 27 degrees) would slant a jamb
+line by a cell every two it crosses."""
+
+
+def _walk_path(skel: np.ndarray, r: int, c: int, steps: int) -> list[tuple[int, int]]:
+    """The skeleton cells from the end (r, c) back up to ``steps`` cells,
+    (r, c) first, to the last one before a fork or the skeleton's end."""
+    h, w = skel.shape
+    path = [(r, c)]
+    prev = None
+    for _ in range(steps):
+        cur = path[-1]
+        nxt = [(cur[0] + dr, cur[1] + dc) for dr, dc in _OFFSETS
+               if 0 <= cur[0] + dr < h and 0 <= cur[1] + dc < w
+               and skel[cur[0] + dr, cur[1] + dc] and (cur[0] + dr, cur[1] + dc) != prev]
+        if len(nxt) != 1:
+            break
+        prev = cur
+        path.append(nxt[0])
+    return path
+
+
+def _straight_end(path: list[tuple[int, int]], start: int, least: int) -> tuple[int, int]:
+    """The farthest cell of ``path`` (at least index ``least``) such that
+    every cell from ``start`` to it lies within one cell of the line from
+    ``path[start]`` to it: the end of the straight run of the wall."""
+    r0, c0 = path[start]
+    best = least
+    for k in range(least + 1, len(path)):
+        dr, dc = path[k][0] - r0, path[k][1] - c0
+        norm = float(np.hypot(dr, dc))
+        if norm == 0 or any(abs((q[0] - r0) * dc - (q[1] - c0) * dr) > norm
+                            for q in path[start + 1:k]):
+            break
+        best = k
+    return path[best]
 
 
 def _walk_back(skel: np.ndarray, r: int, c: int, steps: int) -> tuple[int, int] | None:

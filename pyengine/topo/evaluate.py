@@ -33,8 +33,8 @@ from scipy import ndimage
 from .grid import MapError, load_map, resample, resample_factor
 from .pipeline import segment
 
-__all__ = ["Score", "score", "ground_truth_rooms", "resample_truth", "read_truth_image",
-           "evaluate_folder", "MIN_AREA"]
+__all__ = ["Score", "score", "region_overlaps", "score_merged", "ground_truth_rooms",
+           "resample_truth", "read_truth_image", "evaluate_folder", "MIN_AREA"]
 
 log = logging.getLogger(__name__)
 
@@ -101,11 +101,18 @@ def score(segmentation: np.ndarray, rooms: np.ndarray, *, min_area: int = MIN_AR
     seg, seg_sizes = _compact(segmentation, min_area)
     gt, gt_sizes = _compact(rooms, min_area)
     ns, ng = len(seg_sizes), len(gt_sizes)
-    if ns == 0 or ng == 0:
-        return Score(0.0, 0.0, 0.0, 0.0, ns, ng)
     both = (seg > 0) & (gt > 0)
     pair = seg[both] * (ng + 1) + gt[both]
     overlap = np.bincount(pair, minlength=(ns + 1) * (ng + 1)).reshape(ns + 1, ng + 1)[1:, 1:]
+    return _figures(overlap, seg_sizes, gt_sizes)
+
+
+def _figures(overlap: np.ndarray, seg_sizes: np.ndarray, gt_sizes: np.ndarray) -> Score:
+    """The protocol's figures from o(s, g) of the segments and rooms that
+    count, and their sizes."""
+    ns, ng = len(seg_sizes), len(gt_sizes)
+    if ns == 0 or ng == 0:
+        return Score(0.0, 0.0, 0.0, 0.0, ns, ng)
     best_s = overlap.max(axis=1)          # per segment
     best_g = overlap.max(axis=0)          # per room
     return Score(
@@ -116,6 +123,42 @@ def score(segmentation: np.ndarray, rooms: np.ndarray, *, min_area: int = MIN_AR
         segments=ns,
         rooms=ng,
     )
+
+
+def region_overlaps(regions: np.ndarray, rooms: np.ndarray, *,
+                    min_area: int = MIN_AREA) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """What :func:`score_merged` needs of regions (a label image of ids
+    0..n, 0 none) and ground-truth ``rooms``: o(r, g) for every region r
+    (row 0: no region) and every room g that counts, the regions' sizes and
+    the rooms' sizes."""
+    if regions.shape != rooms.shape:
+        raise ValueError(f"regions {regions.shape} and ground truth {rooms.shape} differ in size")
+    gt, gt_sizes = _compact(rooms, min_area)
+    n = int(regions.max(initial=0)) + 1
+    ng = len(gt_sizes)
+    sizes = np.bincount(regions.ravel(), minlength=n)
+    inside = gt > 0
+    overlap = np.bincount(regions[inside].astype(np.int64) * ng + (gt[inside] - 1),
+                          minlength=n * ng).reshape(n, ng)
+    return overlap, sizes, gt_sizes
+
+
+def score_merged(overlaps: tuple[np.ndarray, np.ndarray, np.ndarray], room_of: np.ndarray, *,
+                 min_area: int = MIN_AREA) -> Score:
+    """:func:`score` of the rooms that merge regions, from the regions'
+    :func:`region_overlaps` and each region's room (``room_of[r]``, 0 for
+    none; ``room_of[0]`` is 0): what ``score(room_of[regions], rooms)``
+    gives, without the images, so that many merges of one map's regions
+    are scored at the cost of their region graph."""
+    overlap, sizes, gt_sizes = overlaps
+    room_of = np.asarray(room_of, np.int64)
+    m = int(room_of.max(initial=0)) + 1
+    room_overlap = np.zeros((m, overlap.shape[1]), np.int64)
+    np.add.at(room_overlap, room_of, overlap)
+    room_sizes = np.bincount(room_of, weights=sizes, minlength=m).astype(np.int64)
+    keep = room_sizes > min_area
+    keep[0] = False
+    return _figures(room_overlap[keep], room_sizes[keep], gt_sizes)
 
 
 def read_truth_image(path: Path) -> np.ndarray:

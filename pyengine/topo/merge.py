@@ -15,8 +15,10 @@ Labels come from one of four places:
   most (:func:`oracle_labels`), which is what hand labels amount to;
 - geometry alone (:func:`auto_labels`), which the thesis left to a person:
   two touching regions are one room unless the passage between them is a
-  doorway, that is, much narrower than the wider of them, and regions too small
-  to be rooms join the neighbour they share most border with.
+  doorway, that is, in a wall and much narrower than the wider of them
+  (regions parted only by gaps at furniture are one room unless a gap is
+  narrower still), and regions too small to be rooms join the neighbour
+  they share most border with.
 
 Examples
 --------
@@ -43,8 +45,9 @@ from .gvd import DistanceMap
 from .regions import Regions
 
 __all__ = ["Rooms", "merge_regions", "read_label_file", "read_objects_file", "labels_from_objects",
-           "oracle_labels", "auto_labels", "room_labels", "region_maxima", "ComponentSizes",
-           "obstacle_sizes", "on_wall", "name_rooms", "OBJECT_ROOMS"]
+           "oracle_labels", "auto_labels", "auto_facts", "DoorFact", "room_labels",
+           "region_maxima", "ComponentSizes", "obstacle_sizes", "on_wall", "name_rooms",
+           "OBJECT_ROOMS"]
 
 OBJECT_ROOMS: dict[str, str] = {
     "fridge": "kitchen", "oven": "kitchen", "sink": "kitchen", "microwave": "kitchen",
@@ -243,7 +246,7 @@ def oracle_labels(regions: Regions, rooms: np.ndarray) -> dict[int, str | None]:
 def auto_labels(regions: Regions, dist: np.ndarray | DistanceMap, *, door_ratio: float = 0.6,
                 min_room_area: float = 1500.0,
                 obstacle_size: np.ndarray | ComponentSizes | None = None,
-                min_wall: int = 300, jamb_door: float = 20.0,
+                min_wall: int = 300, jamb_door: float = 20.0, furniture_ratio: float = 0.4,
                 adjacency: Mapping[tuple[int, int], int] | None = None) -> dict[int, str]:
     """Labels from geometry alone: one label per room the geometry suggests.
 
@@ -264,22 +267,48 @@ def auto_labels(regions: Regions, dist: np.ndarray | DistanceMap, *, door_ratio:
     obstacle_size : ndarray of int or ComponentSizes, optional
         For every obstacle cell, the size of its 8-connected obstacle
         component.  A doorway is in a wall: a line that ends on an obstacle
-        of fewer than ``min_wall`` cells (a chair, a table) is a gap between
-        furniture, not a doorway.
+        of fewer than ``min_wall`` cells (a chair, a table) is a gap at
+        furniture, not a doorway (see ``furniture_ratio``).
     jamb_door : float
         A line that continues a wall across a gap (a ``jamb`` critical
         point) whose clearance is at most this is a doorway whatever the
         widths of the regions: it is how doorways as wide as the room they
         open (cubicles, alcoves) are told from a widening of free space.
+    furniture_ratio : float
+        Two regions that no doorway line in a wall parts, but lines with an
+        end on furniture do, are one room when the narrowest of those lines
+        is wider than ``furniture_ratio`` times the larger of the regions'
+        largest clearances: furniture stands inside rooms, so a gap beside
+        it parts a room only where it is much narrower than the room (a
+        desk pushed against a door's jamb).  Narrower, the regions are
+        judged as if no line parted them.
     adjacency : optional
         Precomputed :meth:`Regions.adjacency`.
     """
-    n = regions.count
-    if n == 0:
+    if regions.count == 0:
         return {}
     if adjacency is None:
         adjacency = regions.adjacency()
-    ids = np.arange(1, n + 1)
+    scale, doors = auto_facts(regions, dist, obstacle_size=obstacle_size, min_wall=min_wall)
+    return room_labels(regions.count, scale, doors, adjacency, regions.areas,
+                       door_ratio=door_ratio, min_room_area=min_room_area, jamb_door=jamb_door,
+                       furniture_ratio=furniture_ratio)
+
+
+DoorFact = tuple[tuple[int, int], float, str, bool]
+"""A doorway as :func:`room_labels` takes it: its two regions, its
+clearance, its kind, and whether both its ends are on walls."""
+
+
+def auto_facts(regions: Regions, dist: np.ndarray | DistanceMap, *,
+               obstacle_size: np.ndarray | ComponentSizes | None = None,
+               min_wall: int = 300) -> tuple[dict[int, float], list[DoorFact]]:
+    """What :func:`auto_labels` measures of the regions: each region's
+    largest clearance (region id to cells) and the doorways as
+    :data:`DoorFact` (arguments as for :func:`auto_labels`).  With
+    :func:`room_labels` on them, the same labels as :func:`auto_labels`;
+    apart, many thresholds can be tried on one measurement."""
+    n = regions.count
     if isinstance(dist, DistanceMap):       # the largest distance is the root of the largest square
         scale = np.sqrt(region_maxima(dist.dist2, regions.labels, n)[1:].astype(float))
     else:
@@ -290,9 +319,7 @@ def auto_labels(regions: Regions, dist: np.ndarray | DistanceMap, *, door_ratio:
         in_wall = obstacle_size is None or all(on_wall(obstacle_size, end, (h, w), min_wall)
                                                for end in door.point.ends)
         doors.append((door.regions, door.point.clearance, door.point.kind, in_wall))
-    return room_labels(n, dict(zip(ids.tolist(), np.asarray(scale, float).tolist())), doors,
-                       adjacency, regions.areas, door_ratio=door_ratio,
-                       min_room_area=min_room_area, jamb_door=jamb_door)
+    return dict(zip(range(1, n + 1), np.asarray(scale, float).tolist())), doors
 
 
 class ComponentSizes:
@@ -338,17 +365,19 @@ def region_maxima(values: np.ndarray, labels: np.ndarray, n: int) -> np.ndarray:
     return out
 
 
-def room_labels(n: int, scale: Mapping[int, float],
-                doors: Iterable[tuple[tuple[int, int], float, str, bool]],
+def room_labels(n: int, scale: Mapping[int, float], doors: Iterable[DoorFact],
                 adjacency: Mapping[tuple[int, int], int], areas: np.ndarray, *,
-                door_ratio: float, min_room_area: float, jamb_door: float) -> dict[int, str]:
+                door_ratio: float, min_room_area: float, jamb_door: float,
+                furniture_ratio: float) -> dict[int, str]:
     """:func:`auto_labels` from what it measures: regions 1..n, each one's
     largest clearance ``scale``, the doorways as (regions, clearance, kind,
     whether both ends are on walls), the adjacency and the regions' areas."""
-    narrowest: dict[tuple[int, int], float] = {}
+    narrowest: dict[tuple[int, int], float] = {}      # lines in walls
+    at_furniture: dict[tuple[int, int], float] = {}   # lines with an end on furniture
     jambs: set[tuple[int, int]] = set()
     for key, clearance, kind, in_wall in doors:
         if not in_wall:
+            at_furniture[key] = min(at_furniture.get(key, np.inf), clearance)
             continue
         narrowest[key] = min(narrowest.get(key, np.inf), clearance)
         if kind == "jamb" and clearance <= jamb_door:
@@ -356,11 +385,15 @@ def room_labels(n: int, scale: Mapping[int, float],
     ids = list(range(1, n + 1))
     uf = _UnionFind(ids)
     for (a, b), border in adjacency.items():
+        wider = max(scale[a], scale[b])
+        if (a, b) not in narrowest and at_furniture.get((a, b), 0.0) > furniture_ratio * wider:
+            uf.union(a, b)                  # parted by furniture alone, and not narrowly
+            continue
         # a border with no doorway line across it: its clearance taken as
         # half its length, at about three neighbour pairs a cell of a
         # straight border (Regions.adjacency counts pairs)
         passage = narrowest.get((a, b), border / 6.0)
-        if (a, b) not in jambs and passage > door_ratio * max(scale[a], scale[b]):
+        if (a, b) not in jambs and passage > door_ratio * wider:
             uf.union(a, b)
     # too small to be a room: join the neighbour with the longest border
     _join_small_rooms(uf, ids, areas, adjacency, min_room_area)

@@ -64,12 +64,13 @@ class Parameters:
     max_jamb_wall: float = 0.25     # m: the thickest wall that ends in a jamb
     min_jamb_stub: float = 0.20     # m: how far a wall runs straight to its jamb
     min_region_area: float = 0.075  # m2, stage 4: smaller parts join a neighbour
-    door_ratio: float = 0.6         # ratio, stage 5 (auto): see merge.auto_labels
-    min_room_area: float = 3.75     # m2
-    min_wall_area: float = 0.75     # m2: smaller obstacles are furniture, not walls
-    jamb_door: float = 1.0          # m
+    door_ratio: float = 0.45        # ratio, stage 5 (auto): see merge.auto_labels
+    min_room_area: float = 2.0      # m2
+    min_wall_area: float = 0.35     # m2: smaller obstacles are furniture, not walls
+    jamb_door: float = 1.2          # m
+    furniture_ratio: float = 0.2    # ratio: see merge.auto_labels
 
-    _RATIOS = ("separation", "rel_rise", "reach", "door_ratio")
+    _RATIOS = ("separation", "rel_rise", "reach", "door_ratio", "furniture_ratio")
 
     def __post_init__(self) -> None:
         for name, value in vars(self).items():
@@ -104,7 +105,7 @@ class Parameters:
             min_jamb_stub=max(1, int(round(length(self.min_jamb_stub)))),
             min_region=area(self.min_region_area), door_ratio=self.door_ratio,
             min_room_area=float(area(self.min_room_area)), min_wall=area(self.min_wall_area),
-            jamb_door=length(self.jamb_door))
+            jamb_door=length(self.jamb_door), furniture_ratio=self.furniture_ratio)
 
 
 @dataclass(frozen=True)
@@ -130,6 +131,7 @@ class CellParameters:
     min_room_area: float
     min_wall: int
     jamb_door: float
+    furniture_ratio: float
 
 
 @dataclass
@@ -291,7 +293,7 @@ def remerge(seg: Segmentation, *, merge: MergeMode = "auto",
 
     Stages 1 to 4 are kept as they are (their parameters in ``params`` are
     not used); only the merge's (``door_ratio``, ``min_room_area``,
-    ``min_wall_area``, ``jamb_door``) are.  :func:`segment` ends with it;
+    ``min_wall_area``, ``jamb_door``, ``furniture_ratio``) are.  :func:`segment` ends with it;
     trying other merge thresholds on a map costs only this stage.
     Arguments as for :func:`segment`.
     """
@@ -304,7 +306,8 @@ def remerge(seg: Segmentation, *, merge: MergeMode = "auto",
         region_names: Mapping[int, str | None] = auto_labels(
             regions, seg.distance, door_ratio=cells.door_ratio,
             min_room_area=cells.min_room_area, obstacle_size=obstacle_sizes(~seg.sealed),
-            min_wall=cells.min_wall, jamb_door=cells.jamb_door, adjacency=adjacency)
+            min_wall=cells.min_wall, jamb_door=cells.jamb_door,
+            furniture_ratio=cells.furniture_ratio, adjacency=adjacency)
     elif merge == "labels":
         assert labels is not None
         region_names = dict(labels)

@@ -392,7 +392,8 @@ class LiveSegmentation:
                           for d in doors]
             p = self._p
             names = room_labels(n, scale, door_facts, adjacency, areas, door_ratio=p.door_ratio,
-                                min_room_area=p.min_room_area, jamb_door=p.jamb_door)
+                                min_room_area=p.min_room_area, jamb_door=p.jamb_door,
+                                furniture_ratio=p.furniture_ratio)
         else:
             names = {}
         rooms = merge_regions(labels, names, adjacency, count=n)
