@@ -6,9 +6,11 @@ The merge's five thresholds (``door_ratio``, ``min_room_area``,
 twelve maps, each at 0.025, 0.05 and 0.1 m a cell (a robot's map comes at
 its own resolution), so the figures of ``episodic topo eval`` are in-sample.
 Here, for each map, the thresholds are chosen from a grid on the other
-eleven maps alone (the best mean of precision plus recall over their
-segmentations: both variants at every resolution), and the held-out map is
-scored with them at every resolution.  Reported beside the in-sample figures
+eleven maps alone (the best mean, over their segmentations, both variants
+at every resolution, of the protocol's four figures: precision and recall
+as means over segments and rooms, and pooled, which a few large segments
+that each merge several rooms lower where the means hardly notice them),
+and the held-out map is scored with them at every resolution.  Reported beside the in-sample figures
 of the defaults and of the grid's best on all twelve.
 Stages 1 to 4 are run once a map; their own parameters stay the defaults,
 which were chosen on these maps too.  Stage 5 is measured once a map (and
@@ -49,8 +51,12 @@ GRID = {"door_ratio": (0.4, 0.45, 0.5, 0.55, 0.6), "min_room_area": (1.0, 1.5, 2
 either side of each."""
 
 
-def _scores(seg: Segmentation, gt, combos: list[dict], min_area: int) -> list[tuple[float, float]]:
-    """(precision, recall) of ``seg`` merged with every set of thresholds."""
+Figures = tuple[float, float, float, float]
+"""Precision, recall, pooled precision, pooled recall."""
+
+
+def _scores(seg: Segmentation, gt, combos: list[dict], min_area: int) -> list[Figures]:
+    """The figures of ``seg`` merged with every set of thresholds."""
     regions = seg.regions
     adjacency = regions.adjacency()
     sizes = obstacle_sizes(~seg.sealed)
@@ -72,7 +78,7 @@ def _scores(seg: Segmentation, gt, combos: list[dict], min_area: int) -> list[tu
         room_of = [0] + [ids.setdefault(names[r], len(ids) + 1)
                          for r in range(1, regions.count + 1)]
         s = score_merged(overlaps, room_of, min_area=min_area)
-        out.append((s.precision, s.recall))
+        out.append((s.precision, s.recall, s.precision_pooled, s.recall_pooled))
     return out
 
 
@@ -96,8 +102,8 @@ def main() -> None:
     combos = [dict(zip(grid_of, values)) for values in itertools.product(*grid_of.values())]
     default = next(i for i, c in enumerate(combos)
                    if all(getattr(Parameters(), p) == v for p, v in c.items()))
-    # scores[(resolution, map, variant)] = [(precision, recall) of each combo]
-    scores: dict[tuple[float, str, str], list[tuple[float, float]]] = {}
+    # scores[(resolution, map, variant)] = [the figures of each combo]
+    scores: dict[tuple[float, str, str], list[Figures]] = {}
     truths = sorted(args.maps.glob("*_gt_segmentation.png"))
     for k, gt_path in enumerate(truths, start=1):
         name = gt_path.name[: -len("_gt_segmentation.png")]
@@ -111,7 +117,8 @@ def main() -> None:
                 key = (res, name, variant)
                 scores[key] = _scores(seg, gt, combos, min_area)
                 check = score(remerge(seg).rooms.labels, gt, min_area=min_area)
-                if (check.precision, check.recall) != scores[key][default]:
+                if (check.precision, check.recall, check.precision_pooled,
+                        check.recall_pooled) != scores[key][default]:
                     raise AssertionError(f"{key}: the grid's defaults score "
                                          f"{scores[key][default]}, remerge {check}")
         log.info("[%d/%d] %s: %d thresholds at %d resolutions (%.0f s)", k, len(truths), name,
@@ -127,8 +134,9 @@ def main() -> None:
             out[str(res)] = {}
             for variant in ("plain", "furnished"):
                 rows = [scores[(res, m, variant)][pick[m]] for m in maps]
-                out[str(res)][variant] = {"precision": _mean([p for p, _ in rows]),
-                                          "recall": _mean([r for _, r in rows])}
+                out[str(res)][variant] = {
+                    key: _mean([row[k] for row in rows]) for k, key in enumerate(
+                        ("precision", "recall", "precision_pooled", "recall_pooled"))}
         return out
 
     best = max(range(len(combos)), key=lambda i: objective(i, None))

@@ -25,7 +25,7 @@ def test_the_defaults_are_the_benchmarks_cells_at_its_resolution() -> None:
                         ("jamb_door", 24.0)]:
         assert math.isclose(getattr(cells, name), value), name
     assert (cells.separation, cells.rel_rise, cells.reach, cells.door_ratio,
-            cells.furniture_ratio) == (1.0, 0.25, 4.0, 0.45, 0.2)
+            cells.furniture_ratio) == (1.0, 0.25, 4.0, 0.5, 0.2)
 
 
 def test_lengths_scale_with_the_resolution_and_areas_with_its_square() -> None:

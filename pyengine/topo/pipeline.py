@@ -64,7 +64,7 @@ class Parameters:
     max_jamb_wall: float = 0.25     # m: the thickest wall that ends in a jamb
     min_jamb_stub: float = 0.20     # m: how far a wall runs straight to its jamb
     min_region_area: float = 0.075  # m2, stage 4: smaller parts join a neighbour
-    door_ratio: float = 0.45        # ratio, stage 5 (auto): see merge.auto_labels
+    door_ratio: float = 0.5         # ratio, stage 5 (auto): see merge.auto_labels
     min_room_area: float = 2.0      # m2
     min_wall_area: float = 0.35     # m2: smaller obstacles are furniture, not walls
     jamb_door: float = 1.2          # m
