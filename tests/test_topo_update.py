@@ -14,7 +14,7 @@ from skimage.morphology import skeletonize
 from pyengine.topo.grid import FREE, OCCUPIED, MapError, OccupancyGrid, load_map
 from pyengine.topo.pipeline import Parameters, segment
 from pyengine.topo.synth import generate_floor_plan
-from pyengine.topo.thinning import Thinning
+from pyengine.topo.thinning import Thinning, thin
 from pyengine.topo.update import LiveSegmentation, segmentations_equal
 
 BENCHMARK = Path(__file__).resolve().parents[2] / "shared" / "maps" / "bormann"
@@ -201,6 +201,7 @@ def test_thinning_equals_skeletonize_and_follows_changes() -> None:
             img[: h // 3, : w // 2] = True                 # a thick mass
         th = Thinning(img)
         assert np.array_equal(th.skeleton, skeletonize(img))
+        assert np.array_equal(thin(img), skeletonize(img))
         for _ in range(15):
             k = int(rng.integers(1, 12))
             r, c = int(rng.integers(0, h)), int(rng.integers(0, w))
@@ -328,3 +329,11 @@ def test_near_free_is_a_free_cell_in_the_disc() -> None:
         expected = (d2 <= radius * radius).any(axis=1)
         assert np.array_equal(near_free(obstacle, cells, radius), expected)
         assert 0 < expected.sum() < len(cells)
+
+
+@pytest.mark.skipif(not BENCHMARK.exists(), reason="the shared benchmark maps are not here")
+def test_thin_equals_skeletonize_on_a_benchmark_map() -> None:
+    """The walls' skeleton of stage 3: a map with a solid core (office_h's
+    centre, hundreds of passes) and furniture."""
+    obstacle = load_map(BENCHMARK / "office_h_furnitures.png").cells != 0
+    assert np.array_equal(thin(obstacle), skeletonize(obstacle))

@@ -323,10 +323,10 @@ def jamb_points(free: np.ndarray, *, max_gap: float = 60.0, max_wall: float = 5.
         Where two tips give the same middle, the later tip's (in raster
         order) is kept.
     """
-    from skimage.morphology import skeletonize
+    from .thinning import thin
 
     obstacle = ~free
-    walls = skeletonize(obstacle)
+    walls = thin(obstacle)
     out: dict[tuple[int, int], CriticalPoint] = {}
     for r, c in wall_tips(walls, obstacle, max_wall):
         p, _ = jamb_at(int(r), int(c), free, walls, lambda q: thickness(obstacle, q, max_wall),

@@ -1,7 +1,10 @@
-"""Zhang and Suen's thinning with each pixel's deletion time, and its update.
+"""Zhang and Suen's thinning by passes over the pixels that can change:
+from scratch (:func:`thin`), and with each pixel's deletion time and its
+update (:class:`Thinning`).
 
 ``skimage.morphology.skeletonize`` (Zhang and Suen's parallel algorithm, the
-one stages 2 and 3 use) deletes, pass after pass, the pixels whose 3 x 3
+one stage 2 uses; stage 3 thins the walls with :func:`thin`, the same
+passes) deletes, pass after pass, the pixels whose 3 x 3
 neighbourhood a look-up table marks, until a pass pair deletes nothing.
 :class:`Thinning` runs the same passes, with the same table, on the pixels
 that can change only (those next to a deletion), and keeps the pass at
@@ -30,10 +33,11 @@ True
 from __future__ import annotations
 
 import numpy as np
+from scipy import ndimage
 
 from .windows import boxes_around
 
-__all__ = ["Thinning"]
+__all__ = ["Thinning", "thin"]
 
 # skimage's table: 1 and 3 are deleted in a first pass, 2 and 3 in a second
 _LUT = np.array([
@@ -53,11 +57,70 @@ _LUT = np.array([
 _NEIGHBOURS = ((-1, -1, 1), (-1, 0, 2), (-1, 1, 4), (0, 1, 8), (1, 1, 16), (1, 0, 32),
                (1, -1, 64), (0, -1, 128))
 _NEVER = np.iinfo(np.int32).max       # the deletion time of a pixel never deleted
+_EIGHT = np.ones((3, 3), bool)
 
 
 def _deleted(codes: np.ndarray, t: int) -> np.ndarray:
     v = _LUT[codes]
     return (v == 3) | (v == (1 if t % 2 == 0 else 2))
+
+
+def thin(image: np.ndarray) -> np.ndarray:
+    """``skimage.morphology.skeletonize(image)``, the same pixels, by passes
+    over the pixels next to a deletion only: a thick obstacle (a building's
+    core, drawn solid) takes as many passes as half its width, and
+    skeletonize scans the whole image in each (half of segmenting
+    office_h at 0.05 m a cell went to it; ``bench/topo.py``)."""
+    image = np.asarray(image, bool)
+    state = _padded(image)
+    _thin(state, image.shape[1] + 2, None)
+    h, w = image.shape
+    return state.reshape(h + 2, w + 2)[1:-1, 1:-1].astype(bool)
+
+
+def _padded(image: np.ndarray) -> np.ndarray:
+    h, w = image.shape
+    state = np.zeros((h + 2) * (w + 2), np.uint8)
+    state.reshape(h + 2, w + 2)[1:-1, 1:-1] = image
+    return state
+
+
+def _thin(state: np.ndarray, w2: int, times: np.ndarray | None) -> int:
+    """Zhang and Suen's passes on ``state`` (a padded image, flat, rows of
+    ``w2``; 1 foreground), in place, until a pass pair deletes nothing;
+    with ``times``, each deleted pixel's pass is written there.  Returns
+    the number of passes."""
+    offsets = np.array([dr * w2 + dc for dr, dc, _ in _NEIGHBOURS], np.int64)
+    weights = np.array([k for _, _, k in _NEIGHBOURS], np.int32)
+    image = state.reshape(-1, w2).view(bool)
+    # the first candidates: foreground pixels with a background neighbour
+    active = np.flatnonzero(image & ~ndimage.binary_erosion(image, _EIGHT))
+    t = 0
+    removed = True
+    while removed:
+        removed = False
+        for _ in range(2):
+            if len(active) == 0:
+                t += 1
+                continue
+            codes = (state[active[:, None] + offsets] * weights).sum(axis=1)
+            gone = _deleted(codes, t)
+            dl = active[gone]
+            # the others stay candidates while the table marks them for
+            # the other pass; neighbours of a deletion become ones
+            stay = active[~gone & (_LUT[codes] != 0)]
+            state[dl] = 0
+            if times is not None:
+                times[dl] = t
+            t += 1
+            if len(dl):
+                removed = True
+                nb = (dl[:, None] + offsets).ravel()
+                nb = nb[state[nb] != 0]
+                active = np.unique(np.concatenate([nb, stay]))
+            else:
+                active = stay
+    return t
 
 
 class Thinning:
@@ -83,38 +146,11 @@ class Thinning:
         self._w2 = w + 2
         self._offsets = np.array([dr * self._w2 + dc for dr, dc, _ in _NEIGHBOURS], np.int64)
         self._weights = np.array([k for _, _, k in _NEIGHBOURS], np.int32)
-        state = np.zeros((h + 2) * (w + 2), np.uint8)
-        state.reshape(h + 2, w + 2)[1:-1, 1:-1] = image
+        state = _padded(image)
         self._image = state.copy()                   # the input, padded
         self._times = np.full(len(state), _NEVER, np.int32)
         self._times[state == 0] = -1                 # background: gone before pass 0
-        inner = np.flatnonzero(state)
-        active = inner[(state[inner[:, None] + self._offsets] == 0).any(axis=1)]
-        t = 0
-        removed = True
-        while removed:
-            removed = False
-            for _ in range(2):
-                if len(active) == 0:
-                    t += 1
-                    continue
-                codes = (state[active[:, None] + self._offsets] * self._weights).sum(axis=1)
-                gone = _deleted(codes, t)
-                dl = active[gone]
-                # the others stay candidates while the table marks them for
-                # the other pass; neighbours of a deletion become ones
-                stay = active[~gone & (_LUT[codes] != 0)]
-                state[dl] = 0
-                self._times[dl] = t
-                t += 1
-                if len(dl):
-                    removed = True
-                    nb = (dl[:, None] + self._offsets).ravel()
-                    nb = nb[state[nb] != 0]
-                    active = np.unique(np.concatenate([nb, stay]))
-                else:
-                    active = stay
-        self.passes = t
+        self.passes = _thin(state, self._w2, self._times)
         self._state = state
 
     @property

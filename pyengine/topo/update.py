@@ -65,7 +65,6 @@ from typing import Literal
 
 import numpy as np
 from scipy import ndimage
-from skimage.morphology import skeletonize
 
 from .clean import drop_specks, resolve_unknown, seal_gaps
 from .chains import ChainIndex
@@ -80,7 +79,7 @@ from .pipeline import CellParameters, Parameters, Segmentation, _Clock, _regions
 from .pipeline import segment  # noqa: F401 (the examples)
 from .regions import (Doorway, Regions, border_pairs, doorway_line, doorway_probes,
                       ordered_adjacency, pair_counts)
-from .thinning import Thinning
+from .thinning import Thinning, thin
 from .windows import boxes_around, cells_in, grow, mask_of
 
 __all__ = ["LiveSegmentation", "UpdateReport", "segmentations_equal"]
@@ -226,7 +225,7 @@ class LiveSegmentation:
         # the walls' skeleton; its thinning with deletion times, which an
         # update needs, is made at the first update (it costs twice the
         # skeleton, and a map may never change)
-        self._walls = skeletonize(self._obstacle)
+        self._walls = thin(self._obstacle)
         self._wall_thinning: Thinning | None = None
         self._tips: dict[int, tuple[CriticalPoint | None, int]] = {}
         self._jamb_by_mid: dict[tuple[int, int], set[int]] = {}
