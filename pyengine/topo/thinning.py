@@ -75,7 +75,7 @@ def thin(image: np.ndarray) -> np.ndarray:
     state = _padded(image)
     _thin(state, image.shape[1] + 2, None)
     h, w = image.shape
-    return state.reshape(h + 2, w + 2)[1:-1, 1:-1].astype(bool)
+    return state.reshape(h + 2, w + 2)[1:-1, 1:-1].view(bool)     # no copy of the map
 
 
 def _padded(image: np.ndarray) -> np.ndarray:
@@ -85,6 +85,21 @@ def _padded(image: np.ndarray) -> np.ndarray:
     return state
 
 
+def _boundary(image: np.ndarray, rows: int = 512) -> np.ndarray:
+    """The flat indices of the foreground pixels of ``image`` (padded: its
+    border is background) with a background neighbour: the first pass's
+    candidates, found a block of rows at a time (a map-sized temporary
+    would add a byte a cell to stage 3's peak)."""
+    h, w = image.shape
+    out = []
+    for r0 in range(1, h - 1, rows):
+        r1 = min(r0 + rows, h - 1)
+        block = image[r0 - 1:r1 + 1]
+        inner = ndimage.binary_erosion(block, _EIGHT)[1:-1]
+        out.append(np.flatnonzero(block[1:-1] & ~inner) + r0 * w)
+    return np.concatenate(out) if out else np.zeros(0, np.int64)
+
+
 def _thin(state: np.ndarray, w2: int, times: np.ndarray | None) -> int:
     """Zhang and Suen's passes on ``state`` (a padded image, flat, rows of
     ``w2``; 1 foreground), in place, until a pass pair deletes nothing;
@@ -92,9 +107,7 @@ def _thin(state: np.ndarray, w2: int, times: np.ndarray | None) -> int:
     the number of passes."""
     offsets = np.array([dr * w2 + dc for dr, dc, _ in _NEIGHBOURS], np.int64)
     weights = np.array([k for _, _, k in _NEIGHBOURS], np.int32)
-    image = state.reshape(-1, w2).view(bool)
-    # the first candidates: foreground pixels with a background neighbour
-    active = np.flatnonzero(image & ~ndimage.binary_erosion(image, _EIGHT))
+    active = _boundary(state.reshape(-1, w2).view(bool))
     t = 0
     removed = True
     while removed:
