@@ -113,3 +113,27 @@ def test_a_jamb_line_follows_the_wall_past_a_jog_in_its_skeleton() -> None:
     assert abs(p.ends[1][1] - 20) <= 2 and p.ends[1][0] == 28
     assert abs(p.clearance - 6.05) < 0.1
     assert looked >= 8
+
+
+BENCHMARK = Path(__file__).resolve().parents[2] / "shared" / "maps" / "bormann"
+
+
+@pytest.fixture(scope="module")
+def benchmark_at_005() -> dict:
+    return evaluate_folder(BENCHMARK, "auto")["mean"]
+
+
+@pytest.mark.skipif(not BENCHMARK.is_dir(), reason="the shared benchmark maps are not here")
+@pytest.mark.parametrize("resolution", [0.1, 0.025])
+def test_resampled_benchmark_maps_give_the_same_rooms(benchmark_at_005: dict,
+                                                      resolution: float) -> None:
+    """The twelve benchmark maps resampled, each scored against its ground
+    truth resampled the same way: near the figures at their own 0.05 m
+    (README: at 0.1 m unfurnished 0.009 and 0.002 off, furnished 0.016 and
+    0.017 lower, where the coarser grid closes gaps between furniture; at
+    0.025 m at most 0.010 off)."""
+    base = benchmark_at_005
+    got = evaluate_folder(BENCHMARK, "auto", resolution=resolution)["mean"]
+    for key in ("precision", "recall"):
+        assert abs(got["plain"][key] - base["plain"][key]) <= 0.015, (key, got, base)
+        assert got["furnished"][key] >= base["furnished"][key] - 0.03, (key, got, base)
