@@ -243,12 +243,15 @@ def oracle_labels(regions: Regions, rooms: np.ndarray) -> dict[int, str | None]:
     return out
 
 
-def auto_labels(regions: Regions, dist: np.ndarray | DistanceMap, *, door_ratio: float = 0.6,
-                min_room_area: float = 1500.0,
+def auto_labels(regions: Regions, dist: np.ndarray | DistanceMap, *, door_ratio: float = 0.5,
+                min_room_area: float = 800.0,
                 obstacle_size: np.ndarray | ComponentSizes | None = None,
-                min_wall: int = 300, jamb_door: float = 20.0, furniture_ratio: float = 0.4,
+                min_wall: int = 140, jamb_door: float = 24.0, furniture_ratio: float = 0.2,
                 adjacency: Mapping[tuple[int, int], int] | None = None) -> dict[int, str]:
     """Labels from geometry alone: one label per room the geometry suggests.
+
+    The defaults are :class:`~pyengine.topo.pipeline.Parameters`' at the
+    benchmark's 0.05 m a cell (lengths and areas here are in cells).
 
     Parameters
     ----------
@@ -302,7 +305,7 @@ clearance, its kind, and whether both its ends are on walls."""
 
 def auto_facts(regions: Regions, dist: np.ndarray | DistanceMap, *,
                obstacle_size: np.ndarray | ComponentSizes | None = None,
-               min_wall: int = 300) -> tuple[dict[int, float], list[DoorFact]]:
+               min_wall: int = 140) -> tuple[dict[int, float], list[DoorFact]]:
     """What :func:`auto_labels` measures of the regions: each region's
     largest clearance (region id to cells) and the doorways as
     :data:`DoorFact` (arguments as for :func:`auto_labels`).  With
