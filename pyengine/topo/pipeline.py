@@ -39,9 +39,10 @@ class Parameters:
 
     :func:`segment` converts them to cells with the grid's resolution
     (:meth:`in_cells`), so that one set serves maps at any resolution.  The
-    defaults were chosen on the benchmark's maps at 0.05 m a cell (the
-    README gives their leave-one-map-out figures); each is a size a house
-    has whatever the map: a wall gap, a doorway, a room.
+    defaults were chosen on the benchmark's maps at 0.05 m a cell, and
+    stage 5's on them at 0.025, 0.05 and 0.1 m (``bench/topo_loo.py``;
+    the README gives their leave-one-map-out figures); each is a size a
+    house has whatever the map: a wall gap, a doorway, a room.
 
     Raises
     ------
