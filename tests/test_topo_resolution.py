@@ -13,6 +13,8 @@ from pyengine.topo.grid import FREE, OCCUPIED, UNKNOWN, OccupancyGrid, resample,
 from pyengine.topo.pipeline import Parameters
 from pyengine.topo.synth import generate_floor_plan, save_floor_plan
 
+BENCHMARK = Path(__file__).resolve().parents[2] / "shared" / "maps" / "bormann"
+
 
 def test_the_defaults_are_the_benchmarks_cells_at_its_resolution() -> None:
     """At 0.05 m a cell the metres give the cell values chosen on the benchmark."""
@@ -113,9 +115,6 @@ def test_a_jamb_line_follows_the_wall_past_a_jog_in_its_skeleton() -> None:
     assert abs(p.ends[1][1] - 20) <= 2 and p.ends[1][0] == 28
     assert abs(p.clearance - 6.05) < 0.1
     assert looked >= 8
-
-
-BENCHMARK = Path(__file__).resolve().parents[2] / "shared" / "maps" / "bormann"
 
 
 @pytest.fixture(scope="module")

@@ -270,8 +270,8 @@ def auto_labels(regions: Regions, dist: np.ndarray | DistanceMap, *, door_ratio:
     obstacle_size : ndarray of int or ComponentSizes, optional
         For every obstacle cell, the size of its 8-connected obstacle
         component.  A doorway is in a wall: a line that ends on an obstacle
-        of fewer than ``min_wall`` cells (a chair, a table) is a gap at
-        furniture, not a doorway (see ``furniture_ratio``).
+        of fewer than ``min_wall`` cells (a chair, a small table) is a gap
+        at furniture, not a doorway (see ``furniture_ratio``).
     jamb_door : float
         A line that continues a wall across a gap (a ``jamb`` critical
         point) whose clearance is at most this is a doorway whatever the

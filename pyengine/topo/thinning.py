@@ -56,8 +56,14 @@ _LUT = np.array([
 # the neighbours and their weights in the table's index
 _NEIGHBOURS = ((-1, -1, 1), (-1, 0, 2), (-1, 1, 4), (0, 1, 8), (1, 1, 16), (1, 0, 32),
                (1, -1, 64), (0, -1, 128))
+_WEIGHTS = np.array([k for _, _, k in _NEIGHBOURS], np.int32)
 _NEVER = np.iinfo(np.int32).max       # the deletion time of a pixel never deleted
 _EIGHT = np.ones((3, 3), bool)
+
+
+def _offsets(width: int) -> np.ndarray:
+    """The flat offsets of the neighbours in the table's order, in rows of ``width``."""
+    return np.array([dr * width + dc for dr, dc, _ in _NEIGHBOURS], np.int64)
 
 
 def _deleted(codes: np.ndarray, t: int) -> np.ndarray:
@@ -105,8 +111,7 @@ def _thin(state: np.ndarray, w2: int, times: np.ndarray | None) -> int:
     ``w2``; 1 foreground), in place, until a pass pair deletes nothing;
     with ``times``, each deleted pixel's pass is written there.  Returns
     the number of passes."""
-    offsets = np.array([dr * w2 + dc for dr, dc, _ in _NEIGHBOURS], np.int64)
-    weights = np.array([k for _, _, k in _NEIGHBOURS], np.int32)
+    offsets = _offsets(w2)
     active = _boundary(state.reshape(-1, w2).view(bool))
     t = 0
     removed = True
@@ -116,7 +121,7 @@ def _thin(state: np.ndarray, w2: int, times: np.ndarray | None) -> int:
             if len(active) == 0:
                 t += 1
                 continue
-            codes = (state[active[:, None] + offsets] * weights).sum(axis=1)
+            codes = (state[active[:, None] + offsets] * _WEIGHTS).sum(axis=1)
             gone = _deleted(codes, t)
             dl = active[gone]
             # the others stay candidates while the table marks them for
@@ -157,8 +162,6 @@ class Thinning:
         h, w = image.shape
         self.shape = (h, w)
         self._w2 = w + 2
-        self._offsets = np.array([dr * self._w2 + dc for dr, dc, _ in _NEIGHBOURS], np.int64)
-        self._weights = np.array([k for _, _, k in _NEIGHBOURS], np.int32)
         state = _padded(image)
         self._image = state.copy()                   # the input, padded
         self._times = np.full(len(state), _NEVER, np.int32)
@@ -249,7 +252,7 @@ class Thinning:
         inside = inner.ravel()
         at_edge = edge.ravel()
         cells = flat[inside]
-        offs = np.array([dr * bw + dc for dr, dc, _ in _NEIGHBOURS], np.int64)
+        offs = _offsets(bw)
         oldt = self._times[flat]
         # the new run: the new image inside, the old run's states on the ring
         state = (oldt >= 0).astype(np.uint8)
@@ -273,7 +276,7 @@ class Thinning:
         quiet = 0
         while True:
             if len(active):
-                codes = (state[active[:, None] + offs] * self._weights).sum(axis=1)
+                codes = (state[active[:, None] + offs] * _WEIGHTS).sum(axis=1)
                 gone = _deleted(codes, t)
                 dl = active[gone]
                 stay = active[~gone & (_LUT[codes] != 0)]
