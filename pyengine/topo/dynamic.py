@@ -332,10 +332,8 @@ class DynamicGVD:
     def _recompute(self) -> None:
         # a contiguous copy: the transforms run 10 to 20% slower on the view
         free = np.ascontiguousarray(self._pad[1:-1, 1:-1])
-        d = distance_map(free)
-        self.dist2 = np.ascontiguousarray(d.dist2)
-        self.obst_r = np.ascontiguousarray(d.obst_r)
-        self.obst_c = np.ascontiguousarray(d.obst_c)
+        d = distance_map(free)          # contiguous arrays, updated in place below
+        self.dist2, self.obst_r, self.obst_c = d.dist2, d.obst_r, d.obst_c
         self.marks = voronoi_marks(free, self.distance_map, separation=self.separation)
         self.gvd = np.ascontiguousarray(skeletonize(self.marks))
         h, w = self.dist2.shape

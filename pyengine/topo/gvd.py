@@ -67,18 +67,23 @@ def distance_map(free: np.ndarray) -> DistanceMap:
     ir, ic = ndimage.distance_transform_edt(padded, return_distances=False, return_indices=True)
     # the squared distance from the nearest obstacle's cell itself: exact,
     # and without the transform's float distances (288 MB on 36 M cells)
-    hp, wp = padded.shape
-    dist2 = np.empty((hp, wp), np.int64)
-    cols = np.arange(wp, dtype=np.int64)[None, :]
-    for r0 in range(0, hp, 512):
-        r1 = min(hp, r0 + 512)
-        dr = ir[r0:r1].astype(np.int64) - np.arange(r0, r1, dtype=np.int64)[:, None]
-        dc = ic[r0:r1].astype(np.int64) - cols
+    # (only the grid's own cells, into contiguous arrays: a user of the map
+    # indexes them flat, and the dynamic GVD updates them in place)
+    h, w = free.shape
+    dist2 = np.empty((h, w), np.int64)
+    obst_r = np.empty((h, w), np.int32)
+    obst_c = np.empty((h, w), np.int32)
+    cols = np.arange(1, w + 1, dtype=np.int64)[None, :]
+    for r0 in range(0, h, 512):
+        r1 = min(h, r0 + 512)
+        rows = ir[r0 + 1:r1 + 1, 1:-1]
+        cs = ic[r0 + 1:r1 + 1, 1:-1]
+        dr = rows.astype(np.int64) - np.arange(r0 + 1, r1 + 1, dtype=np.int64)[:, None]
+        dc = cs.astype(np.int64) - cols
         dist2[r0:r1] = dr * dr + dc * dc
-    ir -= 1                                         # to the grid's own coordinates
-    ic -= 1
-    return DistanceMap(dist2[1:-1, 1:-1], ir[1:-1, 1:-1].astype(np.int32, copy=False),
-                       ic[1:-1, 1:-1].astype(np.int32, copy=False))
+        np.subtract(rows, 1, out=obst_r[r0:r1], casting="unsafe")   # the grid's own coordinates
+        np.subtract(cs, 1, out=obst_c[r0:r1], casting="unsafe")
+    return DistanceMap(dist2, obst_r, obst_c)
 
 
 # The four neighbour directions that cover each 8-neighbour pair once.
