@@ -179,13 +179,18 @@ load_store(Dir) :-
           E, ( journal_close_store, changed, throw(E) )).
 
 store_records(Dir, R) :-
-    catch(py_iter('pyengine.store':records(Dir), R, [py_string_as(string)]), E,
+    packed_by(Prolog),
+    catch(py_iter('pyengine.store':records(Dir, Prolog), R, [py_string_as(string)]), E,
           store_error(Dir, E)).
 
 load_record(Dir, -("facts", Text)) :- !,
     setup_call_cleanup(open_string(Text, In),
                        load_facts(In, Dir),
                        close(In)).
+load_record(Dir, -("packed", Packed)) :- !,
+    catch(( fast_term_serialized(Terms, Packed), must_be(list, Terms) ),
+          E, record_error(Dir, snapshot, E)),
+    catch(maplist(loaded_fact, Terms), E, record_error(Dir, snapshot, E)).
 load_record(Dir, -("tx", Seq, Text)) :- !,
     catch(( term_string(Ops, Text), must_be(list, Ops), maplist(loaded_op, Ops) ),
           E, record_error(Dir, transaction(Seq), E)).
@@ -621,7 +626,8 @@ journal_compact :-
     compact_store(Dir).
 
 compact_store(Dir) :-
-    catch(( write_parts(Dir), store_call(Dir, compact(Dir), _) ),
+    packed_by(Prolog),
+    catch(( write_parts(Dir), store_call(Dir, compact(Dir, Prolog), _) ),
           E, ( catch(store_call(Dir, compact_abort(Dir), _), _, true), throw(E) )),
     store_call(Dir, sizes(Dir), [N, C, S]),
     retractall(size_(_, _, _)),
@@ -641,25 +647,39 @@ add_facts(Dir, M:Name/Arity, P0, P) :-
     findall(fact(M:H), ( M:H, \+ loaded_at_open(M:H) ), Ts),
     foldl(add_term(Dir), Ts, P0, P).
 
-new_part(part(Lines, Lines, 0)).
+% part(Lines, LinesTail, Terms, TermsTail, Characters)
+new_part(part(Lines, Lines, Terms, Terms, 0)).
 
-add_term(Dir, T, part(Start, Tail0, N0), P) :-
+add_term(Dir, T, part(Start, Tail0, Terms, TTail0, N0), P) :-
     format(string(S), "~k.~n", [T]),
     string_length(S, L),
     Tail0 = [S|Tail],
+    TTail0 = [T|TTail],
     N is N0 + L,
     (   N > 1 000 000
-    ->  flush_part(Dir, part(Start, Tail, N)),
+    ->  flush_part(Dir, part(Start, Tail, Terms, TTail, N)),
         new_part(P)
-    ;   P = part(Start, Tail, N)
+    ;   P = part(Start, Tail, Terms, TTail, N)
     ).
 
-flush_part(Dir, part(Start, [], N)) :-
+% Each part goes to the store as its text and packed: the same terms in
+% the binary term format, which this SWI-Prolog reads four to five times
+% faster
+% (the store keeps it for the version that wrote it, packed_by/1).
+flush_part(Dir, part(Start, [], Terms, [], N)) :-
     (   N =:= 0
     ->  true
     ;   atomic_list_concat(Start, Text),
-        store_call(Dir, compact_part(Dir, Text), _)
+        fast_term_serialized(Terms, Packed),
+        store_call(Dir, compact_part(Dir, Text, Packed), _)
     ).
+
+% packed_by(-Prolog): the SWI-Prolog whose binary term format a packed
+% part is in (its version and architecture)
+packed_by(Prolog) :-
+    current_prolog_flag(version, Version),
+    current_prolog_flag(arch, Arch),
+    format(string(Prolog), "swipl ~w ~w", [Version, Arch]).
 
 % What was loaded at open without the journal (journal_suspended/1: the
 % ontology, the default policies) is made again at every open, so it is

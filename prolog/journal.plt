@@ -173,6 +173,28 @@ test(damaged_snapshot_refused, [setup(journal_reset), error(domain_error(intact_
     sql(D, "UPDATE snapshot SET facts = replace(facts, '17', '18')"),
     reopen(D).
 
+% The packed parts of a snapshot (the binary term format) give the facts
+% its text gives: any term a fact holds, read back the same either way.
+odd_terms([ "a string", 'Quoted atom', 'ünïcödé', [], '[]', {x, y}, -0.0, 0.1, 1.0e300,
+            -7, 12345678901234567890123, f(_, _Y, g([1, 2|_])), 'a:b'(c), - (1), 1 - 2,
+            "line\nbreak", '\\' ]).
+
+test(packed_parts_give_the_facts_of_the_text, [setup(journal_reset)]) :-
+    new_dir(D),
+    journal_open(D, []),
+    odd_terms(Ts),
+    forall(nth1(I, Ts, T), journal_assert(user:jt_fact(I, T))),
+    findall(I-T, user:jt_fact(I, T), Expected),
+    journal_compact,
+    reopen(D),
+    findall(I-T, user:jt_fact(I, T), Packed),
+    assertion(Packed =@= Expected),
+    journal_reset,
+    sql(D, "DROP TABLE packed"),
+    journal_open(D, [read_only(true)]),
+    findall(I-T, user:jt_fact(I, T), Text),
+    assertion(Text =@= Expected).
+
 % A reader writes nothing: a change is refused and the store is as it was.
 test(reader_writes_nothing, [setup(journal_reset), Fs == [a-1]]) :-
     new_dir(D),

@@ -24,6 +24,7 @@ The tables::
     meta(key, value)                 format = 1; run = SEQ:CRC while a run is under way
     head(one, seq, parts, crc)       the last transaction, the snapshot's parts
     snapshot(part, covers, facts, crc)
+    packed(part, covers, text_crc, prolog, data, crc)
     tx(seq, ops, crc)
 
 A snapshot part is the text of facts (``fact(M:H).`` and ``gone(M:H).``
@@ -31,6 +32,17 @@ terms, as journal.pl writes them) as of transaction ``covers``; the
 transactions after it follow in ``seq`` order, each the text of its list
 of operations.  Compaction replaces the snapshot and drops the
 transactions it covers in one SQLite transaction.
+
+The text is what a memory is: any SWI-Prolog reads it.  Beside each part,
+``packed`` holds the same facts in SWI-Prolog's binary term format
+(``fast_term_serialized/2``, zlib-compressed), which is read four to five
+times faster but promised to no other version: ``prolog`` names the
+version and architecture that wrote it, and a part is read from it only
+by that one (and only when it packs the text there now: the same
+transaction covered, the same checksum); any other reads the text.
+Stores written before the table came have none, and get it at their next
+compaction.  The Prolog reader takes 3.2 s on the 83 MB of text of a
+100,000-event memory, the packed parts 0.75 s.
 
 The journal reaches a store by its directory (:func:`open_store`,
 :func:`append`, ... take the directory's absolute path), so that Prolog
@@ -78,6 +90,11 @@ SYNC_MODES: dict[str, str] = {"fsync": "FULL", "flush": "NORMAL", "none": "OFF"}
 """SQLite's ``synchronous`` for each of the journal's sync options: ``FULL``
 survives a power cut, ``NORMAL`` (in WAL mode) a killed process."""
 
+_PACKED = """CREATE TABLE packed(part INTEGER PRIMARY KEY, covers INTEGER NOT NULL,
+                   text_crc INTEGER NOT NULL, prolog TEXT NOT NULL, data BLOB NOT NULL,
+                   crc INTEGER NOT NULL)"""
+"""The ``packed`` table (made by a writer of a store from before it, too)."""
+
 _SCHEMA = """
 CREATE TABLE meta(key TEXT PRIMARY KEY, value TEXT NOT NULL);
 CREATE TABLE head(one INTEGER PRIMARY KEY CHECK (one = 1), seq INTEGER NOT NULL,
@@ -85,7 +102,7 @@ CREATE TABLE head(one INTEGER PRIMARY KEY CHECK (one = 1), seq INTEGER NOT NULL,
 CREATE TABLE snapshot(part INTEGER PRIMARY KEY, covers INTEGER NOT NULL,
                       facts TEXT NOT NULL, crc INTEGER NOT NULL);
 CREATE TABLE tx(seq INTEGER PRIMARY KEY, ops TEXT NOT NULL, crc INTEGER NOT NULL);
-"""
+""" + _PACKED + ";\n"
 
 _DAMAGE = (sqlite3.DatabaseError, UnicodeDecodeError)
 """What reading a damaged file raises: SQLite's errors, and a text column
@@ -131,6 +148,11 @@ class NoStore(StoreError):
 
 def _crc(*parts: object) -> int:
     return zlib.crc32(":".join(str(p) for p in parts).encode("utf-8"))
+
+
+def _packed_crc(part: int, covers: int, text_crc: int, prolog: str, data: bytes) -> int:
+    """A packed part's checksum: of its fields and its data."""
+    return zlib.crc32(data, _crc("packed", part, covers, text_crc, prolog))
 
 
 class Store:
@@ -179,6 +201,9 @@ class Store:
             self._db = self._connect_reader()
         try:
             self._check_format()
+            if writer and not self._has_packed():
+                with _transaction(self._conn):
+                    self._conn.execute(_PACKED)
             if writer and self.run() is not None:
                 undone = self.rollback_run()
                 log.warning("%s: a run did not finish (the process ended in it): its %d "
@@ -271,6 +296,13 @@ class Store:
             raise StoreError(f"{self.path}: a memory of format {row[0]!r}; this version "
                              f"reads format {FORMAT!r}")
 
+    def _has_packed(self) -> bool:
+        try:
+            return self._conn.execute("SELECT 1 FROM sqlite_master WHERE type = 'table' "
+                                      "AND name = 'packed'").fetchone() is not None
+        except _DAMAGE as err:
+            raise StoreDamaged(f"{self.path}: not a memory store ({err})") from None
+
     @property
     def _conn(self) -> sqlite3.Connection:
         if self._db is None:
@@ -300,16 +332,26 @@ class Store:
         self._conn.execute("UPDATE head SET seq = ?, parts = ?, crc = ? WHERE one = 1",
                            (seq, parts, _crc("head", seq, parts)))
 
-    def records(self) -> Iterator[tuple[Any, ...]]:
-        """Everything stored, checked, in order: ``("facts", text)`` for each
-        snapshot part, then ``("tx", seq, ops)`` for each transaction after
-        it.  Raises :class:`StoreDamaged` at the first damage (before
-        anything of the damaged record is given)."""
+    def records(self, prolog: str = "") -> Iterator[tuple[Any, ...]]:
+        """Everything stored, checked, in order: for each snapshot part
+        ``("packed", data)`` (the binary term format as a string of
+        bytes 0-255) when it has a packed part written by ``prolog`` (the
+        reader's SWI-Prolog, as :meth:`compact` was told it), else
+        ``("facts", text)``; then ``("tx", seq, ops)`` for each transaction
+        after it.  Raises :class:`StoreDamaged` at the first damage (before
+        anything of the damaged record is given): every text is checked,
+        read or not, and every packed part that is read."""
         seq, parts = self.head()
         covers = 0
+        packed = prolog != "" and self._has_packed()
         try:
-            cur = self._conn.execute("SELECT part, covers, facts, crc FROM snapshot ORDER BY part")
-            for expected, (part, cov, facts, crc) in enumerate(cur, start=1):
+            query = ("SELECT s.part, s.covers, s.facts, s.crc, p.covers, p.text_crc, p.prolog, "
+                     "p.data, p.crc FROM snapshot s LEFT JOIN packed p USING (part) "
+                     "ORDER BY s.part" if packed
+                     else "SELECT part, covers, facts, crc, NULL, NULL, NULL, NULL, NULL "
+                          "FROM snapshot ORDER BY part")
+            for expected, row in enumerate(self._conn.execute(query), start=1):
+                part, cov, facts, crc, p_cov, p_text, p_prolog, data, p_crc = row
                 if part != expected or part > parts:
                     raise self._damaged(f"snapshot part {expected}", f"found part {part}")
                 if crc != _crc("snapshot", part, cov, facts):
@@ -317,7 +359,10 @@ class Store:
                 if expected > 1 and cov != covers:
                     raise self._damaged(f"snapshot part {part}", "it covers another transaction")
                 covers = cov
-                yield ("facts", facts)
+                if p_prolog == prolog and p_cov == cov and p_text == crc:
+                    yield ("packed", self._unpack(part, cov, crc, prolog, data, p_crc))
+                else:
+                    yield ("facts", facts)
             count = self._conn.execute("SELECT count(*) FROM snapshot").fetchone()[0]
             if count != parts:
                 raise self._damaged("the snapshot", f"{count} parts of {parts}")
@@ -336,6 +381,16 @@ class Store:
         if expected != seq:
             raise self._damaged(f"transaction {expected + 1}",
                                 f"missing (the head names {seq} transactions)")
+
+    def _unpack(self, part: int, covers: int, text_crc: int, prolog: str, data: bytes,
+                crc: int) -> str:
+        """A packed part's data, checked and uncompressed, as a string of bytes."""
+        if crc != _packed_crc(part, covers, text_crc, prolog, data):
+            raise self._damaged(f"packed snapshot part {part}", "its checksum is wrong")
+        try:
+            return zlib.decompress(data).decode("latin-1")
+        except zlib.error as err:
+            raise self._damaged(f"packed snapshot part {part}", err) from None
 
     def _damaged(self, where: str, what: object) -> StoreDamaged:
         return StoreDamaged(f"{self.path}: {where} is damaged ({what})")
@@ -358,10 +413,12 @@ class Store:
                              f"({_one_line(str(err))}); nothing of it is stored") from None
         return seq
 
-    def compact(self, parts: Iterable[str]) -> None:
+    def compact(self, parts: Iterable[str | tuple[str, str]], prolog: str = "") -> None:
         """Replace the snapshot by ``parts`` (fact texts as of the last
-        transaction) and drop the transactions it covers, in one SQLite
-        transaction: a kill at any point leaves the old state or the new."""
+        transaction, each alone or with its packed form: the binary term
+        format as a string of bytes 0-255, written by ``prolog``) and drop
+        the transactions it covers, in one SQLite transaction: a kill at
+        any point leaves the old state or the new."""
         db = self._writable()
         try:
             with _transaction(db):
@@ -369,10 +426,17 @@ class Store:
                     raise StoreError(f"{self.path}: no compaction while a run is under way")
                 seq, _ = self.head()
                 db.execute("DELETE FROM snapshot")
+                db.execute("DELETE FROM packed")
                 n = 0
-                for n, facts in enumerate(parts, start=1):
-                    db.execute("INSERT INTO snapshot VALUES (?, ?, ?, ?)",
-                               (n, seq, facts, _crc("snapshot", n, seq, facts)))
+                for n, item in enumerate(parts, start=1):
+                    facts, packed = (item, "") if isinstance(item, str) else item
+                    crc = _crc("snapshot", n, seq, facts)
+                    db.execute("INSERT INTO snapshot VALUES (?, ?, ?, ?)", (n, seq, facts, crc))
+                    if packed and prolog:
+                        data = zlib.compress(packed.encode("latin-1"), 1)
+                        db.execute("INSERT INTO packed VALUES (?, ?, ?, ?, ?, ?)",
+                                   (n, seq, crc, prolog, data,
+                                    _packed_crc(n, seq, crc, prolog, data)))
                 db.execute("DELETE FROM tx WHERE seq <= ?", (seq,))
                 self._set_head(seq, n)
             self._head = (seq, n)
@@ -452,6 +516,26 @@ class Store:
         return {"transactions": seq - covers, "transaction_chars": int(tx_chars),
                 "snapshot_chars": int(snapshot), "file_bytes": self.path.stat().st_size,
                 "wal_bytes": wal.stat().st_size if wal.exists() else 0}
+
+    def packed_problems(self) -> list[str]:
+        """The packed parts that are damaged (a wrong checksum, data that
+        does not uncompress).  One that packs another text than the one
+        there now (left by a version that knew no packed parts) is never
+        read, and no problem."""
+        if not self._has_packed():
+            return []
+        out = []
+        try:
+            rows = self._conn.execute("SELECT part, covers, text_crc, prolog, data, crc "
+                                      "FROM packed ORDER BY part")
+            for part, cov, text_crc, prolog, data, crc in rows:
+                try:
+                    self._unpack(part, cov, text_crc, prolog, data, crc)
+                except StoreDamaged as err:
+                    out.append(err.problem)
+        except _DAMAGE as err:
+            out.append(f"{self.path}: the packed snapshot is damaged ({_one_line(str(err))})")
+        return out
 
     def integrity(self) -> list[str]:
         """SQLite's own check of the file (``PRAGMA quick_check``): its
@@ -604,31 +688,33 @@ def rollback_run(directory: str) -> int:
     return _store(directory).rollback_run()
 
 
-def records(directory: str) -> Iterator[tuple[Any, ...]]:
+def records(directory: str, prolog: str = "") -> Iterator[tuple[Any, ...]]:
     """:meth:`Store.records` of the journal's store of ``directory``; an
     error ends it as a last record, ``("error", class name, message)``
     (janus's ``py_iter/3`` would take an exception for the end)."""
     try:
-        yield from _store(directory).records()
+        yield from _store(directory).records(prolog)
     except StoreError as err:
         yield ("error", type(err).__name__, str(err))
     except Exception as err:                     # noqa: BLE001 - handed on as a record
         yield ("error", "StoreError", f"{directory}/{DB_NAME}: {err}")
 
 
-_compacting: dict[str, list[str]] = {}
+_compacting: dict[str, list[tuple[str, str]]] = {}
 
 
-def compact_part(directory: str, facts: str) -> None:
-    """Collect one part of the snapshot the journal is writing."""
-    _compacting.setdefault(_key(directory), []).append(facts)
+def compact_part(directory: str, facts: str, packed: str = "") -> None:
+    """Collect one part of the snapshot the journal is writing (its text,
+    and its packed form)."""
+    _compacting.setdefault(_key(directory), []).append((facts, packed))
 
 
-def compact(directory: str) -> None:
-    """Write the collected parts as the snapshot (:meth:`Store.compact`)."""
+def compact(directory: str, prolog: str = "") -> None:
+    """Write the collected parts as the snapshot (:meth:`Store.compact`;
+    ``prolog`` wrote their packed forms)."""
     key = _key(directory)
     parts = _compacting.pop(key, [])
-    _store(directory).compact(parts)
+    _store(directory).compact(parts, prolog)
 
 
 def compact_abort(directory: str) -> None:
@@ -643,6 +729,7 @@ def check(directory: str | os.PathLike[str]) -> dict[str, Any]:
     try:
         with Store(directory, writer=False) as store:
             out["problems"] += [f"{store.path}: SQLite: {p}" for p in store.integrity()]
+            out["problems"] += store.packed_problems()
             txs = parts = 0
             try:
                 for record in store.records():

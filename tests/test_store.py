@@ -352,3 +352,79 @@ def test_a_read_only_memory_is_read(tmp_path: Path) -> None:
         for p in [base, *base.rglob("*")]:
             p.chmod(0o755 if p.is_dir() else 0o644)
         shutil.rmtree(base)
+
+
+def _state(memory: Memory) -> tuple[object, ...]:
+    types = memory.types()
+    return (types, {t: memory.rules(t) for t in types},
+            [repr(e) for e in memory.episodes()])
+
+
+def _compacted(directory: Path) -> tuple[object, ...]:
+    with Memory(directory) as memory:
+        list(memory.replay(SCENARIOS / "friend_visits.pl"))
+        memory.kb.compact()
+        return _state(memory)
+
+
+def test_a_compacted_memory_is_read_from_its_packed_parts(kb_dir: Path) -> None:
+    state = _compacted(kb_dir)
+    db = sqlite3.connect(kb_dir / DB_NAME)
+    parts = db.execute("SELECT count(*) FROM snapshot").fetchone()[0]
+    rows = db.execute("SELECT part, covers, text_crc, prolog, data FROM packed").fetchall()
+    db.close()
+    assert parts >= 1 and len(rows) == parts
+    prolog = rows[0][3]
+    assert prolog.startswith("swipl ")
+    with Store(kb_dir, writer=False) as s:
+        assert [r[0] for r in s.records(prolog)] == ["packed"] * parts
+        assert [r[0] for r in s.records()] == ["facts"] * parts
+    with Memory(kb_dir, read_only=True) as memory:
+        assert _state(memory) == state
+    # packed parts another SWI-Prolog wrote (checksums that fit) are not
+    # read: the text is, and gives the same memory
+    from pyengine.store import _packed_crc
+
+    statements = [f"UPDATE packed SET prolog = 'swipl 1 elsewhere', crc = "
+                  f"{_packed_crc(part, cov, text_crc, 'swipl 1 elsewhere', data)} WHERE part = {part}"
+                  for part, cov, text_crc, _, data in rows]
+    _sql(kb_dir, *statements)
+    with Store(kb_dir, writer=False) as s:
+        assert [r[0] for r in s.records(prolog)] == ["facts"] * parts
+    assert check(kb_dir)["intact"]
+    with Memory(kb_dir, read_only=True) as memory:
+        assert _state(memory) == state
+
+
+def test_a_damaged_packed_part_is_refused_and_its_text_recovered(kb_dir: Path,
+                                                                tmp_path: Path) -> None:
+    state = _compacted(kb_dir)
+    _sql(kb_dir, "UPDATE packed SET data = zeroblob(length(data)) WHERE part = 1")
+    # refused by the journal, which reads the packed parts (a reader of the
+    # text alone would not have seen the damage)
+    with pytest.raises(EngineError, match="packed snapshot part 1 is damaged"):
+        Memory(kb_dir)
+    result = check(kb_dir)
+    assert not result["intact"] and any("packed" in p for p in result["problems"])
+    new = tmp_path / "recovered"
+    recover(kb_dir, new)
+    assert check(new)["intact"]
+    with Memory(new, read_only=True) as memory:
+        assert _state(memory) == state
+
+
+def test_a_store_from_before_packed_parts_is_read_and_given_them(kb_dir: Path) -> None:
+    state = _compacted(kb_dir)
+    _sql(kb_dir, "DROP TABLE packed")
+    with Memory(kb_dir, read_only=True) as memory:         # a reader changes nothing
+        assert _state(memory) == state
+    with Store(kb_dir, writer=False) as s:
+        assert not s._has_packed()
+    with Memory(kb_dir) as memory:
+        assert _state(memory) == state
+        memory.kb.compact()
+    db = sqlite3.connect(kb_dir / DB_NAME)
+    assert db.execute("SELECT count(*) FROM packed").fetchone()[0] >= 1
+    db.close()
+    with Memory(kb_dir, read_only=True) as memory:
+        assert _state(memory) == state
