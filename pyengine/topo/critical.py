@@ -393,9 +393,10 @@ def jamb_at(r: int, c: int, free: np.ndarray, walls: np.ndarray,
     """The jamb line from the wall tip (r, c) (see :func:`jamb_points`), or None,
     and how far back along the wall it looked (cells)."""
     h, w = free.shape
-    back = _walk_back(walls, r, c, min_stub)
-    if back is None:
-        return None, min_stub
+    stub = _walk_path(walls, r, c, min_stub)
+    if len(stub) <= min_stub:
+        return None, min_stub               # a fork or the skeleton's end within the stub
+    back = stub[min_stub]
     # the wall's direction where it runs straight: the skeleton of a
     # wall more than a few cells thick bends into a corner at its tip,
     # over about its half thickness (less one cell, the EDT's own)
@@ -479,16 +480,3 @@ def _straight_end(path: list[tuple[int, int]], start: int, least: int) -> tuple[
         best = k
     return path[best]
 
-
-def _walk_back(skel: np.ndarray, r: int, c: int, steps: int) -> tuple[int, int] | None:
-    """The skeleton cell ``steps`` cells back from the end (r, c), or None at a fork."""
-    h, w = skel.shape
-    prev, cur = None, (r, c)
-    for _ in range(steps):
-        nxt = [(cur[0] + dr, cur[1] + dc) for dr, dc in _OFFSETS
-               if 0 <= cur[0] + dr < h and 0 <= cur[1] + dc < w
-               and skel[cur[0] + dr, cur[1] + dc] and (cur[0] + dr, cur[1] + dc) != prev]
-        if len(nxt) != 1:
-            return None
-        prev, cur = cur, nxt[0]
-    return cur
