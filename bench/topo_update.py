@@ -21,6 +21,7 @@ import logging
 import statistics
 import sys
 import time
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -29,7 +30,7 @@ from skimage.draw import line
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE.parent))
 
-from pyengine.topo.grid import FREE, OccupancyGrid, load_map  # noqa: E402
+from pyengine.topo.grid import FREE, OCCUPIED, OccupancyGrid, load_map  # noqa: E402
 from pyengine.topo.pipeline import segment  # noqa: E402
 from pyengine.topo.synth import generate_floor_plan  # noqa: E402
 from pyengine.topo.update import LiveSegmentation, segmentations_equal  # noqa: E402
@@ -85,30 +86,42 @@ def run_map(name: str, grid: OccupancyGrid, doors: list[np.ndarray] | None, k: i
 
 
 def run_sizes(grid: OccupancyGrid, door: np.ndarray, sizes: list[int], seed: int = 0,
-              repeats: int = 3) -> list[dict]:
+              repeats: int = 5) -> list[dict]:
     """Scattered obstacles of growing number on one map, then a door closed:
     each update against segmenting (the door after a change that segmented
     from scratch makes the rest of the update state first).  Each time is
     the least of ``repeats`` runs (a fresh LiveSegmentation each), as the
-    machine's own noise is 10 to 20% of a run."""
+    machine's own noise is 10 to 20% of a run; the update and segmenting
+    the changed map take turns at going first, as whichever runs second
+    after a build gains or loses a few per cent by it (memory the build
+    freed, caches)."""
     rng = np.random.default_rng(seed)
     out = []
     for n in sizes:
         free = np.argwhere(grid.cells == FREE)
         cells = free[rng.choice(len(free), min(n, len(free) // 2), replace=False)]
+        changed = grid.cells.copy()
+        changed[cells[:, 0], cells[:, 1]] = OCCUPIED
+        changed_grid = replace(grid, cells=changed)
         times: dict[str, list[float]] = {"update": [], "segment": [], "door": [], "door_segment": []}
         equal = True
-        for _ in range(repeats):
+        for k in range(repeats):
             live = LiveSegmentation(grid)
+            if k % 2:
+                seconds, ref = _timed_segment(changed_grid)
+            t = time.perf_counter()
             report = live.apply(set_cells=cells)
-            seconds, ref = _timed_segment(live.grid)
+            update_seconds = time.perf_counter() - t
+            if not k % 2:
+                seconds, ref = _timed_segment(changed_grid)
             equal &= segmentations_equal(live.segmentation, ref)
             after = live.apply(set_cells=door)
             after_seconds, ref = _timed_segment(live.grid)
             equal &= segmentations_equal(live.segmentation, ref)
-            for key, value in (("update", report.seconds), ("segment", seconds),
+            for key, value in (("update", update_seconds), ("segment", seconds),
                                ("door", after.seconds), ("door_segment", after_seconds)):
                 times[key].append(value)
+            del live, ref
         best = {k: min(v) for k, v in times.items()}
         out.append({"changed_cells": int(len(cells)), "update_seconds": round(best["update"], 4),
                     "segment_seconds": round(best["segment"], 3),

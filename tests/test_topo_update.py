@@ -112,6 +112,31 @@ def test_scattered_cells_and_a_large_change() -> None:
     check(live, "after changes in twelve places")
 
 
+def _arrays(seg) -> dict[str, np.ndarray]:
+    return {"cells": seg.grid.cells, "free": seg.free, "sealed": seg.sealed,
+            "dist2": seg.distance.dist2, "obst_r": seg.distance.obst_r,
+            "obst_c": seg.distance.obst_c, "gvd": seg.gvd, "regions": seg.regions.labels,
+            "rooms": seg.rooms.labels}
+
+
+def test_a_segmentation_stays_as_it_was_through_later_updates() -> None:
+    # large enough that the dynamic GVD updates its arrays in place
+    plan = generate_floor_plan(4, rows=600, cols=800, clutter=0.3)
+    live = LiveSegmentation(plan.grid, full_fraction=0.1)
+    block = np.argwhere(np.ones((300, 300), bool)) + (300, 500)
+    kept = []
+    for k, change in enumerate([plan.doors[0].cells, block, plan.doors[1].cells,
+                                plan.doors[2].cells]):
+        seg = live.segmentation
+        kept.append((seg, {name: a.copy() for name, a in _arrays(seg).items()}))
+        report = live.apply(set_cells=change)
+        assert report.full == (k == 1)          # the block: from scratch
+        for j, (old, copies) in enumerate(kept):
+            for name, now in _arrays(old).items():
+                assert np.array_equal(now, copies[name]), f"after change {k}: snapshot {j}'s {name}"
+    check(live, "at the end")
+
+
 def test_a_wall_cut_below_min_wall_and_grown_back() -> None:
     """Doorway ends whose obstacle stops being a wall, or becomes one: the
     smallest wall a doorway ends on loses the cells farthest from the end

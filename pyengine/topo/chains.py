@@ -47,7 +47,10 @@ class ChainIndex:
         self.node = np.frombuffer(self._node, np.uint8)
         self.paths: dict[int, list[int]] = {}
         self.by_pair: dict[tuple[int, int], int] = {}
-        self.by_cell: dict[int, set[int]] = {}
+        # the chain through each cell, or the set of them where several
+        # meet (node cells): a set for every cell would be most of the
+        # index's memory, and of the time to make and drop it
+        self.by_cell: dict[int, int | set[int]] = {}
         self._next = 0
         for path in (_chain_paths(skeleton) if paths is None else paths):
             self._add(path)
@@ -60,8 +63,14 @@ class ChainIndex:
         cid = self._next
         self._next += 1
         self.paths[cid] = path
+        by_cell = self.by_cell
         for c in path:
-            self.by_cell.setdefault(c, set()).add(cid)
+            ids = by_cell.setdefault(c, cid)
+            if ids != cid:
+                if isinstance(ids, set):
+                    ids.add(cid)
+                else:
+                    by_cell[c] = {ids, cid}
         if self.node[path[0]]:
             self.by_pair[(path[0], path[1])] = cid
             if len(path) >= 2 and self.node[path[-1]]:
@@ -70,12 +79,15 @@ class ChainIndex:
 
     def _remove(self, cid: int) -> list[int]:
         path = self.paths.pop(cid)
+        by_cell = self.by_cell
         for c in path:
-            ids = self.by_cell.get(c)
-            if ids is not None:
+            ids = by_cell.get(c)
+            if ids == cid:
+                del by_cell[c]
+            elif isinstance(ids, set):
                 ids.discard(cid)
-                if not ids:
-                    del self.by_cell[c]
+                if len(ids) == 1:
+                    by_cell[c] = next(iter(ids))
         for key in ((path[0], path[1]), (path[-1], path[-2])):
             if self.by_pair.get(key) == cid:
                 del self.by_pair[key]
@@ -86,8 +98,10 @@ class ChainIndex:
         out: set[int] = set()
         for c in flat_padded:
             ids = self.by_cell.get(c)
-            if ids:
+            if isinstance(ids, set):
                 out |= ids
+            elif ids is not None:
+                out.add(ids)
         return out
 
     def _cluster(self, cell: int, memo: dict[int, int]) -> int:

@@ -31,7 +31,7 @@ Examples
 """
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -39,7 +39,8 @@ from scipy import ndimage
 
 from .gvd import DistanceMap
 
-__all__ = ["CriticalPoint", "Chain", "gvd_chains", "critical_points", "chain_points", "jamb_points",
+__all__ = ["CriticalPoint", "Chain", "gvd_chains", "critical_points", "chain_points",
+           "points_by_chain", "unique_points", "jamb_points", "jambs_by_tip", "tip_points",
            "jamb_at", "wall_tips", "near_free", "walk_chain", "node_mask", "thickness"]
 
 _EIGHT = np.ones((3, 3), bool)
@@ -222,11 +223,35 @@ def critical_points(skeleton: np.ndarray, dmap: DistanceMap, *, min_rise: float 
     if chains is None:
         chains = gvd_chains(skeleton)
     dist = _Clearance(dmap.dist2)
-    found: dict[tuple[int, int], CriticalPoint] = {}
-    for chain in chains:
-        for p in chain_points(chain.cells, dist, dmap, min_rise=min_rise, rel_rise=rel_rise,
+    return unique_points(chain_points(chain.cells, dist, dmap, min_rise=min_rise,
+                                      rel_rise=rel_rise, side_rise=side_rise, reach=reach,
+                                      min_reach=min_reach, min_clearance=min_clearance,
+                                      end_window=end_window) for chain in chains)
+
+
+def points_by_chain(paths: Sequence[list[int]], dmap: DistanceMap, *, min_rise: float,
+                    rel_rise: float, side_rise: float, reach: float, min_reach: float,
+                    min_clearance: float, end_window: int) -> dict[int, list[CriticalPoint]]:
+    """The critical points of each chain, by its number in ``paths``.
+
+    ``paths`` are the chains as :func:`gvd_chains` walks them, each as flat
+    cells of the grid padded by one; the other arguments as for
+    :func:`critical_points`, which is :func:`unique_points` of the values.
+    """
+    w2 = dmap.dist2.shape[1] + 2
+    dist = _Clearance(dmap.dist2)
+    return {cid: chain_points(_unpad(path, w2), dist, dmap, min_rise=min_rise, rel_rise=rel_rise,
                               side_rise=side_rise, reach=reach, min_reach=min_reach,
-                              min_clearance=min_clearance, end_window=end_window):
+                              min_clearance=min_clearance, end_window=end_window)
+            for cid, path in enumerate(paths)}
+
+
+def unique_points(groups: Iterable[Iterable[CriticalPoint]]) -> list[CriticalPoint]:
+    """One critical point a cell, the last given there, in (row, col) order
+    (chains share their end cells, and so may find a point twice)."""
+    found: dict[tuple[int, int], CriticalPoint] = {}
+    for group in groups:
+        for p in group:
             found[(p.row, p.col)] = p
     return [found[k] for k in sorted(found)]
 
@@ -326,18 +351,29 @@ def jamb_points(free: np.ndarray, *, max_gap: float = 60.0, max_wall: float = 5.
     from .thinning import thin
 
     obstacle = ~free
-    walls = thin(obstacle)
-    out: dict[tuple[int, int], CriticalPoint] = {}
-    for r, c in wall_tips(walls, obstacle, max_wall):
-        p, _ = jamb_at(int(r), int(c), free, walls, lambda q: thickness(obstacle, q, max_wall),
-                       max_gap=max_gap, max_wall=max_wall, min_stub=min_stub)
-        if p is not None:
-            out[(p.row, p.col)] = p
-    return sorted(out.values(), key=_position)
+    return tip_points(jambs_by_tip(free, obstacle, thin(obstacle), max_gap=max_gap,
+                                   max_wall=max_wall, min_stub=min_stub))
 
 
-def _position(p: CriticalPoint) -> tuple[int, int]:
-    return p.row, p.col
+def jambs_by_tip(free: np.ndarray, obstacle: np.ndarray, walls: np.ndarray, *, max_gap: float,
+                 max_wall: float, min_stub: int) -> dict[int, tuple[CriticalPoint | None, int]]:
+    """:func:`jamb_at` of every wall tip, by the tip's flat index (row times
+    the grid's width plus column): :func:`jamb_points` with what it found
+    at each tip.  ``obstacle`` is ``~free``, ``walls`` its skeleton."""
+    w = free.shape[1]
+
+    def thick(q: tuple[int, int]) -> float:
+        return thickness(obstacle, q, max_wall)
+
+    return {r * w + c: jamb_at(r, c, free, walls, thick, max_gap=max_gap, max_wall=max_wall,
+                               min_stub=min_stub)
+            for r, c in wall_tips(walls, obstacle, max_wall).tolist()}
+
+
+def tip_points(tips: Mapping[int, tuple[CriticalPoint | None, int]]) -> list[CriticalPoint]:
+    """The jamb points of :func:`jambs_by_tip`'s tips, as :func:`jamb_points`
+    gives them (of two tips with one middle, the later one's)."""
+    return unique_points([tips[t][0]] for t in sorted(tips) if tips[t][0] is not None)
 
 
 def wall_tips(walls: np.ndarray, obstacle: np.ndarray, max_wall: float) -> np.ndarray:

@@ -301,6 +301,32 @@ class DynamicGVD:
 
     def __init__(self, free: np.ndarray, *, separation: float = 1.0,
                  full_fraction: float = _FULL_FRACTION) -> None:
+        self._setup(free, separation, full_fraction)
+        self._recompute()
+
+    @classmethod
+    def from_parts(cls, free: np.ndarray, dmap: DistanceMap, marks: np.ndarray, gvd: np.ndarray,
+                   *, separation: float = 1.0,
+                   full_fraction: float = _FULL_FRACTION) -> DynamicGVD:
+        """The same as ``DynamicGVD(free, ...)``, from the distance map, marks
+        and GVD of ``free`` already computed (as
+        :func:`~pyengine.topo.gvd.distance_map`,
+        :func:`~pyengine.topo.gvd.voronoi_marks` and skeletonizing them give
+        them).  The state is copies of them: the arrays given stay as they
+        are through later updates."""
+        self = cls.__new__(cls)
+        self._setup(free, separation, full_fraction)
+        if not dmap.dist2.shape == marks.shape == gvd.shape == self._pad[1:-1, 1:-1].shape:
+            raise ValueError(f"the parts' shapes {dmap.dist2.shape}, {marks.shape}, {gvd.shape} "
+                             f"are not the free mask's {self._pad[1:-1, 1:-1].shape}")
+        self.dist2, self.obst_r, self.obst_c = dmap.dist2.copy(), dmap.obst_r.copy(), dmap.obst_c.copy()
+        self.marks = np.array(marks, bool)
+        self.gvd = np.array(gvd, bool)
+        h, w = self.dist2.shape
+        self._tmax = self._tile_max(0, -(-h // _TILE), 0, -(-w // _TILE))
+        return self
+
+    def _setup(self, free: np.ndarray, separation: float, full_fraction: float) -> None:
         free = np.asarray(free, dtype=bool)
         if free.ndim != 2 or 0 in free.shape:
             raise ValueError(f"free must be a non-empty 2-D mask, not shape {free.shape}")
@@ -309,7 +335,6 @@ class DynamicGVD:
         self.full_fraction = float(full_fraction)
         self.separation = float(separation)
         self._pad = np.pad(free, 1, constant_values=False)
-        self._recompute()
 
     # ------------------------------------------------------------------ state
     @property

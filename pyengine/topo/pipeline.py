@@ -18,10 +18,14 @@ from typing import Literal
 
 import numpy as np
 
-from .clean import clean_grid, seal_gaps
-from .critical import CriticalPoint, critical_points, gvd_chains, jamb_points
+from skimage.morphology import skeletonize
+
+from .clean import drop_specks, resolve_unknown, seal_gaps
+from .critical import (CriticalPoint, _chain_paths, jambs_by_tip, points_by_chain, tip_points,
+                       unique_points)
 from .grid import OccupancyGrid, check_usable
-from .gvd import DistanceMap, distance_map, gvd
+from .gvd import DistanceMap, distance_map, voronoi_marks
+from .thinning import thin
 from .merge import (OBJECT_ROOMS, Rooms, auto_labels, labels_from_objects, obstacle_sizes,
                     merge_regions, oracle_labels)
 from .regions import Regions, build_regions
@@ -229,26 +233,63 @@ def segment(grid: OccupancyGrid, *, merge: MergeMode = "auto",
     """
     check_usable(grid, grid.source or "map")
     _check_sources(merge, labels, objects, ground_truth)
-    cells = params.in_cells(grid.resolution)
     clock = _Clock(grid.source or "map")
-    free = clean_grid(grid.cells, min_free=cells.min_free)
-    sealed = seal_gaps(free, cells.seal)
-    clock.lap("clean")
-    dmap = distance_map(sealed)
-    skeleton = gvd(sealed, dmap, separation=cells.separation)
-    clock.lap("gvd")
-    chains = gvd_chains(skeleton)
-    cps = critical_points(skeleton, dmap, min_rise=cells.min_rise, rel_rise=cells.rel_rise,
-                          side_rise=cells.side_rise, reach=cells.reach,
-                          min_reach=cells.min_reach, min_clearance=cells.min_clearance,
-                          end_window=cells.end_window, chains=chains)
-    if cells.max_jamb_gap > 0:
-        cps = cps + jamb_points(sealed, max_gap=cells.max_jamb_gap,
-                                max_wall=cells.max_jamb_wall, min_stub=cells.min_jamb_stub)
-    clock.lap("critical")
+    st = _first_stages(grid.cells, params.in_cells(grid.resolution), clock)
+    free, sealed, dmap, skeleton, cps = st.free, st.sealed, st.dmap, st.skeleton, st.critical
+    del st                  # the chains' paths: on a large map, much memory
     return _regions_and_rooms(grid, free, sealed, dmap, skeleton, cps, clock, merge=merge,
                               labels=labels, objects=objects, object_rooms=object_rooms,
                               ground_truth=ground_truth, params=params)
+
+
+@dataclass
+class _Stages:
+    """Stages 1 to 3 of a map, with what a
+    :class:`~pyengine.topo.update.LiveSegmentation` keeps of them to update
+    them later (segment drops it)."""
+
+    pre: np.ndarray                         # the free mask, unknown cells resolved
+    free: np.ndarray                        # ... and specks dropped
+    sealed: np.ndarray
+    dmap: DistanceMap
+    marks: np.ndarray | None                # Voronoi marks, when asked for
+    skeleton: np.ndarray                    # the GVD
+    paths: list[list[int]]                  # its chains, as critical._chain_paths walks them
+    by_chain: dict[int, list[CriticalPoint]]
+    obstacle: np.ndarray                    # ~sealed
+    walls: np.ndarray | None                # the obstacles' skeleton (when jambs are sought)
+    tips: dict[int, tuple[CriticalPoint | None, int]]   # critical.jambs_by_tip
+    critical: list[CriticalPoint]
+
+
+def _first_stages(grid_cells: np.ndarray, cells: CellParameters, clock: _Clock, *,
+                  keep_marks: bool = False) -> _Stages:
+    """Stages 1 to 3, as :func:`segment` and a live segmentation's build run them."""
+    pre = resolve_unknown(grid_cells)
+    free = drop_specks(pre, cells.min_free)
+    sealed = seal_gaps(free, cells.seal)
+    clock.lap("clean")
+    dmap = distance_map(sealed)
+    marks = voronoi_marks(sealed, dmap, separation=cells.separation)
+    skeleton = skeletonize(marks)
+    clock.lap("gvd")
+    paths = _chain_paths(skeleton)
+    by_chain = points_by_chain(paths, dmap, min_rise=cells.min_rise, rel_rise=cells.rel_rise,
+                               side_rise=cells.side_rise, reach=cells.reach,
+                               min_reach=cells.min_reach, min_clearance=cells.min_clearance,
+                               end_window=cells.end_window)
+    cps = unique_points(by_chain.values())
+    obstacle = ~sealed
+    walls = None
+    tips: dict[int, tuple[CriticalPoint | None, int]] = {}
+    if cells.max_jamb_gap > 0:
+        walls = thin(obstacle)
+        tips = jambs_by_tip(sealed, obstacle, walls, max_gap=cells.max_jamb_gap,
+                            max_wall=cells.max_jamb_wall, min_stub=cells.min_jamb_stub)
+        cps = cps + tip_points(tips)
+    clock.lap("critical")
+    return _Stages(pre, free, sealed, dmap, marks if keep_marks else None, skeleton, paths,
+                   by_chain, obstacle, walls, tips, cps)
 
 
 def _regions_and_rooms(grid: OccupancyGrid, free: np.ndarray, sealed: np.ndarray,

@@ -66,20 +66,20 @@ from typing import Literal
 import numpy as np
 from scipy import ndimage
 
-from .clean import drop_specks, resolve_unknown, seal_gaps
+from .clean import resolve_unknown, seal_gaps
 from .chains import ChainIndex
-from .critical import (CriticalPoint, _chain_paths, _unpad, chain_points, jamb_at, near_free,
-                       wall_tips)
+from .critical import CriticalPoint, chain_points, jamb_at, near_free, wall_tips
 from .critical import thickness as thickness_at
 from .dynamic import DynamicGVD, _as_cells
 from .grid import FREE, OCCUPIED, MapError, OccupancyGrid, check_usable
 from .gvd import DIRECTIONS, DistanceMap
 from .merge import Rooms, merge_regions, obstacle_sizes, on_wall, region_maxima, room_labels
-from .pipeline import CellParameters, Parameters, Segmentation, _Clock, _regions_and_rooms
+from .pipeline import (CellParameters, Parameters, Segmentation, _Clock, _first_stages,
+                       _regions_and_rooms)
 from .pipeline import segment  # noqa: F401 (the examples)
 from .regions import (Doorway, Regions, border_pairs, doorway_line, doorway_probes,
                       ordered_adjacency, pair_counts)
-from .thinning import Thinning, thin
+from .thinning import Thinning
 from .windows import boxes_around, cells_in, grow, mask_of
 
 __all__ = ["LiveSegmentation", "UpdateReport", "segmentations_equal"]
@@ -88,10 +88,8 @@ log = logging.getLogger(__name__)
 
 _FOUR = ndimage.generate_binary_structure(2, 1)
 _EIGHT = np.ones((3, 3), bool)
-# what _build and _complete make beyond numpy arrays
-_UPDATE_STATE = ("_chains", "_paths", "_chain_cps", "_gvd_cps", "_tips", "_jamb_by_mid",
-                 "_wall_thinning", "_lines", "_probes", "_adjacency", "_area", "_scale",
-                 "_in_wall")
+# what a LiveSegmentation keeps across a rebuild: its settings and the map
+_SETTINGS = ("params", "merge", "full_fraction", "max_clusters", "_meta", "_p", "_cells")
 
 
 @dataclass(frozen=True)
@@ -198,51 +196,32 @@ class LiveSegmentation:
 
     # ------------------------------------------------------------ from scratch
     def _build(self, cells: np.ndarray) -> None:
-        """Every stage from scratch as :func:`~pyengine.topo.pipeline.segment`
-        runs them, keeping their intermediates; :meth:`_complete` makes the
-        rest of what an update needs from them when one comes."""
-        p = self._p
+        """Every stage from scratch, the code of :func:`~pyengine.topo.pipeline.segment`,
+        keeping what stages 1 to 3 made; :meth:`_complete` makes the rest of
+        what an update needs from it when one comes."""
         clock = _Clock(self._meta.source or "map")
         self._cells = cells
-        h, w = cells.shape
-        self._pre = resolve_unknown(cells)
-        self._free = drop_specks(self._pre, p.min_free).copy()     # the stages may return
-        self._sealed = seal_gaps(self._free, p.seal).copy()        # their input
-        clock.lap("clean")
-        self._dyn = DynamicGVD(self._sealed, separation=p.separation)
-        self._dist = np.sqrt(self._dyn.dist2)
-        clock.lap("gvd")
+        st = _first_stages(cells, self._p, clock, keep_marks=True)
+        self._pre, self._free, self._sealed = st.pre, st.free, st.sealed
+        self._obstacle = st.obstacle
+        # what the dynamic GVD is made of (by _complete)
+        self._gvd_parts: tuple[DistanceMap, np.ndarray, np.ndarray] | None = (
+            st.dmap, st.marks, st.skeleton)        # type: ignore[assignment]
         # the chains' paths, numbered as ChainIndex numbers them when made
-        # from the same paths
-        self._paths: list[list[int]] | None = _chain_paths(self._dyn.gvd)
-        live = self._dyn.distance_map
-        self._chain_cps = {cid: self._points_at(_unpad(path, w + 2), live)
-                           for cid, path in enumerate(self._paths)}
-        self._gvd_cps: dict[tuple[int, int], list] = {}
-        for pts in self._chain_cps.values():
-            self._count_points(pts, +1)
-        self._obstacle = ~self._sealed
-        # the walls' skeleton; its thinning with deletion times, which an
-        # update needs, is made at the first update (it costs twice the
-        # skeleton, and a map may never change)
-        self._walls = thin(self._obstacle)
+        # from the same paths, and each one's critical points
+        self._paths: list[list[int]] | None = st.paths
+        self._chain_cps = st.by_chain
+        # the walls' skeleton and each tip's jamb line; the thinning with
+        # deletion times, which an update needs, is made at the first
+        # update (it costs twice the skeleton, and a map may never change)
+        self._walls = st.walls
         self._wall_thinning: Thinning | None = None
-        self._tips: dict[int, tuple[CriticalPoint | None, int]] = {}
-        self._jamb_by_mid: dict[tuple[int, int], set[int]] = {}
-        if p.max_jamb_gap > 0:
-            def thick(q: tuple[int, int]) -> float:
-                return thickness_at(self._obstacle, q, p.max_jamb_wall)
-
-            args = self._jamb_args()
-            for r, c in wall_tips(self._walls, self._obstacle, p.max_jamb_wall).tolist():
-                self._set_tip(r * w + c, jamb_at(r, c, self._sealed, self._walls, thick, **args))
-        clock.lap("critical")
-        dmap = DistanceMap(self._dyn.dist2.copy(), self._dyn.obst_r.copy(),
-                           self._dyn.obst_c.copy())
-        self._seg = _regions_and_rooms(replace(self._meta, cells=cells.copy()), self._free.copy(),
-                                       self._sealed.copy(), dmap, self._dyn.gvd.copy(),
-                                       self._critical(), clock, merge=self.merge,
-                                       params=self.params)
+        self._tips = st.tips
+        # the snapshot holds these arrays, as segment's holds its own;
+        # _complete copies them before an update changes them
+        self._seg = _regions_and_rooms(replace(self._meta, cells=cells.copy()), st.free,
+                                       st.sealed, st.dmap, st.skeleton, st.critical, clock,
+                                       merge=self.merge, params=self.params)
         self._in_wall: dict[tuple[int, int], bool] = {}    # made by _complete
         self._ready = False
 
@@ -252,7 +231,21 @@ class LiveSegmentation:
         region owns, the measures of the merge."""
         p = self._p
         h, w = self._cells.shape
-        assert self._paths is not None
+        # the snapshot of _build holds these arrays: an update changes copies
+        self._pre, self._free, self._sealed = self._pre.copy(), self._free.copy(), self._sealed.copy()
+        assert self._gvd_parts is not None and self._paths is not None
+        dmap, marks, skeleton = self._gvd_parts
+        self._gvd_parts = None
+        self._dyn = DynamicGVD.from_parts(self._sealed, dmap, marks, skeleton,
+                                          separation=p.separation)
+        self._dist = np.sqrt(self._dyn.dist2)
+        self._gvd_cps: dict[tuple[int, int], list] = {}
+        for pts in self._chain_cps.values():
+            self._count_points(pts, +1)
+        self._jamb_by_mid: dict[tuple[int, int], set[int]] = {}
+        for tip, (cp, _) in self._tips.items():
+            if cp is not None:
+                self._jamb_by_mid.setdefault((cp.row, cp.col), set()).add(tip)
         self._chains = ChainIndex(self._dyn.gvd, paths=self._paths)
         self._paths = None
         cps = self._critical()
@@ -311,17 +304,16 @@ class LiveSegmentation:
         p = self._p
         return {"max_gap": p.max_jamb_gap, "max_wall": p.max_jamb_wall, "min_stub": p.min_jamb_stub}
 
-    def _points_of(self, cid: int) -> list[CriticalPoint]:
-        return self._points_at(self._chains.cells(cid))
-
-    def _points_at(self, cells: np.ndarray, dmap: DistanceMap | None = None) -> list[CriticalPoint]:
-        """The critical points of a chain of these cells (``dmap``: the
-        dynamic GVD's distance map, if the caller has it)."""
+    def _point_args(self) -> dict[str, float | int]:
         p = self._p
-        return chain_points(cells, self._dist, self._dyn.distance_map if dmap is None else dmap,
-                            min_rise=p.min_rise, rel_rise=p.rel_rise, side_rise=p.side_rise,
-                            reach=p.reach, min_reach=p.min_reach, min_clearance=p.min_clearance,
-                            end_window=p.end_window)
+        return {"min_rise": p.min_rise, "rel_rise": p.rel_rise, "side_rise": p.side_rise,
+                "reach": p.reach, "min_reach": p.min_reach, "min_clearance": p.min_clearance,
+                "end_window": p.end_window}
+
+    def _points_of(self, cid: int) -> list[CriticalPoint]:
+        """The critical points of chain ``cid``."""
+        return chain_points(self._chains.cells(cid), self._dist, self._dyn.distance_map,
+                            **self._point_args())
 
     def _count_points(self, pts: list[CriticalPoint], sign: int) -> None:
         for cp in pts:
@@ -443,8 +435,11 @@ class LiveSegmentation:
         flat[sf] = OCCUPIED
         flat[cf] = FREE
         try:
-            places = boxes_around(changed, (h, w), 8)
-            area = sum((r1 - r0) * (c1 - c0) for r0, r1, c0, c1 in places)
+            if len(changed) > self.full_fraction * h * w:     # the boxes cover them all
+                places, area = [], len(changed)
+            else:
+                places = boxes_around(changed, (h, w), 8)
+                area = sum((r1 - r0) * (c1 - c0) for r0, r1, c0, c1 in places)
             if (area > self.full_fraction * h * w or len(places) > self.max_clusters):
                 self._rebuild()
                 full = True
@@ -461,12 +456,14 @@ class LiveSegmentation:
         return UpdateReport(len(sf), len(cf), full, seconds, dict(self._seg.seconds))
 
     def _rebuild(self) -> None:
-        # the old state goes first: its Python objects (the chains' index
-        # holds a set for every GVD cell) would slow every garbage
-        # collection of the build down (by 10 to 40% on a 1 M-cell plan
-        # with 100,000 scattered obstacles)
-        for name in _UPDATE_STATE:
-            vars(self).pop(name, None)
+        # the old state goes first, all of it: its Python objects (the
+        # chains' index holds a set for every GVD cell) would slow every
+        # garbage collection of the build down (by 10 to 40% on a 1 M-cell
+        # plan with 100,000 scattered obstacles), and its arrays, held
+        # while the build makes new ones, would make it take fresh memory
+        # from the system, page by page (3% of a 1 M-cell build)
+        for name in [k for k in vars(self) if k not in _SETTINGS]:
+            del vars(self)[name]
         self._build(self._cells)
 
     def _update(self, changed: np.ndarray) -> bool:
