@@ -103,7 +103,8 @@ def run_sizes(grid: OccupancyGrid, door: np.ndarray, sizes: list[int], seed: int
         changed = grid.cells.copy()
         changed[cells[:, 0], cells[:, 1]] = OCCUPIED
         changed_grid = replace(grid, cells=changed)
-        times: dict[str, list[float]] = {"update": [], "segment": [], "door": [], "door_segment": []}
+        times: dict[str, list[float]] = {"update": [], "segment": [], "door": [], "door_segment": [],
+                                         "update_outside": [], "segment_outside": []}
         equal = True
         for k in range(repeats):
             live = LiveSegmentation(grid)
@@ -115,6 +116,10 @@ def run_sizes(grid: OccupancyGrid, door: np.ndarray, sizes: list[int], seed: int
             if not k % 2:
                 seconds, ref = _timed_segment(changed_grid)
             equal &= segmentations_equal(live.segmentation, ref)
+            # the time of each call outside the five stages (the update's
+            # check of the change and release of the old state)
+            times["update_outside"].append(update_seconds - sum(report.stages.values()))
+            times["segment_outside"].append(seconds - sum(ref.seconds.values()))
             after = live.apply(set_cells=door)
             after_seconds, ref = _timed_segment(live.grid)
             equal &= segmentations_equal(live.segmentation, ref)
@@ -126,6 +131,8 @@ def run_sizes(grid: OccupancyGrid, door: np.ndarray, sizes: list[int], seed: int
         out.append({"changed_cells": int(len(cells)), "update_seconds": round(best["update"], 4),
                     "segment_seconds": round(best["segment"], 3),
                     "ratio": round(best["update"] / best["segment"], 3),
+                    "update_outside_stages_seconds": round(best["update_outside"], 4),
+                    "segment_outside_stages_seconds": round(best["segment_outside"], 4),
                     "from_scratch": report.full,
                     "then_door_seconds": round(best["door"], 4),
                     "then_door_ratio": round(best["door"] / best["door_segment"], 3),

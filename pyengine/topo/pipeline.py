@@ -248,7 +248,7 @@ class _Stages:
     :class:`~pyengine.topo.update.LiveSegmentation` keeps of them to update
     them later (segment drops it)."""
 
-    pre: np.ndarray                         # the free mask, unknown cells resolved
+    pre: np.ndarray | None                  # the free mask, unknown cells resolved
     free: np.ndarray                        # ... and specks dropped
     sealed: np.ndarray
     dmap: DistanceMap
@@ -263,15 +263,22 @@ class _Stages:
 
 
 def _first_stages(grid_cells: np.ndarray, cells: CellParameters, clock: _Clock, *,
-                  keep_marks: bool = False) -> _Stages:
-    """Stages 1 to 3, as :func:`segment` and a live segmentation's build run them."""
-    pre = resolve_unknown(grid_cells)
+                  keep: bool = False) -> _Stages:
+    """Stages 1 to 3, as :func:`segment` and a live segmentation's build run
+    them; ``keep``: with the free mask before specks are dropped and the
+    Voronoi marks (else None: on a large map each is much memory, held
+    through the stages)."""
+    pre: np.ndarray | None = resolve_unknown(grid_cells)
     free = drop_specks(pre, cells.min_free)
+    if not keep:
+        pre = None
     sealed = seal_gaps(free, cells.seal)
     clock.lap("clean")
     dmap = distance_map(sealed)
-    marks = voronoi_marks(sealed, dmap, separation=cells.separation)
+    marks: np.ndarray | None = voronoi_marks(sealed, dmap, separation=cells.separation)
     skeleton = skeletonize(marks)
+    if not keep:
+        marks = None
     clock.lap("gvd")
     paths = _chain_paths(skeleton)
     by_chain = points_by_chain(paths, dmap, min_rise=cells.min_rise, rel_rise=cells.rel_rise,
@@ -288,8 +295,8 @@ def _first_stages(grid_cells: np.ndarray, cells: CellParameters, clock: _Clock, 
                             max_wall=cells.max_jamb_wall, min_stub=cells.min_jamb_stub)
         cps = cps + tip_points(tips)
     clock.lap("critical")
-    return _Stages(pre, free, sealed, dmap, marks if keep_marks else None, skeleton, paths,
-                   by_chain, obstacle, walls, tips, cps)
+    return _Stages(pre, free, sealed, dmap, marks, skeleton, paths, by_chain, obstacle, walls,
+                   tips, cps)
 
 
 def _regions_and_rooms(grid: OccupancyGrid, free: np.ndarray, sealed: np.ndarray,

@@ -38,11 +38,12 @@ Stage by stage, what an update recomputes:
 
 When a change is large (more than ``full_fraction`` of the grid's cells), an
 update segments from scratch instead, which is then as fast.  Segmenting
-from scratch runs the stages as :func:`~pyengine.topo.pipeline.segment`
-does and keeps what they made; the rest of what an update needs (the
-chains' index, the components with stable ids, the cells each region
-owns, the merge's measures) is made from it when the next update comes,
-so that a change that segments from scratch costs what ``segment`` costs.
+from scratch runs :func:`~pyengine.topo.pipeline.segment`'s own code and
+keeps what its stages made, without copies; the rest of what an update
+needs (the dynamic GVD, the chains' index, the components with stable
+ids, the cells each region owns, the merge's measures) is made from it
+when the next update comes, so that a change that segments from scratch
+costs what ``segment`` costs, and the check of the change.
 
 Examples
 --------
@@ -201,7 +202,7 @@ class LiveSegmentation:
         what an update needs from it when one comes."""
         clock = _Clock(self._meta.source or "map")
         self._cells = cells
-        st = _first_stages(cells, self._p, clock, keep_marks=True)
+        st = _first_stages(cells, self._p, clock, keep=True)
         self._pre, self._free, self._sealed = st.pre, st.free, st.sealed
         self._obstacle = st.obstacle
         # what the dynamic GVD is made of (by _complete)
