@@ -155,6 +155,26 @@ def test_undoing_restores_the_original(seed: int) -> None:
     assert all(np.array_equal(a, b) for a, b in zip(before, after))
 
 
+def test_from_parts_is_the_same_state_and_keeps_its_arguments() -> None:
+    from skimage.morphology import skeletonize
+
+    rng = np.random.default_rng(77)
+    free = rooms_grid(rng)
+    d = distance_map(free)
+    marks = voronoi_marks(free, d)
+    skel = skeletonize(marks)
+    given = [a.copy() for a in (d.dist2, d.obst_r, d.obst_c, marks, skel)]
+    dyn = DynamicGVD.from_parts(free, d, marks, skel, full_fraction=NEVER)
+    ref = DynamicGVD(free, full_fraction=NEVER)
+    for name in ("dist2", "obst_r", "obst_c", "marks", "gvd"):
+        assert np.array_equal(getattr(dyn, name), getattr(ref, name)), name
+    dyn.set_obstacles(np.argwhere(free)[rng.choice(int(free.sum()), 20, replace=False)])
+    assert_matches_full(dyn, "after edits")
+    assert all(np.array_equal(a, b) for a, b in zip(given, (d.dist2, d.obst_r, d.obst_c, marks, skel)))
+    with pytest.raises(ValueError, match="shapes"):
+        DynamicGVD.from_parts(free[:-1], d, marks, skel)
+
+
 def test_opening_a_door_puts_the_gvd_through_it() -> None:
     free = np.zeros((30, 61), bool)
     free[1:-1, 1:30] = True

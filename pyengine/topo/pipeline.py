@@ -17,7 +17,6 @@ from dataclasses import dataclass, field, replace
 from typing import Literal
 
 import numpy as np
-
 from skimage.morphology import skeletonize
 
 from .clean import drop_specks, resolve_unknown, seal_gaps
@@ -25,10 +24,10 @@ from .critical import (CriticalPoint, _chain_paths, jambs_by_tip, points_by_chai
                        unique_points)
 from .grid import OccupancyGrid, check_usable
 from .gvd import DistanceMap, distance_map, voronoi_marks
-from .thinning import thin
 from .merge import (OBJECT_ROOMS, Rooms, auto_labels, labels_from_objects, obstacle_sizes,
                     merge_regions, oracle_labels)
 from .regions import Regions, build_regions
+from .thinning import thin
 
 __all__ = ["Segmentation", "Parameters", "CellParameters", "segment", "remerge", "MergeMode"]
 
