@@ -457,12 +457,11 @@ class LiveSegmentation:
         return UpdateReport(len(sf), len(cf), full, seconds, dict(self._seg.seconds))
 
     def _rebuild(self) -> None:
-        # the old state goes first, all of it: its Python objects (the
-        # chains' index holds a set for every GVD cell) would slow every
-        # garbage collection of the build down (by 10 to 40% on a 1 M-cell
-        # plan with 100,000 scattered obstacles), and its arrays, held
-        # while the build makes new ones, would make it take fresh memory
-        # from the system, page by page (3% of a 1 M-cell build)
+        # the old state goes first, all of it: its Python objects would
+        # slow every garbage collection of the build down (by 10 to 40% on
+        # a 1 M-cell plan with 100,000 scattered obstacles, when the
+        # chains' index held a set for every GVD cell), and with its
+        # arrays still held a 1 M-cell build measured 2 to 3% slower
         for name in [k for k in vars(self) if k not in _SETTINGS]:
             del vars(self)[name]
         self._build(self._cells)
