@@ -254,6 +254,27 @@ def test_polygons_match_the_rooms_in_map_coordinates() -> None:
     assert gj["type"] == "FeatureCollection" and len(gj["features"]) == seg.rooms.count
 
 
+def test_polygons_of_nested_holes_and_islands_are_those_made_one_by_one(monkeypatch) -> None:
+    from pyengine.topo import outputs
+
+    mask = np.zeros((60, 80), bool)
+    mask[2:58, 2:60] = True                  # a room ...
+    mask[10:30, 10:40] = False               # ... with a hole
+    mask[14:26, 14:36] = True                # an island in it
+    mask[18:22, 18:30] = False               # a hole in the island
+    mask[40:50, 10:14] = False               # a second hole
+    mask[45, 30] = False                     # a one-cell hole
+    mask[5:15, 65:75] = True                 # a part apart
+    mask[15, 75] = True                      # touching it diagonally
+    grid = OccupancyGrid(np.zeros((60, 80), np.uint8), resolution=0.05)
+    new = outputs._mask_polygon(mask, (0, 0), grid, 0.0)
+    monkeypatch.setattr(outputs, "_nested", lambda rings: None)
+    old = outputs._mask_polygon(mask, (0, 0), grid, 0.0)
+    assert new.is_valid and new.geom_type == "MultiPolygon"
+    assert new.symmetric_difference(old).area == 0.0
+    assert len(new.geoms) == 4 and sum(len(p.interiors) for p in new.geoms) == 4
+
+
 def test_graph_has_a_doorway_on_every_edge() -> None:
     plan = generate_floor_plan(8)
     seg = segment(plan.grid)

@@ -21,7 +21,7 @@ from typing import Any
 import networkx as nx
 import numpy as np
 from scipy import ndimage
-from shapely import MultiPolygon, Polygon
+from shapely import MultiPolygon, Polygon, STRtree
 from shapely.geometry import mapping
 from skimage.measure import find_contours
 
@@ -47,7 +47,6 @@ def _to_world(grid: OccupancyGrid, rows: np.ndarray, cols: np.ndarray) -> np.nda
 def _mask_polygon(mask: np.ndarray, offset: tuple[int, int], grid: OccupancyGrid,
                   tolerance: float) -> MultiPolygon | Polygon | None:
     padded = np.pad(mask, 1).astype(np.uint8)
-    geom: Polygon | MultiPolygon | None = None
     rings = []
     for contour in find_contours(padded, 0.5):
         if len(contour) < 4:
@@ -59,15 +58,53 @@ def _mask_polygon(mask: np.ndarray, offset: tuple[int, int], grid: OccupancyGrid
             ring = ring.buffer(0)
         if ring.area > 0:
             rings.append(ring)
+    geom = _nested(rings) if all(isinstance(r, Polygon) for r in rings) else None
+    if geom is None:
+        geom = _nested_one_by_one(rings)
+    if geom is None or geom.is_empty:
+        return None
+    return geom.simplify(tolerance * grid.resolution, preserve_topology=True)
+
+
+def _nested(rings: list[Polygon]) -> Polygon | MultiPolygon | None:
+    """The area inside an odd number of ``rings`` (contours of one mask,
+    which do not cross): a ring inside an even number of others is a shell,
+    inside an odd number a hole of the smallest ring around it.  The pairs
+    come from one query of a tree of the rings, not a difference per hole
+    (which grows with the holes of the room already taken out: 0.47 s of
+    the 0.72 s of office_h's polygons).  None when the polygons it makes
+    are not valid (rings that touch along a line)."""
+    if not rings:
+        return None
+    tree = STRtree(rings)
+    outer, inner = tree.query(rings, predicate="contains")
+    keep = outer != inner
+    outer, inner = outer[keep], inner[keep]
+    depth = np.bincount(inner, minlength=len(rings))
+    area = np.array([r.area for r in rings])
+    parent = np.full(len(rings), -1)
+    for o, i in sorted(zip(outer.tolist(), inner.tolist()), key=lambda oi: -area[oi[0]]):
+        parent[i] = o                   # the last, smallest ring around it
+    holes: dict[int, list] = {}
+    for i in np.flatnonzero(depth % 2 == 1).tolist():
+        holes.setdefault(int(parent[i]), []).append(rings[i].exterior.coords)
+    parts = [Polygon(rings[i].exterior.coords, holes.get(i, []))
+             for i in np.flatnonzero(depth % 2 == 0).tolist()]
+    if not all(p.is_valid for p in parts):
+        return None
+    return (parts[0] if len(parts) == 1 else MultiPolygon(parts)).normalize()
+
+
+def _nested_one_by_one(rings: list[Polygon | MultiPolygon]) -> Polygon | MultiPolygon | None:
+    """:func:`_nested` for any rings, by differences and unions one by one."""
+    geom: Polygon | MultiPolygon | None = None
     # shells and holes alternate in nesting: the largest first
     for ring in sorted(rings, key=lambda g: -g.area):
         if geom is not None and geom.contains(ring.representative_point()) and geom.covers(ring.buffer(-1e-9)):
             geom = geom.difference(ring)
         else:
             geom = ring if geom is None else geom.union(ring)
-    if geom is None or geom.is_empty:
-        return None
-    return geom.simplify(tolerance * grid.resolution, preserve_topology=True)
+    return geom
 
 
 def room_polygons(seg: Segmentation, *, tolerance: float = 0.5,
@@ -366,7 +403,9 @@ def write_outputs(seg: Segmentation, out: str | os.PathLike[str], *, picture: bo
     files["facts"].write_text(_facts_text(seg, polygons, graph))
     if picture:
         files["stages"] = d / "stages.png"
-        Image.fromarray(stage_picture(seg)).save(files["stages"])
+        # zlib's fastest level: half the time of the default on a large
+        # map's picture (2.2 s against 1.2 on 3000 x 3000), files 45% larger
+        Image.fromarray(stage_picture(seg)).save(files["stages"], compress_level=1)
     summary = {"map": seg.grid.source, "shape": list(seg.grid.shape),
                "resolution": seg.grid.resolution, "merge": seg.merge,
                "critical_points": len(seg.critical), "region_count": seg.regions.count,
