@@ -268,7 +268,7 @@ def test_polygons_of_nested_holes_and_islands_are_those_made_one_by_one(monkeypa
     mask[15, 75] = True                      # touching it diagonally
     grid = OccupancyGrid(np.zeros((60, 80), np.uint8), resolution=0.05)
     new = outputs._mask_polygon(mask, (0, 0), grid, 0.0)
-    monkeypatch.setattr(outputs, "_nested", lambda rings: None)
+    monkeypatch.setattr(outputs, "_nested", lambda rings, shells: None)
     old = outputs._mask_polygon(mask, (0, 0), grid, 0.0)
     assert new.is_valid and new.geom_type == "MultiPolygon"
     assert new.symmetric_difference(old).area == 0.0

@@ -21,7 +21,8 @@ from typing import Any
 import networkx as nx
 import numpy as np
 from scipy import ndimage
-from shapely import MultiPolygon, Polygon, STRtree
+import shapely
+from shapely import MultiPolygon, Polygon
 from shapely.geometry import mapping
 from skimage.measure import find_contours
 
@@ -47,18 +48,21 @@ def _to_world(grid: OccupancyGrid, rows: np.ndarray, cols: np.ndarray) -> np.nda
 def _mask_polygon(mask: np.ndarray, offset: tuple[int, int], grid: OccupancyGrid,
                   tolerance: float) -> MultiPolygon | Polygon | None:
     padded = np.pad(mask, 1).astype(np.uint8)
-    rings = []
-    for contour in find_contours(padded, 0.5):
+    rings, shells = [], []
+    # contours wound with the mask on their left: counter-clockwise in
+    # (row, col) around the mask's parts (shells), clockwise around holes
+    for contour in find_contours(padded, 0.5, positive_orientation="high"):
         if len(contour) < 4:
             continue
-        rows = contour[:, 0] - 1 + offset[0]
-        cols = contour[:, 1] - 1 + offset[1]
-        ring = Polygon(_to_world(grid, rows, cols))
+        r, c = contour[:, 0], contour[:, 1]
+        shell = bool(np.dot(r[:-1], c[1:]) - np.dot(r[1:], c[:-1]) > 0)
+        ring = Polygon(_to_world(grid, r - 1 + offset[0], c - 1 + offset[1]))
         if not ring.is_valid:
             ring = ring.buffer(0)
         if ring.area > 0:
             rings.append(ring)
-    geom = _nested(rings) if all(isinstance(r, Polygon) for r in rings) else None
+            shells.append(shell)
+    geom = _nested(rings, shells) if all(isinstance(g, Polygon) for g in rings) else None
     if geom is None:
         geom = _nested_one_by_one(rings)
     if geom is None or geom.is_empty:
@@ -66,30 +70,33 @@ def _mask_polygon(mask: np.ndarray, offset: tuple[int, int], grid: OccupancyGrid
     return geom.simplify(tolerance * grid.resolution, preserve_topology=True)
 
 
-def _nested(rings: list[Polygon]) -> Polygon | MultiPolygon | None:
-    """The area inside an odd number of ``rings`` (contours of one mask,
-    which do not cross): a ring inside an even number of others is a shell,
-    inside an odd number a hole of the smallest ring around it.  The pairs
-    come from one query of a tree of the rings, not a difference per hole
-    (which grows with the holes of the room already taken out: 0.47 s of
-    the 0.72 s of office_h's polygons).  None when the polygons it makes
-    are not valid (rings that touch along a line)."""
-    if not rings:
+def _nested(rings: list[Polygon], shells: list[bool]) -> Polygon | MultiPolygon | None:
+    """The mask of ``rings``, its contours (which neither cross nor touch),
+    ``shells`` telling the outer ones from the holes: each hole goes to the
+    smallest shell around it (around one of its vertices).  One test per
+    hole and shell, not a difference per hole (which grows with the holes
+    of the room already taken out: 0.47 s of the 0.72 s of office_h's
+    polygons).  None when the polygons it makes are not valid."""
+    shell_ids = [i for i, sh in enumerate(shells) if sh]
+    if not shell_ids:
         return None
-    tree = STRtree(rings)
-    outer, inner = tree.query(rings, predicate="contains")
-    keep = outer != inner
-    outer, inner = outer[keep], inner[keep]
-    depth = np.bincount(inner, minlength=len(rings))
-    area = np.array([r.area for r in rings])
-    parent = np.full(len(rings), -1)
-    for o, i in sorted(zip(outer.tolist(), inner.tolist()), key=lambda oi: -area[oi[0]]):
-        parent[i] = o                   # the last, smallest ring around it
-    holes: dict[int, list] = {}
-    for i in np.flatnonzero(depth % 2 == 1).tolist():
-        holes.setdefault(int(parent[i]), []).append(rings[i].exterior.coords)
-    parts = [Polygon(rings[i].exterior.coords, holes.get(i, []))
-             for i in np.flatnonzero(depth % 2 == 0).tolist()]
+    holes: dict[int, list] = {i: [] for i in shell_ids}
+    hole_ids = [i for i, sh in enumerate(shells) if not sh]
+    if len(shell_ids) == 1:
+        holes[shell_ids[0]] = [rings[i].exterior.coords for i in hole_ids]
+    elif hole_ids:
+        first = np.array([rings[i].exterior.coords[0] for i in hole_ids])
+        best = np.full(len(hole_ids), -1)
+        best_area = np.full(len(hole_ids), np.inf)
+        for i in shell_ids:
+            inside = shapely.contains_xy(rings[i], first[:, 0], first[:, 1])
+            smaller = inside & (rings[i].area < best_area)
+            best[smaller], best_area[smaller] = i, rings[i].area
+        if (best < 0).any():
+            return None
+        for k, i in zip(hole_ids, best.tolist()):
+            holes[i].append(rings[k].exterior.coords)
+    parts = [Polygon(rings[i].exterior.coords, holes[i]) for i in shell_ids]
     if not all(p.is_valid for p in parts):
         return None
     return (parts[0] if len(parts) == 1 else MultiPolygon(parts)).normalize()
