@@ -137,6 +137,21 @@ class CellParameters:
     jamb_door: float
     furniture_ratio: float
 
+    def point_args(self) -> dict[str, float | int]:
+        """Stage 3's thresholds for the GVD's critical points, as keyword
+        arguments of :func:`~pyengine.topo.critical.chain_points` and
+        :func:`~pyengine.topo.critical.points_by_chain`."""
+        return {"min_rise": self.min_rise, "rel_rise": self.rel_rise,
+                "side_rise": self.side_rise, "reach": self.reach, "min_reach": self.min_reach,
+                "min_clearance": self.min_clearance, "end_window": self.end_window}
+
+    def jamb_args(self) -> dict[str, float | int]:
+        """Stage 3's thresholds for jamb lines, as keyword arguments of
+        :func:`~pyengine.topo.critical.jamb_at` and
+        :func:`~pyengine.topo.critical.jambs_by_tip`."""
+        return {"max_gap": self.max_jamb_gap, "max_wall": self.max_jamb_wall,
+                "min_stub": self.min_jamb_stub}
+
 
 @dataclass
 class Segmentation:
@@ -280,18 +295,14 @@ def _first_stages(grid_cells: np.ndarray, cells: CellParameters, clock: _Clock, 
         marks = None
     clock.lap("gvd")
     paths = _chain_paths(skeleton)
-    by_chain = points_by_chain(paths, dmap, min_rise=cells.min_rise, rel_rise=cells.rel_rise,
-                               side_rise=cells.side_rise, reach=cells.reach,
-                               min_reach=cells.min_reach, min_clearance=cells.min_clearance,
-                               end_window=cells.end_window)
+    by_chain = points_by_chain(paths, dmap, **cells.point_args())
     cps = unique_points(by_chain.values())
     obstacle = ~sealed
     walls = None
     tips: dict[int, tuple[CriticalPoint | None, int]] = {}
     if cells.max_jamb_gap > 0:
         walls = thin(obstacle)
-        tips = jambs_by_tip(sealed, obstacle, walls, max_gap=cells.max_jamb_gap,
-                            max_wall=cells.max_jamb_wall, min_stub=cells.min_jamb_stub)
+        tips = jambs_by_tip(sealed, obstacle, walls, **cells.jamb_args())
         cps = cps + tip_points(tips)
     clock.lap("critical")
     return _Stages(pre, free, sealed, dmap, marks, skeleton, paths, by_chain, obstacle, walls,

@@ -301,20 +301,10 @@ class LiveSegmentation:
                         self._in_wall[end] = on_wall(sizes, end, (h, w), p.min_wall)
         self._ready = True
 
-    def _jamb_args(self) -> dict[str, float | int]:
-        p = self._p
-        return {"max_gap": p.max_jamb_gap, "max_wall": p.max_jamb_wall, "min_stub": p.min_jamb_stub}
-
-    def _point_args(self) -> dict[str, float | int]:
-        p = self._p
-        return {"min_rise": p.min_rise, "rel_rise": p.rel_rise, "side_rise": p.side_rise,
-                "reach": p.reach, "min_reach": p.min_reach, "min_clearance": p.min_clearance,
-                "end_window": p.end_window}
-
     def _points_of(self, cid: int) -> list[CriticalPoint]:
         """The critical points of chain ``cid``."""
         return chain_points(self._chains.cells(cid), self._dist, self._dyn.distance_map,
-                            **self._point_args())
+                            **self._p.point_args())
 
     def _count_points(self, pts: list[CriticalPoint], sign: int) -> None:
         for cp in pts:
@@ -641,7 +631,7 @@ class LiveSegmentation:
             gone = [t for t in self._tips if r0 <= t // w < r1 and c0 <= t % w < c1]
             todo.update(gone)
         order = sorted(todo)
-        args = self._jamb_args()
+        args = self._p.jamb_args()
         cells = np.array([divmod(t, w) for t in order], np.int64).reshape(-1, 2)
         thin = near_free(self._obstacle, cells, max_wall)
         for t, (r, c), is_thin in zip(order, cells.tolist(), thin.tolist()):
